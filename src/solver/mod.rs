@@ -1,0 +1,78 @@
+//! Integrators for systems of N first-order ODEs: fixed-step classical RK4 and the adaptive
+//! Dormand–Prince 5(4) pair. Both land exactly on the requested end time and report a
+//! non-finite state or a step-size underflow as an error, leaving the caller's state unchanged.
+
+mod dopri5;
+mod rk4;
+
+pub use dopri5::{Dopri5, Dopri5Options};
+pub use rk4::Rk4;
+
+use thiserror::Error;
+
+/// A system dy/dt = f(t, y) with N components.
+pub trait OdeSystem<const N: usize> {
+    /// Writes f(t, y) into `dy`; must not allocate.
+    fn rhs(&self, t: f64, y: &[f64; N], dy: &mut [f64; N]);
+}
+
+/// Why an integration failed.
+#[derive(Clone, Copy, Debug, PartialEq, Error)]
+pub enum SolverError {
+    /// The state or its derivative became NaN or infinite.
+    #[error("the state became non-finite at t = {t} s")]
+    NonFinite {
+        /// Time of the last finite state (s).
+        t: f64,
+    },
+    /// The adaptive step fell below what the time resolution allows.
+    #[error("step size underflow at t = {t} s (h = {h:e} s): the problem is too stiff or singular")]
+    StepUnderflow {
+        /// Time reached (s).
+        t: f64,
+        /// The step that was too small (s).
+        h: f64,
+    },
+    /// The end time is before the start, or either is not finite.
+    #[error("invalid time span [{t0}, {t1}]")]
+    InvalidSpan {
+        /// Start (s).
+        t0: f64,
+        /// End (s).
+        t1: f64,
+    },
+    /// More steps than allowed in one call.
+    #[error("more than {0} steps in one call")]
+    TooManySteps(u64),
+}
+
+/// Work counters of an integration.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Stats {
+    /// Accepted steps.
+    pub accepted: u64,
+    /// Rejected steps.
+    pub rejected: u64,
+    /// Right-hand-side evaluations.
+    pub evaluations: u64,
+}
+
+impl std::ops::AddAssign for Stats {
+    fn add_assign(&mut self, o: Stats) {
+        self.accepted += o.accepted;
+        self.rejected += o.rejected;
+        self.evaluations += o.evaluations;
+    }
+}
+
+fn check_span(t0: f64, t1: f64) -> Result<(), SolverError> {
+    if t0.is_finite() && t1.is_finite() && t1 >= t0 {
+        Ok(())
+    } else {
+        Err(SolverError::InvalidSpan { t0, t1 })
+    }
+}
+
+fn all_finite<const N: usize>(y: &[f64; N]) -> bool {
+    y.iter().all(|v| v.is_finite())
+}
