@@ -1,0 +1,45 @@
+"""Shared pytest fixtures for the ballscrew FMU / CLI tests.
+
+Run through `cargo xtask test`, which builds and packages everything and sets:
+
+  BALLSCREW_FMU  absolute path to target/fmu/BallScrew.fmu
+  BALLSCREW_BIN  absolute path to target/release/ballscrew (the CLI)
+
+A missing or wrong variable is a test *error*, never a skip: a run that silently
+skipped the FMU tests would look green while testing nothing.
+"""
+
+import os
+import pathlib
+
+import pytest
+
+
+def _required_file(var: str, what: str) -> str:
+    value = os.environ.get(var)
+    if not value:
+        pytest.fail(
+            f"{var} is not set: it must point to {what}. "
+            "Run the Python tests via `cargo xtask test` (or `cargo xtask test --python-only`), "
+            f"or export {var} yourself.",
+            pytrace=False,
+        )
+    path = pathlib.Path(value)
+    if not path.is_file():
+        pytest.fail(f"{var}={value!r} does not exist or is not a file (expected {what})", pytrace=False)
+    return str(path.resolve())
+
+
+@pytest.fixture(scope="session")
+def fmu_path() -> str:
+    """Absolute path (str) of the packaged FMI 2.0 co-simulation FMU."""
+    return _required_file("BALLSCREW_FMU", "the packaged BallScrew.fmu")
+
+
+@pytest.fixture(scope="session")
+def bin_path() -> str:
+    """Absolute path (str) of the release `ballscrew` CLI binary."""
+    path = _required_file("BALLSCREW_BIN", "the release `ballscrew` CLI binary")
+    if not os.access(path, os.X_OK):
+        pytest.fail(f"BALLSCREW_BIN={path!r} is not executable", pytrace=False)
+    return path
