@@ -20,7 +20,9 @@ impl OdeSystem<N_STATE> for Driven<'_> {
     #[inline]
     fn rhs(&self, t: f64, y: &State, dy: &mut State) {
         let applied = Applied {
-            inputs: std::array::from_fn(|i| self.inputs[i] + self.input_rates[i] * (t - self.input_times[i])),
+            inputs: std::array::from_fn(|i| {
+                self.inputs[i] + self.input_rates[i] * (t - self.input_times[i])
+            }),
             phase: self.phase_ref + self.model.params().exc_omega * (t - self.t_ref),
         };
         self.model.rhs(y, &applied, dy);
@@ -74,7 +76,9 @@ pub struct Simulation {
 pub fn absolute_tolerances(model: &Model) -> [f64; N_STATE] {
     let p = model.params();
     let rot = p.abs_tol / (0.5 * p.d_m);
-    [p.abs_tol, p.abs_tol, p.abs_tol, rot, rot, p.abs_tol, p.abs_tol, p.abs_tol, rot, rot]
+    [
+        p.abs_tol, p.abs_tol, p.abs_tol, rot, rot, p.abs_tol, p.abs_tol, p.abs_tol, rot, rot,
+    ]
 }
 
 impl Simulation {
@@ -90,12 +94,20 @@ impl Simulation {
             next_step: 0.0,
             last_error: 1e-4,
         };
-        Simulation { model, snap, stats: Stats::default() }
+        Simulation {
+            model,
+            snap,
+            stats: Stats::default(),
+        }
     }
 
     /// Rebuilds a run from a model and a snapshot taken of a run of the same model.
     pub fn restore(model: Model, snap: Snapshot) -> Self {
-        Simulation { model, snap, stats: Stats::default() }
+        Simulation {
+            model,
+            snap,
+            stats: Stats::default(),
+        }
     }
 
     /// The model.
@@ -186,7 +198,10 @@ impl Simulation {
         };
         let mut y = self.snap.state;
         let stats = match p.solver {
-            SolverKind::Rk4 => Rk4 { max_step: p.step_size }.integrate(&system, t0, t_end, &mut y)?,
+            SolverKind::Rk4 => Rk4 {
+                max_step: p.step_size,
+            }
+            .integrate(&system, t0, t_end, &mut y)?,
             SolverKind::Adaptive => {
                 let options = Dopri5Options {
                     rel_tol: p.rel_tol,
@@ -194,7 +209,11 @@ impl Simulation {
                     max_step: p.max_step,
                     ..Dopri5Options::default()
                 };
-                let mut solver = Dopri5 { options, next_step: self.snap.next_step, last_error: self.snap.last_error };
+                let mut solver = Dopri5 {
+                    options,
+                    next_step: self.snap.next_step,
+                    last_error: self.snap.last_error,
+                };
                 let stats = solver.integrate(&system, t0, t_end, &mut y)?;
                 self.snap.next_step = solver.next_step;
                 self.snap.last_error = solver.last_error;
@@ -202,7 +221,8 @@ impl Simulation {
             }
         };
         let span = t_end - t0;
-        self.snap.phase = (self.snap.phase + self.model.params().exc_omega * span).rem_euclid(std::f64::consts::TAU);
+        self.snap.phase = (self.snap.phase + self.model.params().exc_omega * span)
+            .rem_euclid(std::f64::consts::TAU);
         self.snap.state = y;
         self.snap.time = t_end;
         self.stats += stats;
@@ -212,7 +232,10 @@ impl Simulation {
     /// dy/dt at the current time, with the current inputs and phase.
     pub fn derivative(&self) -> State {
         let mut dy = [0.0; N_STATE];
-        let applied = Applied { inputs: std::array::from_fn(|i| self.input_now(i)), phase: self.snap.phase };
+        let applied = Applied {
+            inputs: std::array::from_fn(|i| self.input_now(i)),
+            phase: self.snap.phase,
+        };
         self.model.rhs(&self.snap.state, &applied, &mut dy);
         dy
     }
@@ -221,7 +244,16 @@ impl Simulation {
     pub fn outputs(&self) -> Outputs {
         let y = &self.snap.state;
         let c = self.model.contact_state(&[y[0], y[1], y[2], y[3], y[4]]);
-        let p_max = if c.q_max > 0.0 { self.model.max_pressure(c.q_max) } else { 0.0 };
-        Outputs { load: c.load, n_contact: c.n_contact, q_max: c.q_max, p_max }
+        let p_max = if c.q_max > 0.0 {
+            self.model.max_pressure(c.q_max)
+        } else {
+            0.0
+        };
+        Outputs {
+            load: c.load,
+            n_contact: c.n_contact,
+            q_max: c.q_max,
+            p_max,
+        }
     }
 }

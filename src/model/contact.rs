@@ -83,7 +83,10 @@ impl BallSet {
             let theta = tau * turns * k as f64 / n_balls as f64;
             // θ/2π as the contract writes it, for the axial positions a.
             let frac = theta / tau;
-            for (i, (u, v, a)) in [(-1.0, 1.0, (n_c - frac) * lead), (1.0, -1.0, frac * lead)].into_iter().enumerate() {
+            for (i, (u, v, a)) in [(-1.0, 1.0, (n_c - frac) * lead), (1.0, -1.0, frac * lead)]
+                .into_iter()
+                .enumerate()
+            {
                 let j = k + i * n_balls;
                 set.cos_t[j] = theta.cos();
                 set.sin_t[j] = theta.sin();
@@ -140,7 +143,12 @@ impl BallSet {
         let w = phi_y * c - phi_x * s;
         let r = self.r0[j] + x * c + y * s + ua * w;
         let sa = self.s0[j] + z - h * w;
-        (r, sa, [c, s, 0.0, -ua * s, ua * c], [0.0, 0.0, 1.0, h * s, -h * c])
+        (
+            r,
+            sa,
+            [c, s, 0.0, -ua * s, ua * c],
+            [0.0, 0.0, 1.0, h * s, -h * c],
+        )
     }
 
     /// Forces, moments, contact count, largest ball load and potential energy (outputs path).
@@ -179,7 +187,8 @@ impl BallSet {
             let gs = Vector5::from(gs);
             let n = (gr * r + gs * sa) / rho;
             // ∇²ρ = (g_r g_rᵀ + g_s g_sᵀ − n nᵀ)/ρ for (r, s) linear in q.
-            jac += n * n.transpose() * (d_load - load / rho) + (gr * gr.transpose() + gs * gs.transpose()) * (load / rho);
+            jac += n * n.transpose() * (d_load - load / rho)
+                + (gr * gr.transpose() + gs * gs.transpose()) * (load / rho);
         }
         jac
     }

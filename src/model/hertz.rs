@@ -67,7 +67,13 @@ impl HertzContact {
     /// Solves the contact of a ball (diameter `d_ball`) in a groove of conformity `f_groove`
     /// whose rolling-direction curvature is `rho_roll` (1/m, signed), materials (E, ν).
     /// Returns `None` when the geometry admits no elliptical contact (Σρ ≤ 0 or F(ρ) outside (0, 1)).
-    pub fn solve(d_ball: f64, f_groove: f64, rho_roll: f64, youngs: f64, poisson: f64) -> Option<Self> {
+    pub fn solve(
+        d_ball: f64,
+        f_groove: f64,
+        rho_roll: f64,
+        youngs: f64,
+        poisson: f64,
+    ) -> Option<Self> {
         let rho_groove = -1.0 / (f_groove * d_ball);
         let curvature_sum = 4.0 / d_ball + rho_groove + rho_roll;
         let curvature_difference = (rho_roll - rho_groove).abs() / curvature_sum;
@@ -103,8 +109,9 @@ impl HertzContact {
         let a_star = (2.0 * k2 * elliptic_e / PI).cbrt();
         let b_star = (2.0 * elliptic_e / (PI * kappa)).cbrt();
         let e_factor = 1.0 - poisson * poisson;
-        let stiffness =
-            2.0_f64.powf(1.5) * youngs / (3.0 * e_factor) * curvature_sum.powf(-0.5) * delta_star.powf(-1.5);
+        let stiffness = 2.0_f64.powf(1.5) * youngs / (3.0 * e_factor)
+            * curvature_sum.powf(-0.5)
+            * delta_star.powf(-1.5);
         // a·b = a*·b*·c², c = (3Q(1 − ν²)/(Σρ·E))^(1/3), p = 3Q/(2π·a·b).
         let c_per_cbrt_q = (3.0 * e_factor / (curvature_sum * youngs)).cbrt();
         let pressure_coefficient = 3.0 / (2.0 * PI * a_star * b_star * c_per_cbrt_q * c_per_cbrt_q);
@@ -170,11 +177,17 @@ impl BallContact {
         let (ca, cl) = (alpha_0.cos(), helix.cos());
         let rho_screw = 2.0 * ca * cl / (d_m - d_ball * ca);
         let rho_nut = -2.0 * ca * cl / (d_m + d_ball * ca);
-        let screw = HertzContact::solve(d_ball, f_s, rho_screw, youngs, poisson).ok_or(ContactSide::Screw)?;
-        let nut = HertzContact::solve(d_ball, f_n, rho_nut, youngs, poisson).ok_or(ContactSide::Nut)?;
+        let screw = HertzContact::solve(d_ball, f_s, rho_screw, youngs, poisson)
+            .ok_or(ContactSide::Screw)?;
+        let nut =
+            HertzContact::solve(d_ball, f_n, rho_nut, youngs, poisson).ok_or(ContactSide::Nut)?;
         let series_stiffness =
             (screw.stiffness.powf(-2.0 / 3.0) + nut.stiffness.powf(-2.0 / 3.0)).powf(-1.5);
-        Ok(BallContact { screw, nut, series_stiffness })
+        Ok(BallContact {
+            screw,
+            nut,
+            series_stiffness,
+        })
     }
 
     /// Largest pressure (Pa) of the two contacts of a ball carrying `q` (N).
@@ -206,6 +219,10 @@ mod tests {
     fn kappa_reproduces_the_curvature_difference() {
         let c = HertzContact::solve(0.007144, 0.55, 50.0, 2.07e11, 0.3).unwrap();
         let (f, _, _) = curvature_difference_of(c.kappa);
-        assert!((f - c.curvature_difference).abs() < 4.0 * f64::EPSILON, "{f} vs {}", c.curvature_difference);
+        assert!(
+            (f - c.curvature_difference).abs() < 4.0 * f64::EPSILON,
+            "{f} vs {}",
+            c.curvature_difference
+        );
     }
 }

@@ -133,7 +133,13 @@ fn preload_offset(p: &Params, a_dist: f64, k: f64) -> Result<f64, ModelError> {
         }
     }
     // Of the two neighbours, the one whose preload is closer.
-    Ok(if (axial(lo) - p.F_preload).abs() < (axial(hi) - p.F_preload).abs() { lo } else { hi })
+    Ok(
+        if (axial(lo) - p.F_preload).abs() < (axial(hi) - p.F_preload).abs() {
+            lo
+        } else {
+            hi
+        },
+    )
 }
 
 impl Model {
@@ -142,12 +148,22 @@ impl Model {
         params.validate()?;
         let p = &params;
         let a_dist = (p.f_s + p.f_n - 1.0) * p.D_ball;
-        let contact = BallContact::solve(p.d_m, p.lead, p.D_ball, p.alpha_0, p.f_s, p.f_n, p.E, p.nu)
-            .map_err(ModelError::Contact)?;
+        let contact =
+            BallContact::solve(p.d_m, p.lead, p.D_ball, p.alpha_0, p.f_s, p.f_n, p.E, p.nu)
+                .map_err(ModelError::Contact)?;
         let k = contact.series_stiffness * p.stiffness_factor;
         let z_p = preload_offset(p, a_dist, k)?;
-        let balls =
-            BallSet::new(p.N_balls as usize, p.N_c, p.lead, p.ball_layout, p.d_m, a_dist, p.alpha_0, z_p, k);
+        let balls = BallSet::new(
+            p.N_balls as usize,
+            p.N_c,
+            p.lead,
+            p.ball_layout,
+            p.d_m,
+            a_dist,
+            p.alpha_0,
+            z_p,
+            k,
+        );
         let (c_r, c_a, c_phi_x, c_phi_y) = damping(p);
         let derived = Derived {
             A: a_dist,
@@ -165,14 +181,25 @@ impl Model {
             contact,
         };
         let inv_mass = [1.0 / p.m, 1.0 / p.m, 1.0 / p.m, 1.0 / p.I_x, 1.0 / p.I_y];
-        let mut model = Model { params, derived, balls, inv_mass };
+        let mut model = Model {
+            params,
+            derived,
+            balls,
+            inv_mass,
+        };
         let weight = [model.params.m * model.params.g, 0.0, 0.0, 0.0, 0.0];
         let scale = model.params.F_preload.max(weight[0].abs()).max(1.0);
         let q_free = statics::solve(&model.balls, &weight, [0.0; 5], None, scale)?.0;
         let (q_eq, m_hold) = if model.params.deflection_angle == 0.0 {
             (q_free, 0.0)
         } else {
-            statics::solve(&model.balls, &weight, q_free, Some(q_free[4] + model.params.deflection_angle), scale)?
+            statics::solve(
+                &model.balls,
+                &weight,
+                q_free,
+                Some(q_free[4] + model.params.deflection_angle),
+                scale,
+            )?
         };
         model.derived.q_free = q_free;
         model.derived.q_eq = q_eq;
@@ -214,7 +241,12 @@ impl Model {
         p.zeta_r = zeta_r;
         p.zeta_a = zeta_a;
         p.validate()?;
-        (self.derived.c_r, self.derived.c_a, self.derived.c_phi_x, self.derived.c_phi_y) = damping(&p);
+        (
+            self.derived.c_r,
+            self.derived.c_a,
+            self.derived.c_phi_x,
+            self.derived.c_phi_y,
+        ) = damping(&p);
         self.params = p;
         Ok(())
     }
@@ -289,7 +321,9 @@ impl Model {
     pub fn energy(&self, y: &State) -> f64 {
         let p = &self.params;
         let kinetic = 0.5
-            * (p.m * (y[5] * y[5] + y[6] * y[6] + y[7] * y[7]) + p.I_x * y[8] * y[8] + p.I_y * y[9] * y[9]);
+            * (p.m * (y[5] * y[5] + y[6] * y[6] + y[7] * y[7])
+                + p.I_x * y[8] * y[8]
+                + p.I_y * y[9] * y[9]);
         let q = [y[0], y[1], y[2], y[3], y[4]];
         kinetic + self.balls.state(&q).potential - p.m * p.g * y[0] - self.derived.M_hold * y[4]
     }
@@ -312,7 +346,10 @@ impl Model {
             f_nat[slot] = lambda.sqrt() / (2.0 * PI);
             let v = s * eig.eigenvectors.column(i);
             // Sign convention: the largest component positive, so shapes are reproducible.
-            let big = v.iter().copied().fold(0.0_f64, |m, c| if c.abs() > m.abs() { c } else { m });
+            let big = v
+                .iter()
+                .copied()
+                .fold(0.0_f64, |m, c| if c.abs() > m.abs() { c } else { m });
             for (k, c) in v.iter().enumerate() {
                 shapes[slot][k] = c * big.signum();
             }

@@ -149,8 +149,16 @@ impl Default for Params {
 
 /// Names of the ten start values, in state order.
 pub const START_NAMES: [&str; 10] = [
-    "x_start", "y_start", "z_start", "phi_x_start", "phi_y_start", "v_x_start", "v_y_start",
-    "v_z_start", "w_x_start", "w_y_start",
+    "x_start",
+    "y_start",
+    "z_start",
+    "phi_x_start",
+    "phi_y_start",
+    "v_x_start",
+    "v_y_start",
+    "v_z_start",
+    "w_x_start",
+    "w_y_start",
 ];
 
 impl BallLayout {
@@ -159,7 +167,11 @@ impl BallLayout {
         match code {
             1 => Ok(BallLayout::OneTurn),
             2 => Ok(BallLayout::Helical),
-            _ => Err(ParamError { name: "ball_layout", value: code as f64, allowed: "1 (one turn) or 2 (helical)" }),
+            _ => Err(ParamError {
+                name: "ball_layout",
+                value: code as f64,
+                allowed: "1 (one turn) or 2 (helical)",
+            }),
         }
     }
 }
@@ -170,16 +182,29 @@ impl SolverKind {
         match code {
             1 => Ok(SolverKind::Rk4),
             2 => Ok(SolverKind::Adaptive),
-            _ => Err(ParamError { name: "solver", value: code as f64, allowed: "1 (RK4) or 2 (adaptive)" }),
+            _ => Err(ParamError {
+                name: "solver",
+                value: code as f64,
+                allowed: "1 (RK4) or 2 (adaptive)",
+            }),
         }
     }
 }
 
-fn check(name: &'static str, value: f64, ok: bool, allowed: &'static str) -> Result<(), ParamError> {
+fn check(
+    name: &'static str,
+    value: f64,
+    ok: bool,
+    allowed: &'static str,
+) -> Result<(), ParamError> {
     if value.is_finite() && ok {
         Ok(())
     } else {
-        Err(ParamError { name, value, allowed })
+        Err(ParamError {
+            name,
+            value,
+            allowed,
+        })
     }
 }
 
@@ -198,15 +223,34 @@ fn finite(name: &'static str, value: f64) -> Result<(), ParamError> {
 impl Params {
     /// Checks every parameter; the first invalid one is returned.
     pub fn validate(&self) -> Result<(), ParamError> {
-        for (name, v) in [("d_m", self.d_m), ("lead", self.lead), ("D_ball", self.D_ball), ("L_nut", self.L_nut)] {
+        for (name, v) in [
+            ("d_m", self.d_m),
+            ("lead", self.lead),
+            ("D_ball", self.D_ball),
+            ("L_nut", self.L_nut),
+        ] {
             positive(name, v)?;
         }
-        check("alpha_0", self.alpha_0, self.alpha_0 > 0.0 && self.alpha_0 < std::f64::consts::FRAC_PI_2, "in (0, π/2)")?;
+        check(
+            "alpha_0",
+            self.alpha_0,
+            self.alpha_0 > 0.0 && self.alpha_0 < std::f64::consts::FRAC_PI_2,
+            "in (0, π/2)",
+        )?;
         positive("N_c", self.N_c)?;
         if self.N_balls < 3 {
-            return Err(ParamError { name: "N_balls", value: self.N_balls as f64, allowed: ">= 3" });
+            return Err(ParamError {
+                name: "N_balls",
+                value: self.N_balls as f64,
+                allowed: ">= 3",
+            });
         }
-        for (name, v) in [("m", self.m), ("I_x", self.I_x), ("I_y", self.I_y), ("E", self.E)] {
+        for (name, v) in [
+            ("m", self.m),
+            ("I_x", self.I_x),
+            ("I_y", self.I_y),
+            ("E", self.E),
+        ] {
             positive(name, v)?;
         }
         non_negative("F_preload", self.F_preload)?;

@@ -24,7 +24,11 @@ pub(super) fn solve(
     held_phi_y: Option<f64>,
     scale: f64,
 ) -> Result<(Coords, f64), ModelError> {
-    let free: Vec<usize> = if held_phi_y.is_some() { vec![0, 1, 2, 3] } else { vec![0, 1, 2, 3, 4] };
+    let free: Vec<usize> = if held_phi_y.is_some() {
+        vec![0, 1, 2, 3]
+    } else {
+        vec![0, 1, 2, 3, 4]
+    };
     let mut q = start;
     if let Some(phi) = held_phi_y {
         q[4] = phi;
@@ -40,7 +44,12 @@ pub(super) fn solve(
         let rhs = DVector::from_fn(n, |i, _| r[free[i]]);
         let step = match sub.lu().solve(&rhs) {
             Some(s) if s.iter().all(|v| v.is_finite()) => s,
-            _ => return Err(ModelError::NoEquilibrium { reason: "singular contact stiffness", residual: norm }),
+            _ => {
+                return Err(ModelError::NoEquilibrium {
+                    reason: "singular contact stiffness",
+                    residual: norm,
+                })
+            }
         };
         let mut lambda = 1.0;
         let mut accepted = false;
@@ -64,8 +73,15 @@ pub(super) fn solve(
         }
     }
     if !(norm <= 1e-12 * scale.max(1.0)) || q.iter().any(|v| !v.is_finite()) {
-        return Err(ModelError::NoEquilibrium { reason: "Newton's method did not converge", residual: norm });
+        return Err(ModelError::NoEquilibrium {
+            reason: "Newton's method did not converge",
+            residual: norm,
+        });
     }
-    let m_hold = if held_phi_y.is_some() { r[4] + load[4] } else { 0.0 };
+    let m_hold = if held_phi_y.is_some() {
+        r[4] + load[4]
+    } else {
+        0.0
+    };
     Ok((q, m_hold))
 }

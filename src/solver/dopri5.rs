@@ -15,7 +15,12 @@ pub struct Dopri5Options<const N: usize> {
 
 impl<const N: usize> Default for Dopri5Options<N> {
     fn default() -> Self {
-        Dopri5Options { rel_tol: 1e-8, abs_tol: [1e-12; N], max_step: 1e-3, max_steps: 100_000_000 }
+        Dopri5Options {
+            rel_tol: 1e-8,
+            abs_tol: [1e-12; N],
+            max_step: 1e-3,
+            max_steps: 100_000_000,
+        }
     }
 }
 
@@ -37,9 +42,27 @@ const C: [f64; 7] = [0.0, 0.2, 0.3, 0.8, 8.0 / 9.0, 1.0, 1.0];
 const A2: [f64; 1] = [0.2];
 const A3: [f64; 2] = [3.0 / 40.0, 9.0 / 40.0];
 const A4: [f64; 3] = [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0];
-const A5: [f64; 4] = [19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0];
-const A6: [f64; 5] = [9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0];
-const B: [f64; 6] = [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0];
+const A5: [f64; 4] = [
+    19372.0 / 6561.0,
+    -25360.0 / 2187.0,
+    64448.0 / 6561.0,
+    -212.0 / 729.0,
+];
+const A6: [f64; 5] = [
+    9017.0 / 3168.0,
+    -355.0 / 33.0,
+    46732.0 / 5247.0,
+    49.0 / 176.0,
+    -5103.0 / 18656.0,
+];
+const B: [f64; 6] = [
+    35.0 / 384.0,
+    0.0,
+    500.0 / 1113.0,
+    125.0 / 192.0,
+    -2187.0 / 6784.0,
+    11.0 / 84.0,
+];
 const E: [f64; 7] = [
     71.0 / 57600.0,
     0.0,
@@ -57,27 +80,48 @@ const ALPHA: f64 = 0.2 - 0.75 * BETA;
 impl<const N: usize> Dopri5<N> {
     /// A solver with these options and no step history.
     pub fn new(options: Dopri5Options<N>) -> Self {
-        Dopri5 { options, next_step: 0.0, last_error: 1e-4 }
+        Dopri5 {
+            options,
+            next_step: 0.0,
+            last_error: 1e-4,
+        }
     }
 
     fn error_norm(&self, y: &[f64; N], y_new: &[f64; N], err: &[f64; N]) -> f64 {
         let mut norm = 0.0_f64;
         for i in 0..N {
-            let scale = self.options.abs_tol[i] + self.options.rel_tol * y[i].abs().max(y_new[i].abs());
-            norm = norm.max((err[i] / scale).abs());
+            let scale =
+                self.options.abs_tol[i] + self.options.rel_tol * y[i].abs().max(y_new[i].abs());
+            let e = (err[i] / scale).abs();
+            // f64::max would drop a NaN: a non-finite trial must reject the step.
+            if !(e.is_finite() && y_new[i].is_finite()) {
+                return f64::INFINITY;
+            }
+            norm = norm.max(e);
         }
         norm
     }
 
     /// Hairer's starting step: from the sizes of y, f(y) and a second derivative estimate.
-    fn initial_step<S: OdeSystem<N>>(&self, sys: &S, t: f64, y: &[f64; N], f0: &[f64; N], span: f64) -> f64 {
+    fn initial_step<S: OdeSystem<N>>(
+        &self,
+        sys: &S,
+        t: f64,
+        y: &[f64; N],
+        f0: &[f64; N],
+        span: f64,
+    ) -> f64 {
         let scale = |i: usize| self.options.abs_tol[i] + self.options.rel_tol * y[i].abs();
         let (mut d0, mut d1) = (0.0_f64, 0.0_f64);
         for i in 0..N {
             d0 = d0.max((y[i] / scale(i)).abs());
             d1 = d1.max((f0[i] / scale(i)).abs());
         }
-        let h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
+        let h0 = if d0 < 1e-5 || d1 < 1e-5 {
+            1e-6
+        } else {
+            0.01 * d0 / d1
+        };
         let h0 = h0.min(self.options.max_step).min(span);
         let mut y1 = [0.0; N];
         for i in 0..N {
@@ -89,7 +133,11 @@ impl<const N: usize> Dopri5<N> {
         for i in 0..N {
             d2 = d2.max(((f1[i] - f0[i]) / scale(i)).abs() / h0);
         }
-        let h1 = if d1.max(d2) <= 1e-15 { (h0 * 1e-3).max(1e-6) } else { (0.01 / d1.max(d2)).powf(0.2) };
+        let h1 = if d1.max(d2) <= 1e-15 {
+            (h0 * 1e-3).max(1e-6)
+        } else {
+            (0.01 / d1.max(d2)).powf(0.2)
+        };
         (100.0 * h0).min(h1).min(self.options.max_step)
     }
 

@@ -26,7 +26,9 @@ pub enum SolverError {
         t: f64,
     },
     /// The adaptive step fell below what the time resolution allows.
-    #[error("step size underflow at t = {t} s (h = {h:e} s): the problem is too stiff or singular")]
+    #[error(
+        "step size underflow at t = {t} s (h = {h:e} s): the problem is too stiff or singular"
+    )]
     StepUnderflow {
         /// Time reached (s).
         t: f64,

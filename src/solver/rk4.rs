@@ -35,7 +35,8 @@ impl Rk4 {
         let n = self.steps_for(t1 - t0);
         let h = (t1 - t0) / n as f64;
         let mut cur = *y;
-        let (mut k1, mut k2, mut k3, mut k4, mut tmp) = ([0.0; N], [0.0; N], [0.0; N], [0.0; N], [0.0; N]);
+        let (mut k1, mut k2, mut k3, mut k4, mut tmp) =
+            ([0.0; N], [0.0; N], [0.0; N], [0.0; N], [0.0; N]);
         for i in 0..n {
             // Time as t0 + i·h so it never drifts.
             let t = t0 + i as f64 * h;
@@ -51,7 +52,11 @@ impl Rk4 {
             for j in 0..N {
                 tmp[j] = cur[j] + h * k3[j];
             }
-            let t_next = if i + 1 == n { t1 } else { t0 + (i + 1) as f64 * h };
+            let t_next = if i + 1 == n {
+                t1
+            } else {
+                t0 + (i + 1) as f64 * h
+            };
             sys.rhs(t_next, &tmp, &mut k4);
             for j in 0..N {
                 cur[j] += h / 6.0 * (k1[j] + 2.0 * (k2[j] + k3[j]) + k4[j]);
@@ -61,6 +66,10 @@ impl Rk4 {
             }
         }
         *y = cur;
-        Ok(Stats { accepted: n, rejected: 0, evaluations: 4 * n })
+        Ok(Stats {
+            accepted: n,
+            rejected: 0,
+            evaluations: 4 * n,
+        })
     }
 }
