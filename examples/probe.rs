@@ -1,11 +1,8 @@
 use ballscrew::model::*;
 fn main() {
-    let m = Model::new(Params::default()).unwrap();
-    let d = m.derived();
-    println!("K={:.6e} A={:e} z_p={:.6e}", d.K, d.A, d.z_p);
-    println!("q_eq={:?}", d.q_eq);
-    println!("f_nat={:?}", d.f_nat);
-    println!("screw kappa={} nut kappa={}", d.contact.screw.kappa, d.contact.nut.kappa);
-    let c = m.contact_state(&d.q_eq);
-    println!("n_contact={} qmax={} p={:e}", c.n_contact, c.q_max, m.max_pressure(c.q_max));
+    for sf in [1.0, 0.5, 0.125, 0.004] {
+        let m = Model::new(Params { stiffness_factor: sf, ..Params::default() }).unwrap();
+        let d = m.derived();
+        println!("sf={sf} K={:.4e} z_p={:.4e} f={:?}", d.K, d.z_p, d.f_nat.map(|f| (f * 10.0).round() / 10.0));
+    }
 }
