@@ -1,8 +1,22 @@
 use ballscrew::model::*;
+use ballscrew::simulation::Simulation;
 fn main() {
-    for sf in [1.0, 0.5, 0.125, 0.004] {
-        let m = Model::new(Params { stiffness_factor: sf, ..Params::default() }).unwrap();
-        let d = m.derived();
-        println!("sf={sf} K={:.4e} z_p={:.4e} f={:?}", d.K, d.z_p, d.f_nat.map(|f| (f * 10.0).round() / 10.0));
+    for rtol in [1e-6, 1e-8, 1e-10, 1e-12] {
+        let p = Params {
+            exc_F0: 3000.0,
+            exc_omega: 1000.0,
+            rel_tol: rtol,
+            ..Params::default()
+        };
+        let mut s = Simulation::new(Model::new(p).unwrap(), 0.0);
+        for k in 1..=40 {
+            s.advance(k as f64 * 2.5e-4).unwrap();
+        }
+        println!(
+            "{rtol:e} {:?} x={:e} vx={:e}",
+            s.stats(),
+            s.state()[0],
+            s.state()[5]
+        );
     }
 }

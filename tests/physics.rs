@@ -273,11 +273,12 @@ fn the_integrators_land_exactly_on_the_end_time_and_agree() {
     let mut p = Params {
         exc_F0: 3000.0,
         exc_omega: 1000.0,
+        rel_tol: 1e-10,
         ..Params::default()
     };
     let mut adaptive = Simulation::new(model(p.clone()), 0.0);
     p.solver = SolverKind::Rk4;
-    p.step_size = 1e-6;
+    p.step_size = 5e-7;
     let mut rk4 = Simulation::new(model(p), 0.0);
     for k in 1..=40 {
         let t = k as f64 * 2.5e-4;
@@ -288,7 +289,12 @@ fn the_integrators_land_exactly_on_the_end_time_and_agree() {
     }
     let (a, b) = (adaptive.state(), rk4.state());
     let scale = [1e-6, 1e-6, 1e-6, 1e-5, 1e-5, 1e-2, 1e-2, 1e-2, 1e-1, 1e-1];
-    assert!(distance(a, b, &scale) < 1e-5, "{a:?} vs {b:?}");
+    // Both are converged to about 1e-7 of the motion's amplitude here, balls losing contact.
+    assert!(
+        distance(a, b, &scale) < 1e-6,
+        "{:e}: {a:?} vs {b:?}",
+        distance(a, b, &scale)
+    );
 }
 
 #[test]

@@ -1,33 +1,56 @@
 //! Ball-by-ball contact kinematics and the restoring forces, moments and their Jacobian.
 //!
-//! Per-ball constants are precomputed in structure-of-arrays form and padded to a multiple of
-//! [`LANES`], so the hot loop runs on fixed-width lanes that the compiler vectorises, with a fixed
-//! summation order (results do not depend on the machine or the thread count).
+//! Per-ball constants are precomputed in structure-of-arrays blocks of [`LANES`] balls (the last
+//! block padded with inert balls), so the hot loop is an element-wise pass over fixed-width
+//! arrays that the compiler vectorises, followed by lane-wise sums in a fixed order: results do
+//! not depend on the machine, the thread count or the ball count's remainder.
 
 use super::params::BallLayout;
 use nalgebra::{Matrix5, Vector5};
 
-/// Width of the summation lanes.
-pub const LANES: usize = 4;
+/// Balls per block: one SIMD vector of [`Lanes`].
+pub const LANES: usize = 2;
+
+/// The SIMD vector the hot loop runs on (`wide` picks SSE2, AVX or NEON at compile time; every
+/// operation used is exactly rounded IEEE arithmetic, so results equal the scalar formulas).
+type Lanes = wide::f64x2;
 
 /// Generalised coordinates q = (x, y, z, phi_x, phi_y), m and rad.
 pub type Coords = [f64; 5];
 
+/// Constants of [`LANES`] balls.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Block {
+    cos_t: Lanes,
+    sin_t: Lanes,
+    /// u·a (m): axial lever of the ball's radial force.
+    ua: Lanes,
+    /// r at rest: A·cosα0 (m).
+    r0: Lanes,
+    /// s at rest: v·(A·sinα0 + z_p) (m).
+    s0: Lanes,
+    /// K for a real ball, 0 for padding (N/m^1.5).
+    k: Lanes,
+}
+
+/// Per-ball constants before they are packed into blocks.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Ball {
+    cos_t: f64,
+    sin_t: f64,
+    ua: f64,
+    r0: f64,
+    s0: f64,
+    k: f64,
+}
+
 /// Precomputed geometry of all 2·N balls.
 #[derive(Clone, Debug, PartialEq)]
 pub struct BallSet {
-    /// Number of real balls (2·N_balls); the arrays are padded beyond it.
+    /// Number of real balls (2·N_balls); the blocks are padded beyond it.
     pub count: usize,
-    cos_t: Vec<f64>,
-    sin_t: Vec<f64>,
-    /// u·a (m): axial lever of the ball's radial force.
-    ua: Vec<f64>,
-    /// r at rest: A·cosα0 (m); the padding balls carry 0 here and in `mask`.
-    r0: Vec<f64>,
-    /// s at rest: v·(A·sinα0 + z_p) (m).
-    s0: Vec<f64>,
-    /// 1 for a real ball, 0 for padding.
-    mask: Vec<f64>,
+    balls: Vec<Ball>,
+    blocks: Vec<Block>,
     half_dm: f64,
     a_dist: f64,
     k_hertz: f64,
@@ -61,88 +84,109 @@ impl BallSet {
         k_hertz: f64,
     ) -> Self {
         let count = 2 * n_balls;
-        let padded = count.div_ceil(LANES) * LANES;
-        let mut set = BallSet {
-            count,
-            cos_t: vec![0.0; padded],
-            sin_t: vec![0.0; padded],
-            ua: vec![0.0; padded],
-            r0: vec![0.0; padded],
-            s0: vec![0.0; padded],
-            mask: vec![0.0; padded],
-            half_dm: 0.5 * d_m,
-            a_dist,
-            k_hertz,
-        };
         let turns = match layout {
             BallLayout::OneTurn => 1.0,
             BallLayout::Helical => n_c,
         };
         let tau = std::f64::consts::TAU;
-        for k in 0..n_balls {
-            let theta = tau * turns * k as f64 / n_balls as f64;
-            // θ/2π as the contract writes it, for the axial positions a.
-            let frac = theta / tau;
-            for (i, (u, v, a)) in [(-1.0, 1.0, (n_c - frac) * lead), (1.0, -1.0, frac * lead)]
-                .into_iter()
-                .enumerate()
-            {
-                let j = k + i * n_balls;
-                set.cos_t[j] = theta.cos();
-                set.sin_t[j] = theta.sin();
-                set.ua[j] = u * a;
-                set.r0[j] = a_dist * alpha_0.cos();
-                set.s0[j] = v * (a_dist * alpha_0.sin() + z_p);
-                set.mask[j] = 1.0;
+        let mut balls = Vec::with_capacity(count);
+        for (u, v) in [(-1.0, 1.0), (1.0, -1.0)] {
+            for k in 0..n_balls {
+                let theta = tau * turns * k as f64 / n_balls as f64;
+                // θ/2π as the contract writes it, for the axial positions a.
+                let frac = theta / tau;
+                let a = if u < 0.0 {
+                    (n_c - frac) * lead
+                } else {
+                    frac * lead
+                };
+                balls.push(Ball {
+                    cos_t: theta.cos(),
+                    sin_t: theta.sin(),
+                    ua: u * a,
+                    r0: a_dist * alpha_0.cos(),
+                    s0: v * (a_dist * alpha_0.sin() + z_p),
+                    k: k_hertz,
+                });
             }
         }
-        set
+        // Padding balls sit at r0 = A/2, s0 = 0 with K = 0: finite ρ, no load.
+        let pad = Ball {
+            cos_t: 0.0,
+            sin_t: 0.0,
+            ua: 0.0,
+            r0: 0.5 * a_dist,
+            s0: 0.0,
+            k: 0.0,
+        };
+        let blocks = (0..count.div_ceil(LANES))
+            .map(|i| {
+                let lane = |f: fn(&Ball) -> f64| {
+                    Lanes::from(std::array::from_fn::<f64, LANES, _>(|l| {
+                        f(balls.get(i * LANES + l).unwrap_or(&pad))
+                    }))
+                };
+                Block {
+                    cos_t: lane(|b| b.cos_t),
+                    sin_t: lane(|b| b.sin_t),
+                    ua: lane(|b| b.ua),
+                    r0: lane(|b| b.r0),
+                    s0: lane(|b| b.s0),
+                    k: lane(|b| b.k),
+                }
+            })
+            .collect();
+        BallSet {
+            count,
+            balls,
+            blocks,
+            half_dm: 0.5 * d_m,
+            a_dist,
+            k_hertz,
+        }
     }
 
     /// Restoring forces and moments only: the right-hand side's hot path, no allocation.
     #[inline]
     pub fn load(&self, q: &Coords) -> Coords {
-        let [x, y, z, phi_x, phi_y] = *q;
-        let (h, a_dist, k) = (self.half_dm, self.a_dist, self.k_hertz);
-        let mut acc = [[0.0_f64; LANES]; 5];
-        let chunks = self
-            .cos_t
-            .chunks_exact(LANES)
-            .zip(self.sin_t.chunks_exact(LANES))
-            .zip(self.ua.chunks_exact(LANES))
-            .zip(self.r0.chunks_exact(LANES))
-            .zip(self.s0.chunks_exact(LANES))
-            .zip(self.mask.chunks_exact(LANES));
-        for (((((c, s), ua), r0), s0), mask) in chunks {
-            for l in 0..LANES {
-                let w = phi_y * c[l] - phi_x * s[l];
-                let r = r0[l] + x * c[l] + y * s[l] + ua[l] * w;
-                let sa = s0[l] + z - h * w;
-                let rho = (r * r + sa * sa).sqrt();
-                let delta = (rho - a_dist).max(0.0);
-                // Q/ρ; the padding balls have mask 0 and ρ > 0 unless the shaft sits on the axis.
-                let q_over_rho = mask[l] * k * delta * delta.sqrt() / rho.max(f64::MIN_POSITIVE);
-                let fr = q_over_rho * r;
-                let fs = q_over_rho * sa;
-                let lever = ua[l] * fr - h * fs;
-                acc[0][l] += fr * c[l];
-                acc[1][l] += fr * s[l];
-                acc[2][l] += fs;
-                acc[3][l] -= lever * s[l];
-                acc[4][l] += lever * c[l];
-            }
+        let [x, y, z, phi_x, phi_y] = q.map(Lanes::splat);
+        let (h, a_dist, zero) = (
+            Lanes::splat(self.half_dm),
+            Lanes::splat(self.a_dist),
+            Lanes::splat(0.0),
+        );
+        let mut acc = [zero; 5];
+        for b in &self.blocks {
+            let w = phi_y * b.cos_t - phi_x * b.sin_t;
+            let r = b.r0 + x * b.cos_t + y * b.sin_t + b.ua * w;
+            let sa = b.s0 + z - h * w;
+            let rho = (r * r + sa * sa).sqrt();
+            let delta = (rho - a_dist).max(zero);
+            let q_over_rho = b.k * delta * delta.sqrt() / rho;
+            let fr = q_over_rho * r;
+            let fs = q_over_rho * sa;
+            let lever = b.ua * fr - h * fs;
+            acc[0] += fr * b.cos_t;
+            acc[1] += fr * b.sin_t;
+            acc[2] += fs;
+            acc[3] -= lever * b.sin_t;
+            acc[4] += lever * b.cos_t;
         }
-        acc.map(|lanes| (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]))
+        acc.map(|a| {
+            let a = a.to_array();
+            a[0] + a[1]
+        })
     }
 
     /// Per-ball (r, s) on the contact plane and the gradients of r and s with respect to q.
     #[inline]
     fn ball(&self, j: usize, q: &Coords) -> (f64, f64, Coords, Coords) {
         let [x, y, z, phi_x, phi_y] = *q;
-        let (c, s, ua, h) = (self.cos_t[j], self.sin_t[j], self.ua[j], self.half_dm);
+        let b = &self.balls[j];
+        let (c, s, ua, h) = (b.cos_t, b.sin_t, b.ua, self.half_dm);
         let w = phi_y * c - phi_x * s;
-        let r = self.r0[j] + x * c + y * s + ua * w;
-        let sa = self.s0[j] + z - h * w;
+        let r = b.r0 + x * c + y * s + ua * w;
+        let sa = b.s0 + z - h * w;
         (
             r,
             sa,
