@@ -1,5 +1,11 @@
 //! BallScrew: a nonlinear 5-DOF dynamic model of a preloaded single-nut ball screw
 //! (`shared/MODEL.md`), its integrators, an FMI 2.0 co-simulation layer and analysis tools.
+//!
+//! - [`model`]: parameters, exact Hertz contact, forces, equations of motion, statics, modes;
+//! - [`solver`]: RK4 and adaptive Dormand–Prince integrators over `[f64; N]`;
+//! - [`simulation`]: a running model with inputs and excitation, as the FMU and the tools use it.
+//!
+//! The README explains the model, its units and where it deliberately differs from the paper.
 #![warn(missing_docs)]
 
 pub mod model;

@@ -8,7 +8,7 @@
 use super::params::BallLayout;
 use nalgebra::{Matrix5, Vector5};
 
-/// Balls per block: one SIMD vector of [`Lanes`].
+/// Balls per block: the width of one SIMD vector.
 pub const LANES: usize = 2;
 
 /// The SIMD vector the hot loop runs on (`wide` picks SSE2, AVX or NEON at compile time; every
