@@ -1,0 +1,422 @@
+//! Command-line glue of the identification tools: clap argument structs and one `run_*` function
+//! per subcommand. File I/O lives here; the computations are in the sibling modules. Every error
+//! is one line naming the file row or the parameter; the binary exits with status 2 on it.
+
+use super::calibrate::{calibrate, Limits, TargetMode};
+use super::compare::{compare, Quantity};
+use super::impact::{simulate, window_correction, Axis, ImpactConfig};
+use super::{frf_csv, halfpower, identify, svg, Frf, IdentifyOptions, ModeEstimate};
+use crate::model::{BallLayout, Params};
+use clap::Args;
+use std::path::{Path, PathBuf};
+
+/// A failed command: one line for stderr.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("{0}")]
+pub struct CliError(pub String);
+
+impl CliError {
+    /// Exit status for every error of these commands.
+    pub const EXIT_STATUS: i32 = 2;
+}
+
+/// Model parameters on the command line (defaults are the contract's).
+#[derive(Args, Clone, Debug, Default)]
+pub struct ModelArgs {
+    /// Factor on the Hertz constant (1), default 1.
+    #[arg(long)]
+    pub stiffness_factor: Option<f64>,
+    /// Any other real parameter by its contract name, e.g. `--set F_preload=2000` (repeatable).
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+}
+
+impl ModelArgs {
+    /// The parameters: defaults, then `--set` in order, then `--stiffness-factor`.
+    pub fn params(&self) -> Result<Params, CliError> {
+        let mut p = Params::default();
+        for item in &self.set {
+            let (name, value) = item
+                .split_once('=')
+                .ok_or_else(|| CliError(format!("--set `{item}`: expected NAME=VALUE")))?;
+            let v: f64 = value
+                .trim()
+                .parse()
+                .map_err(|_| CliError(format!("--set {name}: `{value}` is not a number")))?;
+            set_param(&mut p, name.trim(), v)?;
+        }
+        if let Some(s) = self.stiffness_factor {
+            p.stiffness_factor = s;
+        }
+        p.validate().map_err(|e| CliError(e.to_string()))?;
+        Ok(p)
+    }
+}
+
+fn set_param(p: &mut Params, name: &str, v: f64) -> Result<(), CliError> {
+    let slot: &mut f64 = match name {
+        "d_m" => &mut p.d_m,
+        "lead" => &mut p.lead,
+        "D_ball" => &mut p.D_ball,
+        "alpha_0" => &mut p.alpha_0,
+        "L_nut" => &mut p.L_nut,
+        "N_c" => &mut p.N_c,
+        "m" => &mut p.m,
+        "I_x" => &mut p.I_x,
+        "I_y" => &mut p.I_y,
+        "F_preload" => &mut p.F_preload,
+        "f_s" => &mut p.f_s,
+        "f_n" => &mut p.f_n,
+        "E" => &mut p.E,
+        "nu" => &mut p.nu,
+        "stiffness_factor" => &mut p.stiffness_factor,
+        "zeta_r" => &mut p.zeta_r,
+        "f_r" => &mut p.f_r,
+        "zeta_a" => &mut p.zeta_a,
+        "f_a" => &mut p.f_a,
+        "g" => &mut p.g,
+        "deflection_angle" => &mut p.deflection_angle,
+        "N_balls" => {
+            if v.fract() != 0.0 || !(3.0..=1e6).contains(&v) {
+                return Err(CliError(format!("--set N_balls={v}: must be an integer >= 3")));
+            }
+            p.N_balls = v as i32;
+            return Ok(());
+        }
+        "ball_layout" => {
+            if v.fract() != 0.0 || v.abs() > 1e6 {
+                return Err(CliError(format!("--set ball_layout={v}: must be 1 or 2")));
+            }
+            p.ball_layout = BallLayout::from_code(v as i32).map_err(|e| CliError(e.to_string()))?;
+            return Ok(());
+        }
+        _ => return Err(CliError(format!("--set {name}: not a settable model parameter"))),
+    };
+    *slot = v;
+    Ok(())
+}
+
+fn read_frf(path: &Path) -> Result<Frf, CliError> {
+    let text = std::fs::read_to_string(path).map_err(|e| CliError(format!("{}: {e}", path.display())))?;
+    frf_csv::parse(&text).map_err(|e| CliError(format!("{}: {e}", path.display())))
+}
+
+fn write_file(path: &Path, text: &str) -> Result<(), CliError> {
+    std::fs::write(path, text).map_err(|e| CliError(format!("{}: {e}", path.display())))
+}
+
+/// `identify`: natural frequencies and damping ratios from a measured FRF.
+#[derive(Args, Clone, Debug)]
+pub struct IdentifyArgs {
+    /// The FRF as CSV: header `frequency_hz,magnitude`, `frequency_hz,magnitude_db`,
+    /// `frequency_hz,real,imag` or `frequency_hz,magnitude,phase_deg`; `#` lines are comments.
+    #[arg(long, required_unless_present = "half_power")]
+    pub frf: Option<PathBuf>,
+    /// Print `{"modes": [...]}` as JSON instead of a table.
+    #[arg(long)]
+    pub json: bool,
+    /// Instead of a file: three reported frequencies F1,FN,F2 (Hz) for eq. 26, checked for bracketing.
+    #[arg(long, value_name = "F1,FN,F2", conflicts_with = "frf")]
+    pub half_power: Option<String>,
+    /// Smallest peak prominence counted as a resonance (dB), default 3.
+    #[arg(long, default_value_t = 3.0)]
+    pub min_prominence_db: f64,
+    /// Fewer samples inside a half-power band than this trigger a warning, default 5.
+    #[arg(long, default_value_t = 5)]
+    pub min_band_samples: usize,
+}
+
+fn print_modes(modes: &[ModeEstimate]) {
+    println!("{:>14} {:>12} {:>14} {:>12}  (half-power | SDOF fit)", "f_n [Hz]", "zeta", "fit f_n [Hz]", "fit zeta");
+    for m in modes {
+        let z = m.damping_ratio.map_or("-".to_string(), |z| format!("{z:.4e}"));
+        let (ff, fz) = m
+            .fit
+            .map_or(("-".to_string(), "-".to_string()), |f| (format!("{:.6}", f.natural_frequency_hz), format!("{:.4e}", f.damping_ratio)));
+        println!("{:>14.6} {:>12} {:>14} {:>12}", m.natural_frequency_hz, z, ff, fz);
+        for w in &m.warnings {
+            println!("    warning: {w}");
+        }
+    }
+}
+
+/// Runs `identify`.
+pub fn run_identify(args: &IdentifyArgs) -> Result<(), CliError> {
+    if let Some(points) = &args.half_power {
+        let v: Vec<f64> = points
+            .split(',')
+            .map(|s| s.trim().parse::<f64>())
+            .collect::<Result<_, _>>()
+            .map_err(|_| CliError(format!("--half-power `{points}`: expected three numbers F1,FN,F2")))?;
+        if v.len() != 3 || v.iter().any(|x| !x.is_finite() || *x <= 0.0) {
+            return Err(CliError(format!("--half-power `{points}`: expected three positive numbers F1,FN,F2")));
+        }
+        let (zeta, warning) = halfpower::from_points(v[0], v[1], v[2]);
+        let mode = ModeEstimate {
+            natural_frequency_hz: v[1],
+            damping_ratio: Some(zeta),
+            fit: None,
+            warnings: warning.into_iter().collect(),
+            half_power_points: (Some(v[0]), Some(v[2])),
+        };
+        return output(args.json, std::slice::from_ref(&mode));
+    }
+    let path = args.frf.as_ref().ok_or_else(|| CliError("--frf FILE is required".into()))?;
+    let frf = read_frf(path)?;
+    if !args.min_prominence_db.is_finite() || args.min_prominence_db < 0.0 {
+        return Err(CliError(format!("--min-prominence-db {}: must be finite and >= 0", args.min_prominence_db)));
+    }
+    let opt = IdentifyOptions {
+        min_prominence: 10f64.powf(args.min_prominence_db / 20.0),
+        min_band_samples: args.min_band_samples,
+        ..IdentifyOptions::default()
+    };
+    output(args.json, &identify(&frf, &opt).modes)
+}
+
+fn output(json: bool, modes: &[ModeEstimate]) -> Result<(), CliError> {
+    if json {
+        let doc = super::Identification { modes: modes.to_vec() };
+        println!("{}", serde_json::to_string(&doc).map_err(|e| CliError(e.to_string()))?);
+    } else {
+        print_modes(modes);
+    }
+    Ok(())
+}
+
+/// `impact`: a simulated impact test on the model, written as an FRF CSV and an SVG plot.
+#[derive(Args, Clone, Debug)]
+pub struct ImpactArgs {
+    /// Coordinate hit and measured (driving point).
+    #[arg(long, value_enum, default_value = "z")]
+    pub axis: Axis,
+    /// Peak of the half-sine pulse (N, or N·m for phi_x/phi_y).
+    #[arg(long, default_value_t = 10.0)]
+    pub peak_force: f64,
+    /// Pulse duration (s).
+    #[arg(long, default_value_t = 3e-4)]
+    pub pulse_duration: f64,
+    /// Sample rate (Hz).
+    #[arg(long, default_value_t = 10240.0)]
+    pub sample_rate: f64,
+    /// Samples per record (power of two); default: 20 decay times of the slowest mode.
+    #[arg(long)]
+    pub samples: Option<usize>,
+    /// Exponential window time constant on the response (s); identified ζ are corrected for it.
+    #[arg(long)]
+    pub exp_window_tau: Option<f64>,
+    /// Accelerometer noise RMS relative to the peak response.
+    #[arg(long, default_value_t = 0.0)]
+    pub noise: f64,
+    /// H1 averages.
+    #[arg(long, default_value_t = 1)]
+    pub averages: usize,
+    /// Noise seed.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Output CSV (`frequency_hz,real,imag`, accelerance).
+    #[arg(long, default_value = "impact.csv")]
+    pub out: PathBuf,
+    /// Output SVG plot of |H| in dB; default: the CSV name with .svg.
+    #[arg(long)]
+    pub plot: Option<PathBuf>,
+    /// The model.
+    #[command(flatten)]
+    pub model: ModelArgs,
+}
+
+/// Runs `impact`: simulates, writes CSV and plot, identifies the FRF and prints it against the model.
+pub fn run_impact(args: &ImpactArgs) -> Result<(), CliError> {
+    let params = args.model.params()?;
+    let cfg = ImpactConfig {
+        axis: args.axis,
+        peak_force: args.peak_force,
+        pulse_duration: args.pulse_duration,
+        sample_rate: args.sample_rate,
+        samples: args.samples,
+        exp_window_tau: args.exp_window_tau,
+        noise: args.noise,
+        averages: args.averages,
+        seed: args.seed,
+        ..ImpactConfig::default()
+    };
+    let rec = simulate(&params, &cfg).map_err(|e| CliError(e.to_string()))?;
+    let mut comments = vec![
+        format!("ballscrew impact: driving-point accelerance on {} (m/s^2/N or rad/s^2/(N m)), H1, {} average(s)", args.axis.name(), cfg.averages),
+        format!("half-sine pulse {} (N or N m) for {} s; {} samples at {} Hz", cfg.peak_force, cfg.pulse_duration, rec.force.len(), cfg.sample_rate),
+        match cfg.exp_window_tau {
+            Some(t) => format!("exponential window on the response, tau = {t} s: identified damping includes 1/(omega tau)"),
+            None => "no window (the record spans >= 20 decay times of the slowest mode)".into(),
+        },
+    ];
+    comments.extend(rec.warnings.iter().map(|w| format!("warning: {w}")));
+    write_file(&args.out, &frf_csv::write(&rec.frf, &comments))?;
+    let plot_path = args.plot.clone().unwrap_or_else(|| args.out.with_extension("svg"));
+    let db: Vec<f64> = rec.frf.magnitude().iter().map(|m| 20.0 * m.log10()).collect();
+    let marks: Vec<f64> = rec.expected.iter().map(|m| m.natural_frequency_hz).collect();
+    let series = [svg::Series { label: "impact H1", x: &rec.frf.frequency_hz, y: db, color: "#1f77b4" }];
+    let title = format!("Simulated impact test, driving point {} (dashed: linear natural frequencies)", args.axis.name());
+    write_file(&plot_path, &svg::plot(&title, "frequency [Hz]", "|accelerance| [dB re 1 SI]", &series, &marks))?;
+    for w in &rec.warnings {
+        println!("warning: {w}");
+    }
+    println!("wrote {} and {}", args.out.display(), plot_path.display());
+    println!("{:>12} {:>12} {:>10} | {:>12} {:>12} {:>9} {:>9}", "model f [Hz]", "model zeta", "visible", "ident f [Hz]", "ident zeta", "df [%]", "dzeta [%]");
+    let ident = identify(&rec.frf, &IdentifyOptions::default());
+    for e in &rec.expected {
+        let near = ident.modes.iter().min_by(|a, b| {
+            (a.natural_frequency_hz - e.natural_frequency_hz).abs().total_cmp(&(b.natural_frequency_hz - e.natural_frequency_hz).abs())
+        });
+        match near {
+            Some(m) if (m.natural_frequency_hz / e.natural_frequency_hz - 1.0).abs() < 0.01 => {
+                let (f, z) = corrected(m, cfg.exp_window_tau);
+                println!(
+                    "{:>12.4} {:>12.4e} {:>10.1e} | {:>12.4} {:>12.4e} {:>9.4} {:>9.2}",
+                    e.natural_frequency_hz, e.damping_ratio, e.visibility, f, z,
+                    100.0 * (f / e.natural_frequency_hz - 1.0), 100.0 * (z / e.damping_ratio - 1.0)
+                );
+            }
+            _ => println!("{:>12.4} {:>12.4e} {:>10.1e} | not identified", e.natural_frequency_hz, e.damping_ratio, e.visibility),
+        }
+    }
+    Ok(())
+}
+
+/// Half-power (f_n, ζ) of an identified mode, corrected for an exponential window if one was used.
+pub fn corrected(m: &ModeEstimate, tau: Option<f64>) -> (f64, f64) {
+    let z = m.damping_ratio.unwrap_or(f64::NAN);
+    match tau {
+        Some(t) => window_correction(m.natural_frequency_hz, z, t),
+        None => (m.natural_frequency_hz, z),
+    }
+}
+
+/// `calibrate`: the stiffness factor that puts a linearised mode at a measured frequency.
+#[derive(Args, Clone, Debug)]
+#[group(id = "target", required = true, multiple = false, args = ["target_axial_hz", "target_radial_hz"])]
+pub struct CalibrateArgs {
+    /// Target frequency of the axial mode (Hz).
+    #[arg(long)]
+    pub target_axial_hz: Option<f64>,
+    /// Target frequency of the radial mode (Hz), the one along `--radial-direction`.
+    #[arg(long)]
+    pub target_radial_hz: Option<f64>,
+    /// Which radial mode: the one dominated by x or by y.
+    #[arg(long, value_enum, default_value = "x")]
+    pub radial_direction: RadialDirection,
+    /// Largest preload deflection δ0 as a fraction of A.
+    #[arg(long, default_value_t = 0.1)]
+    pub max_deflection_ratio: f64,
+    /// Allowed contact angle at preload (deg), as MIN,MAX.
+    #[arg(long, default_value = "30,60", value_name = "MIN,MAX")]
+    pub contact_angle_range_deg: String,
+    /// Print the result as JSON.
+    #[arg(long)]
+    pub json: bool,
+    /// The model (its stiffness factor is the starting point).
+    #[command(flatten)]
+    pub model: ModelArgs,
+}
+
+/// Radial direction of the calibrated mode.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum RadialDirection {
+    /// Mode dominated by x.
+    X,
+    /// Mode dominated by y.
+    Y,
+}
+
+/// Runs `calibrate`.
+pub fn run_calibrate(args: &CalibrateArgs) -> Result<(), CliError> {
+    let params = args.model.params()?;
+    let (mode, target) = match (args.target_axial_hz, args.target_radial_hz) {
+        (Some(f), _) => (TargetMode::Axial, f),
+        (None, Some(f)) => (
+            match args.radial_direction {
+                RadialDirection::X => TargetMode::RadialX,
+                RadialDirection::Y => TargetMode::RadialY,
+            },
+            f,
+        ),
+        (None, None) => return Err(CliError("give --target-axial-hz or --target-radial-hz".into())),
+    };
+    let range: Vec<f64> = args.contact_angle_range_deg.split(',').filter_map(|s| s.trim().parse().ok()).collect();
+    if range.len() != 2 || !(range[0] < range[1]) {
+        return Err(CliError(format!("--contact-angle-range-deg `{}`: expected MIN,MAX in degrees", args.contact_angle_range_deg)));
+    }
+    if !(args.max_deflection_ratio > 0.0) {
+        return Err(CliError(format!("--max-deflection-ratio {}: must be > 0", args.max_deflection_ratio)));
+    }
+    let limits = Limits {
+        max_deflection_ratio: args.max_deflection_ratio,
+        min_contact_angle: range[0].to_radians(),
+        max_contact_angle: range[1].to_radians(),
+    };
+    let cal = calibrate(&params, mode, target, &limits).map_err(|e| CliError(e.to_string()))?;
+    if args.json {
+        println!("{}", serde_json::to_string(&cal).map_err(|e| CliError(e.to_string()))?);
+    } else {
+        println!("{} mode calibrated to {} Hz: reached {:.12} Hz (relative error {:.1e})", cal.mode, cal.target_hz, cal.achieved_hz, cal.relative_error);
+        println!("stiffness_factor = {:.15e}", cal.stiffness_factor);
+        println!("K = {:.6e} N/m^1.5, z_p = {:.6e} m, preload deflection delta_0 = {:.6e} m ({:.4} A), contact angle at preload {:.3} deg",
+            cal.K, cal.z_p, cal.delta_0, cal.deflection_ratio, cal.contact_angle_deg);
+        println!("natural frequencies [Hz]: {:?}", cal.f_nat.map(|f| (f * 1e4).round() / 1e4));
+        println!("note: this scales the Hertz contact only; a factor far from 1 means the measured mode includes more than the ball-nut contact");
+    }
+    Ok(())
+}
+
+/// `compare`: the model's linear FRF against a measured FRF, with natural frequency differences.
+#[derive(Args, Clone, Debug)]
+pub struct CompareArgs {
+    /// The measured FRF (same formats as `identify`).
+    #[arg(long)]
+    pub frf: PathBuf,
+    /// Driving-point coordinate the measurement was taken on.
+    #[arg(long, value_enum, default_value = "z")]
+    pub axis: Axis,
+    /// What the measured FRF is.
+    #[arg(long, value_enum, default_value = "accelerance")]
+    pub quantity: Quantity,
+    /// Output SVG plot; default: the FRF name with `.compare.svg`.
+    #[arg(long)]
+    pub plot: Option<PathBuf>,
+    /// Print the frequency pairs as JSON.
+    #[arg(long)]
+    pub json: bool,
+    /// The model.
+    #[command(flatten)]
+    pub model: ModelArgs,
+}
+
+/// Runs `compare`.
+pub fn run_compare(args: &CompareArgs) -> Result<(), CliError> {
+    let params = args.model.params()?;
+    let model = crate::model::Model::new(params).map_err(|e| CliError(e.to_string()))?;
+    let measured = read_frf(&args.frf)?;
+    let cmp = compare(&model, &measured, args.axis, args.quantity, &IdentifyOptions::default());
+    let plot_path = args.plot.clone().unwrap_or_else(|| args.frf.with_extension("compare.svg"));
+    let db = |v: Vec<f64>| v.iter().map(|m| 20.0 * m.log10()).collect::<Vec<f64>>();
+    let series = [
+        svg::Series { label: "measured", x: &measured.frequency_hz, y: db(measured.magnitude()), color: "#1f77b4" },
+        svg::Series { label: "model (linear)", x: &measured.frequency_hz, y: db(cmp.model_frf.iter().map(|h| h.norm()).collect()), color: "#d62728" },
+    ];
+    let title = format!("Model vs measured FRF, {} on {}", format!("{:?}", args.quantity).to_lowercase(), args.axis.name());
+    write_file(&plot_path, &svg::plot(&title, "frequency [Hz]", "|H| [dB re 1 SI]", &series, &model.derived().f_nat))?;
+    if args.json {
+        println!("{}", serde_json::json!({ "pairs": cmp.pairs }));
+    } else {
+        println!("wrote {}", plot_path.display());
+        println!("{:>14} {:>14} {:>6} {:>10}", "measured [Hz]", "model [Hz]", "mode", "diff [%]");
+        for p in &cmp.pairs {
+            println!("{:>14.4} {:>14.4} {:>6} {:>10.3}", p.measured_hz, p.model_hz, p.model_mode + 1, p.difference_percent);
+        }
+        for m in &cmp.measured.modes {
+            for w in &m.warnings {
+                println!("warning: {w}");
+            }
+        }
+    }
+    Ok(())
+}
