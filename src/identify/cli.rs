@@ -197,7 +197,7 @@ pub struct ImpactArgs {
     #[arg(long, default_value_t = 3e-4)]
     pub pulse_duration: f64,
     /// Sample rate (Hz).
-    #[arg(long, default_value_t = 10240.0)]
+    #[arg(long, default_value_t = 20480.0)]
     pub sample_rate: f64,
     /// Samples per record (power of two); default: 20 decay times of the slowest mode.
     #[arg(long)]

@@ -127,16 +127,18 @@ fn crossing(freq: &[f64], mag: &[f64], j_in: usize, j: usize, j_out: usize, leve
     (u[1] + t * (u[2] - u[1])).sqrt()
 }
 
-/// Half-power estimate for the peak at sample `k` (1 ≤ k < len − 1).
-pub fn half_power(freq: &[f64], mag: &[f64], k: usize) -> HalfPower {
+/// Half-power estimate for the peak at sample `k` (1 ≤ k < len − 1), searching the half-power
+/// points no further than samples `lo` and `hi` (the valleys towards neighbouring peaks).
+pub fn half_power(freq: &[f64], mag: &[f64], k: usize, lo: usize, hi: usize) -> HalfPower {
     let (f_peak, peak_magnitude) = peak_vertex(freq, mag, k);
     let level = peak_magnitude / std::f64::consts::SQRT_2;
-    // Walk outwards; give up if the magnitude rises again (a neighbouring peak) before the level.
+    // Walk outwards; give up at the valley towards a neighbouring peak or at a higher sample.
+    // (Rises on the way are allowed: noise makes them, and only a detected peak ends the band.)
     let side = |step: isize| -> Option<f64> {
         let mut j = k as isize;
         loop {
             let next = j + step;
-            if next < 0 || next as usize >= freq.len() {
+            if next < lo as isize || next > hi as isize || next < 0 || next as usize >= freq.len() {
                 return None;
             }
             let (ju, nu) = (j as usize, next as usize);
@@ -145,7 +147,7 @@ pub fn half_power(freq: &[f64], mag: &[f64], k: usize) -> HalfPower {
                 let j_in = (j - step) as usize;
                 return Some(crossing(freq, mag, j_in, ju, nu, level));
             }
-            if mag[nu] > mag[ju] && ju != k {
+            if mag[nu] > mag[k] {
                 return None;
             }
             j = next;
@@ -199,7 +201,7 @@ mod tests {
             let mag: Vec<f64> = freq.iter().map(|&f| sdof_receptance(f, 101.0, 0.01)).collect();
             let peaks = find_peaks(&mag, 2f64.sqrt(), 1e-4);
             assert_eq!(peaks.len(), 1);
-            let hp = half_power(&freq, &mag, peaks[0].index);
+            let hp = half_power(&freq, &mag, peaks[0].index, 0, freq.len() - 1);
             let f_peak_exact = 101.0 * (1.0 - 2.0 * 0.01f64.powi(2)).sqrt();
             assert!((hp.f_peak - f_peak_exact).abs() < 1e-9, "{df}: {}", hp.f_peak);
             // Exact half-power points of the SDOF receptance: r² = 1 − 2ζ² ∓ 2ζ√(1 − ζ²).

@@ -19,8 +19,9 @@
 //! numerical damping ~(ωh)⁶/144 per step is negligible beside ζ ~ 1e-3 (an adaptive solver's error
 //! control does not bound the damping error over 10⁶ steps). During the pulse the force is applied
 //! piecewise linearly between the RK4 nodes, so the sampled force is exactly the applied one.
-//! Sampling has no anti-aliasing filter; the aliased part of the force spectrum is the same in force
-//! and response and is smooth across a resonance, so it does not bias f_n or ζ.
+//! Sampling has no anti-aliasing filter. The default 20480 Hz keeps the aliased part of the
+//! default pulse's spectrum below ~1 % near the modes (at 10240 Hz it is ~2.5 % at the axial mode);
+//! it is smooth across a resonance, so it scales |H| slightly but does not bias f_n or ζ.
 
 use super::fft::fft;
 use super::frf_csv::{Frf, FrfValues};
@@ -69,7 +70,7 @@ pub struct ImpactConfig {
     pub peak_force: f64,
     /// Pulse duration T_p (s), default 3e-4.
     pub pulse_duration: f64,
-    /// Sample rate (Hz), default 10240.
+    /// Sample rate (Hz), default 20480.
     pub sample_rate: f64,
     /// Samples per record, a power of two; None chooses it from the model (see module doc).
     pub samples: Option<usize>,
@@ -91,7 +92,7 @@ impl Default for ImpactConfig {
             axis: Axis::Z,
             peak_force: 10.0,
             pulse_duration: 3e-4,
-            sample_rate: 10240.0,
+            sample_rate: 20480.0,
             samples: None,
             exp_window_tau: None,
             step_size: 5e-6,

@@ -88,11 +88,19 @@ fn rel(a: f64, b: f64) -> f64 {
 pub fn identify(frf: &Frf, opt: &IdentifyOptions) -> Identification {
     let freq = &frf.frequency_hz;
     let mag = frf.magnitude();
-    let peaks = halfpower::find_peaks(&mag, opt.min_prominence, opt.min_relative);
+    let noise = noise_level(frf);
+    // A resonance must also stand out from the measurement noise by 10 of its RMS, so that the
+    // noise's own wiggles are not counted (with noise-free data this test is void).
+    let peaks: Vec<halfpower::Peak> = halfpower::find_peaks(&mag, opt.min_prominence, opt.min_relative)
+        .into_iter()
+        .filter(|p| mag[p.index] * (1.0 - 1.0 / p.prominence) > 10.0 * noise)
+        .collect();
     let mut modes = Vec::with_capacity(peaks.len());
     for (p, peak) in peaks.iter().enumerate() {
         let k = peak.index;
-        let hp = halfpower::half_power(freq, &mag, k);
+        let lo_limit = if p > 0 { valley(&mag, peaks[p - 1].index, k) } else { 0 };
+        let hi_limit = if p + 1 < peaks.len() { valley(&mag, k, peaks[p + 1].index) } else { freq.len() - 1 };
+        let hp = halfpower::half_power(freq, &mag, k, lo_limit, hi_limit);
         let mut warnings = Vec::new();
         let (f1, f2) = (hp.f_lower, hp.f_upper);
         match (f1, f2) {
@@ -132,8 +140,6 @@ pub fn identify(frf: &Frf, opt: &IdentifyOptions) -> Identification {
             }
         }
         // Fit band: within fit_half_width bandwidths, not past the minima towards the neighbours.
-        let lo_limit = if p > 0 { valley(&mag, peaks[p - 1].index, k) } else { 0 };
-        let hi_limit = if p + 1 < peaks.len() { valley(&mag, k, peaks[p + 1].index) } else { freq.len() - 1 };
         let half = opt.fit_half_width * bw;
         let mut lo = k;
         while lo > lo_limit && freq[lo - 1] >= hp.f_peak - half {
@@ -186,6 +192,21 @@ pub fn identify(frf: &Frf, opt: &IdentifyOptions) -> Identification {
         });
     }
     Identification { modes }
+}
+
+/// RMS noise of the FRF values estimated from second differences, robustly (median): for white
+/// noise of RMS σ per sample the second difference has RMS √1.5·σ, and a smooth FRF contributes
+/// little to the median because resonances occupy few samples.
+pub fn noise_level(frf: &Frf) -> f64 {
+    let mut d2: Vec<f64> = match &frf.values {
+        FrfValues::Complex(c) => c.windows(3).map(|w| (w[0] + w[2] - w[1] * 2.0).norm()).collect(),
+        FrfValues::Magnitude(m) => m.windows(3).map(|w| (w[0] + w[2] - 2.0 * w[1]).abs()).collect(),
+    };
+    if d2.is_empty() {
+        return 0.0;
+    }
+    d2.sort_by(f64::total_cmp);
+    d2[d2.len() / 2] / 1.5f64.sqrt()
 }
 
 /// Index of the smallest magnitude between samples a and b.
