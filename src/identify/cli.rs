@@ -267,8 +267,18 @@ pub fn run_impact(args: &ImpactArgs) -> Result<(), CliError> {
         let near = ident.modes.iter().min_by(|a, b| {
             (a.natural_frequency_hz - e.natural_frequency_hz).abs().total_cmp(&(b.natural_frequency_hz - e.natural_frequency_hz).abs())
         });
+        // Only the model mode nearest to a peak owns it; the others merged into it.
+        let owner = near.and_then(|m| {
+            rec.expected.iter().min_by(|a, b| {
+                (a.natural_frequency_hz - m.natural_frequency_hz).abs().total_cmp(&(b.natural_frequency_hz - m.natural_frequency_hz).abs())
+            })
+        });
         match near {
-            Some(m) if (m.natural_frequency_hz / e.natural_frequency_hz - 1.0).abs() < 0.01 => {
+            Some(m) if owner != Some(e) && (m.natural_frequency_hz / e.natural_frequency_hz - 1.0).abs() < 0.01 => println!(
+                "{:>12.4} {:>12.4e} {:>10.1e} | not resolved (nearest peak {:.4} Hz belongs to another mode)",
+                e.natural_frequency_hz, e.damping_ratio, e.visibility, m.natural_frequency_hz
+            ),
+            Some(m) if owner == Some(e) && (m.natural_frequency_hz / e.natural_frequency_hz - 1.0).abs() < 0.01 => {
                 let (f, z) = corrected(m, cfg.exp_window_tau);
                 println!(
                     "{:>12.4} {:>12.4e} {:>10.1e} | {:>12.4} {:>12.4e} {:>9.4} {:>9.2}",
