@@ -8,6 +8,7 @@
 //! The README explains the model, its units and where it deliberately differs from the paper.
 #![warn(missing_docs)]
 
+pub mod identify;
 pub mod model;
 pub mod simulation;
 pub mod solver;
