@@ -1,0 +1,360 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="BallScrew" guid="{0ca1797a-059c-5238-27fa-1469e29dc344}" description="Nonlinear 5-DOF dynamic model of a preloaded single-nut ball screw (exact Hertz contact of every ball, held deflection angle, harmonic excitation)" version="0.1.0" generationTool="ballscrew 0.1.0 (Rust, quick-xml)" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="BallScrew" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000"/>
+      <DisplayUnit name="um" factor="1000000"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+      <DisplayUnit name="ms" factor="1000"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="MPa" factor="1e-6"/>
+      <DisplayUnit name="GPa" factor="1e-9"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+      <DisplayUnit name="kHz" factor="0.001"/>
+    </Unit>
+    <Unit name="N/m1.5"/>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="rpm" factor="9.549296585513721"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="lifecycle events: instantiation, initialization, termination, reset, state restore"/>
+    <Category name="logStatusWarning" description="warnings, e.g. p_max exceeding p_limit"/>
+    <Category name="logStatusDiscard" description="failed integration steps (fmi2Discard)"/>
+    <Category name="logStatusError" description="refused calls (fmi2Error); always logged"/>
+    <Category name="logStatusFatal" description="internal failures (fmi2Fatal); always logged"/>
+    <Category name="logAll" description="all of the above"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="0.1" stepSize="0.0001"/>
+  <ModelVariables>
+    <ScalarVariable name="F_x" valueReference="0" description="external force on the shaft along x (radial, gravity direction)" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_y" valueReference="1" description="external force on the shaft along y (radial)" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_z" valueReference="2" description="external force on the shaft along z (axial)" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="M_x" valueReference="3" description="external moment on the shaft about x" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="M_y" valueReference="4" description="external moment on the shaft about y" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x" valueReference="5" description="radial displacement of the shaft along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <ScalarVariable name="y" valueReference="6" description="radial displacement of the shaft along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <ScalarVariable name="z" valueReference="7" description="axial displacement of the shaft" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi_x" valueReference="8" description="rotation of the shaft about x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi_y" valueReference="9" description="rotation of the shaft about y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_x" valueReference="10" description="velocity along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_y" valueReference="11" description="velocity along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_z" valueReference="12" description="velocity along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="w_x" valueReference="13" description="angular velocity about x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="w_y" valueReference="14" description="angular velocity about y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_Nx" valueReference="15" description="restoring force of the nut on the shaft along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_Ny" valueReference="16" description="restoring force of the nut on the shaft along y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_Nz" valueReference="17" description="restoring force of the nut on the shaft along z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="M_Nx" valueReference="18" description="restoring moment of the nut on the shaft about x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="M_Ny" valueReference="19" description="restoring moment of the nut on the shaft about y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="n_contact" valueReference="20" description="number of balls in contact (delta &gt; 0)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="Q_max" valueReference="21" description="largest ball load" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_max" valueReference="22" description="largest Hertz contact pressure" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="MPa"/>
+    </ScalarVariable>
+    <ScalarVariable name="d_m" valueReference="23" description="pitch circle diameter" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.042"/>
+    </ScalarVariable>
+    <ScalarVariable name="lead" valueReference="24" description="lead P" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.016"/>
+    </ScalarVariable>
+    <ScalarVariable name="D_ball" valueReference="25" description="ball diameter" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.007144"/>
+    </ScalarVariable>
+    <ScalarVariable name="alpha_0" valueReference="26" description="initial contact angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.7853981633974483"/>
+    </ScalarVariable>
+    <ScalarVariable name="L_nut" valueReference="27" description="nut length" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.144"/>
+    </ScalarVariable>
+    <ScalarVariable name="N_c" valueReference="28" description="number of loaded circles" causality="parameter" variability="fixed" initial="exact">
+      <Real start="2.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="N_balls" valueReference="29" description="balls per section (the paper&apos;s N), at least 3" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="23"/>
+    </ScalarVariable>
+    <ScalarVariable name="m" valueReference="30" description="shaft mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="5.84"/>
+    </ScalarVariable>
+    <ScalarVariable name="I_x" valueReference="31" description="rocking inertia about x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0.296"/>
+    </ScalarVariable>
+    <ScalarVariable name="I_y" valueReference="32" description="rocking inertia about y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0.296"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_preload" valueReference="33" description="preload of each nut section" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="1690"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_s" valueReference="34" description="screw groove conformity ratio (groove radius / ball diameter)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.55"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_n" valueReference="35" description="nut groove conformity ratio (groove radius / ball diameter)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.55"/>
+    </ScalarVariable>
+    <ScalarVariable name="E" valueReference="36" description="Young&apos;s modulus of balls and races" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="GPa" start="207000000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="nu" valueReference="37" description="Poisson&apos;s ratio of balls and races" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="stiffness_factor" valueReference="38" description="factor on the Hertz constant K; 1 = pure Hertz theory" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="ball_layout" valueReference="39" description="ball placement: 1 = the paper&apos;s eqs. 1-4 (one turn per section), 2 = helical over N_c turns" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_limit" valueReference="40" description="contact pressure above which a warning is logged" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="MPa" start="4200000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="zeta_r" valueReference="41" description="radial damping ratio" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0.0124"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_r" valueReference="42" description="frequency the radial damping ratio was measured at" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" start="65.9"/>
+    </ScalarVariable>
+    <ScalarVariable name="zeta_a" valueReference="43" description="axial damping ratio" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0.0213"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_a" valueReference="44" description="frequency the axial damping ratio was measured at" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" start="102"/>
+    </ScalarVariable>
+    <ScalarVariable name="g" valueReference="45" description="gravity along +x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" start="9.81"/>
+    </ScalarVariable>
+    <ScalarVariable name="deflection_angle" valueReference="46" description="static tilt of the shaft about y, held by the moment M_hold" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="exc_F0" valueReference="47" description="amplitude F0 of the built-in harmonic excitation" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="exc_omega" valueReference="48" description="angular frequency of the excitation (phase stays continuous when changed)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="exc_arm" valueReference="49" description="lever arm l of the excitation moment" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.072"/>
+    </ScalarVariable>
+    <ScalarVariable name="start_at_equilibrium" valueReference="50" description="start from the static equilibrium at rest; else from the *_start values" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_start" valueReference="51" description="start value of x (if start_at_equilibrium is false)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_start" valueReference="52" description="start value of y (if start_at_equilibrium is false)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="z_start" valueReference="53" description="start value of z (if start_at_equilibrium is false)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi_x_start" valueReference="54" description="start value of phi_x (if start_at_equilibrium is false)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi_y_start" valueReference="55" description="start value of phi_y (if start_at_equilibrium is false)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_x_start" valueReference="56" description="start value of v_x (if start_at_equilibrium is false)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_y_start" valueReference="57" description="start value of v_y (if start_at_equilibrium is false)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_z_start" valueReference="58" description="start value of v_z (if start_at_equilibrium is false)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="w_x_start" valueReference="59" description="start value of w_x (if start_at_equilibrium is false)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="w_y_start" valueReference="60" description="start value of w_y (if start_at_equilibrium is false)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver" valueReference="61" description="integrator: 1 = fixed-step classical RK4, 2 = adaptive Dormand-Prince 5(4)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="step_size" valueReference="62" description="RK4 step (the largest step that divides the communication step is used)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="5e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_step" valueReference="63" description="largest step of the adaptive solver" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="rel_tol" valueReference="64" description="relative tolerance of the adaptive solver" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1e-8"/>
+    </ScalarVariable>
+    <ScalarVariable name="abs_tol" valueReference="65" description="absolute tolerance of the adaptive solver (rotations scaled by d_m/2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1e-12"/>
+    </ScalarVariable>
+    <ScalarVariable name="A" valueReference="66" description="distance between the raceway curvature centres, (f_s + f_n - 1) D_ball" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="K" valueReference="67" description="Hertz load-deflection constant of one ball, Q = K delta^1.5" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m1.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="z_p" valueReference="68" description="axial offset that preloads each section" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <ScalarVariable name="c_r" valueReference="69" description="radial damping coefficient, 4 pi zeta_r f_r m" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="c_a" valueReference="70" description="axial damping coefficient, 4 pi zeta_a f_a m" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="c_phi_x" valueReference="71" description="rocking damping about x, c_r I_x / m" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="N.m.s/rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="c_phi_y" valueReference="72" description="rocking damping about y, c_r I_y / m" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="N.m.s/rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="M_hold" valueReference="73" description="constant moment about y that holds the deflection angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_nat_1" valueReference="74" description="1st undamped natural frequency at the static equilibrium" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_nat_2" valueReference="75" description="2nd undamped natural frequency at the static equilibrium" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_nat_3" valueReference="76" description="3rd undamped natural frequency at the static equilibrium" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_nat_4" valueReference="77" description="4th undamped natural frequency at the static equilibrium" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_nat_5" valueReference="78" description="5th undamped natural frequency at the static equilibrium" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="6" dependencies=""/>
+      <Unknown index="7" dependencies=""/>
+      <Unknown index="8" dependencies=""/>
+      <Unknown index="9" dependencies=""/>
+      <Unknown index="10" dependencies=""/>
+      <Unknown index="11" dependencies=""/>
+      <Unknown index="12" dependencies=""/>
+      <Unknown index="13" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
+      <Unknown index="15" dependencies=""/>
+      <Unknown index="16" dependencies=""/>
+      <Unknown index="17" dependencies=""/>
+      <Unknown index="18" dependencies=""/>
+      <Unknown index="19" dependencies=""/>
+      <Unknown index="20" dependencies=""/>
+      <Unknown index="21" dependencies=""/>
+      <Unknown index="22" dependencies=""/>
+      <Unknown index="23" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
