@@ -64,7 +64,11 @@ impl<const N: usize> Dopri5<N> {
         let mut norm = 0.0_f64;
         for i in 0..N {
             let scale = self.options.abs_tol[i] + self.options.rel_tol * y[i].abs().max(y_new[i].abs());
-            norm = norm.max((err[i] / scale).abs());
+            let e = (err[i] / scale).abs();
+            if e.is_nan() {
+                return f64::INFINITY;
+            }
+            norm = norm.max(e);
         }
         norm
     }
@@ -165,7 +169,8 @@ impl<const N: usize> Dopri5<N> {
                 }
                 err[i] = h_step * acc;
             }
-            let norm = self.error_norm(&cur, &y_new, &err);
+            // f64::max skips NaN, so a NaN error estimate would pass as 0: check the trial itself.
+            let norm = if all_finite(&y_new) { self.error_norm(&cur, &y_new, &err) } else { f64::INFINITY };
             if !norm.is_finite() {
                 // A non-finite trial: shrink hard and retry; if the state keeps blowing up the
                 // step underflows and the call fails with the last finite state untouched.
