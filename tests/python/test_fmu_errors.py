@@ -144,3 +144,24 @@ def test_illegal_call_sequence_and_bad_references(fmu_path):
         assert refused(s.fmu.doStep, s.time, H) == FMI_ERROR  # after terminate
         s._freed = True
         s.fmu.freeInstance()
+
+
+def test_pressure_warning_is_logged_once_when_p_max_first_exceeds_p_limit(fmu_path):
+    with Slave(fmu_path) as s:
+        s.initialize(exc_F0=3000.0, exc_omega=1000.0)
+        p_limit = s.get("p_limit")[0]
+        first_over, warned_at = None, None
+        for k in range(200):
+            s.step(H)  # a Warning status is not an exception in fmpy
+            if first_over is None and s.get("p_max")[0] > p_limit:
+                first_over = k
+            if warned_at is None and any(st == 1 and "p_max" in m for st, _c, m in s.messages):
+                warned_at = k
+        warnings = [m for st, _c, m in s.messages if st == 1 and "p_max" in m]
+    assert first_over is not None, "the excitation should push p_max over p_limit"
+    assert len(warnings) == 1, warnings
+    assert warned_at is not None and warned_at <= first_over, (warned_at, first_over)
+    with Slave(fmu_path) as quiet:
+        quiet.initialize()
+        quiet.run(H, 50)
+        assert [m for st, _c, m in quiet.messages if st >= 1] == []
