@@ -597,3 +597,35 @@ pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: c_int, value: 
         inst.no_status(Api::GetStringStatus, s)
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::rc::Rc;
+    use std::cell::RefCell;
+
+    struct Recorder(Rc<RefCell<Vec<(Status, String)>>>);
+
+    impl Logger for Recorder {
+        fn log(&self, status: Status, _category: &'static str, message: &str) {
+            self.0.borrow_mut().push((status, message.to_string()));
+        }
+    }
+
+    #[test]
+    fn a_panic_becomes_fatal_and_is_logged_not_printed() {
+        install_panic_hook();
+        let messages = Rc::new(RefCell::new(Vec::new()));
+        let instance = Instance::new("p", Box::new(Recorder(messages.clone())), false);
+        let c = Box::into_raw(Box::new(Handle { tag: INSTANCE_TAG, instance })) as fmi2Component;
+        let status = with_instance(c, Api::DoStep, |_| panic!("boom in the model"));
+        assert_eq!(status, fmi2Status::fmi2Fatal);
+        let logged = messages.borrow().last().cloned().unwrap();
+        assert_eq!(logged.0, Status::Fatal);
+        assert!(logged.1.contains("fmi2DoStep: internal error") && logged.1.contains("boom in the model"), "{logged:?}");
+        // Everything but FreeInstance is refused from now on.
+        assert_eq!(unsafe { fmi2EnterInitializationMode(c) }, fmi2Status::fmi2Error);
+        assert!(messages.borrow().last().unwrap().1.contains("called in state Fatal"));
+        unsafe { fmi2FreeInstance(c) };
+    }
+}
