@@ -226,9 +226,9 @@ fn fixed_parameters_are_refused_after_initialization_tunables_are_not() {
     sim.model_mut().set_damping_ratios(0.05, 0.0213).unwrap();
     assert_eq!(fmu.real("c_r"), sim.model().derived().c_r);
     let got = fmu.run(10.0 * H, H, 20);
-    for n in 0..20 {
+    for (n, row) in got.iter().enumerate() {
         sim.advance((11 + n) as f64 * H).unwrap();
-        assert_eq!(got[n], sim_outputs(&sim), "step {n}");
+        assert_eq!(*row, sim_outputs(&sim), "step {n}");
     }
     // The excitation moved the shaft away from equilibrium.
     assert!(fmu.real("v_x").abs() > 1e-6);

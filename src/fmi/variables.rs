@@ -149,6 +149,7 @@ pub fn by_name(name: &str) -> Option<&'static Variable> {
 use Causality::*;
 use Variability::*;
 
+#[allow(clippy::too_many_arguments)] // one argument per table column
 const fn var(
     name: &'static str,
     vr: u32,
