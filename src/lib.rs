@@ -3,11 +3,14 @@
 //!
 //! - [`model`]: parameters, exact Hertz contact, forces, equations of motion, statics, modes;
 //! - [`solver`]: RK4 and adaptive Dormand–Prince integrators over `[f64; N]`;
-//! - [`simulation`]: a running model with inputs and excitation, as the FMU and the tools use it.
+//! - [`simulation`]: a running model with inputs and excitation, as the FMU and the tools use it;
+//! - [`fmi`]: the FMI 2.0 co-simulation layer (the only `unsafe` code, in `fmi::export`);
+//! - [`identify`]: damping identification from FRFs, simulated impact tests, calibration.
 //!
 //! The README explains the model, its units and where it deliberately differs from the paper.
 #![warn(missing_docs)]
 
+pub mod fmi;
 pub mod identify;
 pub mod model;
 pub mod simulation;
