@@ -1,0 +1,20 @@
+//! Analyses of the paper's Section 3 on the same model core as the FMU: Poincaré sampling,
+//! parameter sweeps (fresh and by continuation), amplitude spectra, RMS curves, motion
+//! classification and Lyapunov exponents. Pure: no I/O; the CLI (`src/bin/ballscrew.rs`)
+//! does the files, plots and progress bars.
+
+pub mod classify;
+pub mod lyapunov;
+pub mod poincare;
+pub mod rms;
+pub mod setter;
+pub mod spectrum;
+pub mod sweep;
+
+/// Names of the ten state components, in state order (the CSV column names).
+pub const STATE_NAMES: [&str; 10] = ["x", "y", "z", "phi_x", "phi_y", "v_x", "v_y", "v_z", "w_x", "w_y"];
+
+/// Index of a state component by its name.
+pub fn state_index(name: &str) -> Option<usize> {
+    STATE_NAMES.iter().position(|n| *n == name)
+}
