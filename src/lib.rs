@@ -5,11 +5,13 @@
 //! - [`solver`]: RK4 and adaptive Dormand–Prince integrators over `[f64; N]`;
 //! - [`simulation`]: a running model with inputs and excitation, as the FMU and the tools use it;
 //! - [`fmi`]: the FMI 2.0 co-simulation layer (the only `unsafe` code, in `fmi::export`);
+//! - [`analysis`]: Poincaré sections, sweeps, spectra, RMS curves, motion classification;
 //! - [`identify`]: damping identification from FRFs, simulated impact tests, calibration.
 //!
 //! The README explains the model, its units and where it deliberately differs from the paper.
 #![warn(missing_docs)]
 
+pub mod analysis;
 pub mod fmi;
 pub mod identify;
 pub mod model;

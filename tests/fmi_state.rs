@@ -4,8 +4,8 @@
 mod common;
 
 use ballscrew::fmi::export::*;
-use ballscrew::fmi::types::fmi2Status;
 use ballscrew::fmi::state::{crc32, FORMAT_VERSION};
+use ballscrew::fmi::types::fmi2Status;
 use common::*;
 
 const H: f64 = 1e-4;
@@ -15,14 +15,27 @@ const H: f64 = 1e-4;
 fn busy_instance() -> Fmu {
     let fmu = Fmu::new();
     assert_eq!(fmu.setup(0.0, Some(1.0)), OK);
-    assert_eq!(fmu.set_reals(&[("F_preload", 1500.0), ("deflection_angle", 2e-4), ("exc_F0", 150.0)]), OK);
+    assert_eq!(
+        fmu.set_reals(&[
+            ("F_preload", 1500.0),
+            ("deflection_angle", 2e-4),
+            ("exc_F0", 150.0)
+        ]),
+        OK
+    );
     assert_eq!(fmu.set_integer("ball_layout", 2), OK);
     assert_eq!(fmu.enter(), OK);
     assert_eq!(fmu.exit(), OK);
     fmu.run(0.0, H, 20);
-    assert_eq!(fmu.set_reals(&[("F_y", 40.0), ("exc_omega", 2500.0), ("zeta_a", 0.05)]), OK);
+    assert_eq!(
+        fmu.set_reals(&[("F_y", 40.0), ("exc_omega", 2500.0), ("zeta_a", 0.05)]),
+        OK
+    );
     let rate = 1e4;
-    assert_eq!(unsafe { fmi2SetRealInputDerivatives(fmu.c, &vr("F_z"), 1, &1, &rate) }, OK);
+    assert_eq!(
+        unsafe { fmi2SetRealInputDerivatives(fmu.c, &vr("F_z"), 1, &1, &rate) },
+        OK
+    );
     fmu.run(20.0 * H, H, 5);
     fmu
 }
@@ -32,7 +45,11 @@ fn get_and_set_state_continue_bit_for_bit() {
     let fmu = busy_instance();
     let saved = fmu.get_state();
     let first = fmu.run(25.0 * H, H, 30);
-    assert_eq!(fmu.set_real("exc_F0", 999.0), OK, "changes after the save are undone by the restore");
+    assert_eq!(
+        fmu.set_real("exc_F0", 999.0),
+        OK,
+        "changes after the save are undone by the restore"
+    );
     assert_eq!(unsafe { fmi2SetFMUstate(fmu.c, saved) }, OK);
     assert_eq!(fmu.last_successful_time(), 25.0 * H);
     assert_eq!(fmu.real("exc_F0"), 150.0);
@@ -76,7 +93,10 @@ fn serialized_state_continues_bit_for_bit_in_another_instance() {
     assert_eq!(status, OK, "{:?}", b.messages());
     assert_eq!(unsafe { fmi2SetFMUstate(b.c, restored) }, OK);
     assert_eq!(b.last_successful_time(), 25.0 * H);
-    assert_eq!(b.reals(&["F_y", "exc_omega", "zeta_a", "F_preload"]), vec![40.0, 2500.0, 0.05, 1500.0]);
+    assert_eq!(
+        b.reals(&["F_y", "exc_omega", "zeta_a", "F_preload"]),
+        vec![40.0, 2500.0, 0.05, 1500.0]
+    );
     assert_eq!(b.integer("ball_layout"), 2);
     assert_eq!(b.run(25.0 * H, H, 40), expected);
     // Serializing the restored state gives the same bytes.
@@ -107,7 +127,11 @@ fn refused(fmu: &Fmu, bytes: &[u8], fragment: &str) {
     let (status, state) = fmu.deserialize(bytes);
     assert_eq!(status, ERROR, "accepted a damaged buffer ({fragment})");
     assert!(state.is_null());
-    assert!(fmu.logged(&["fmi2DeSerializeFMUstate", fragment]), "{fragment}: {:?}", fmu.messages());
+    assert!(
+        fmu.logged(&["fmi2DeSerializeFMUstate", fragment]),
+        "{fragment}: {:?}",
+        fmu.messages()
+    );
 }
 
 /// Recomputes the trailing CRC, so a deliberate change passes the checksum.
@@ -165,12 +189,23 @@ fn foreign_and_null_state_pointers() {
     assert_eq!(unsafe { fmi2SetFMUstate(fmu.c, p) }, ERROR);
     assert!(fmu.logged(&["not a state of this FMU"]));
     let mut null: *mut std::ffi::c_void = std::ptr::null_mut();
-    assert_eq!(unsafe { fmi2FreeFMUstate(fmu.c, &mut null) }, OK, "freeing NULL is a no-op");
+    assert_eq!(
+        unsafe { fmi2FreeFMUstate(fmu.c, &mut null) },
+        OK,
+        "freeing NULL is a no-op"
+    );
     let saved = fmu.get_state();
     let bytes = fmu.serialize(saved);
     let mut small = vec![0u8; bytes.len() - 1];
     assert_eq!(
-        unsafe { fmi2SerializeFMUstate(fmu.c, saved, small.as_mut_ptr() as *mut ballscrew::fmi::types::fmi2Byte, small.len()) },
+        unsafe {
+            fmi2SerializeFMUstate(
+                fmu.c,
+                saved,
+                small.as_mut_ptr() as *mut ballscrew::fmi::types::fmi2Byte,
+                small.len(),
+            )
+        },
         ERROR
     );
     assert!(fmu.logged(&["too small"]));
@@ -181,5 +216,8 @@ fn foreign_and_null_state_pointers() {
 fn crc32_matches_zlib() {
     assert_eq!(crc32(b""), 0);
     assert_eq!(crc32(b"123456789"), 0xCBF4_3926);
-    assert_eq!(crc32(b"The quick brown fox jumps over the lazy dog"), 0x414F_A339);
+    assert_eq!(
+        crc32(b"The quick brown fox jumps over the lazy dog"),
+        0x414F_A339
+    );
 }

@@ -53,7 +53,13 @@ impl Logger for CallbackLogger {
         // SAFETY: the callback and its environment were given to fmi2Instantiate for this
         // instance's lifetime; all strings are NUL-terminated and outlive the call.
         unsafe {
-            (self.logger)(self.environment, self.name.as_ptr(), to_c(status), category.as_ptr(), message.as_ptr())
+            (self.logger)(
+                self.environment,
+                self.name.as_ptr(),
+                to_c(status),
+                category.as_ptr(),
+                message.as_ptr(),
+            )
         }
     }
 }
@@ -115,7 +121,11 @@ unsafe fn handle<'a>(c: fmi2Component) -> Option<&'a mut Handle> {
 
 /// The panic boundary and error mapping of every instance function: NULL or foreign instance →
 /// fmi2Error; `Err` → [`Instance::report`]; panic → fmi2Fatal and the instance unusable.
-fn with_instance(c: fmi2Component, api: Api, body: impl FnOnce(&mut Instance) -> Result<Status, FmiError>) -> fmi2Status {
+fn with_instance(
+    c: fmi2Component,
+    api: Api,
+    body: impl FnOnce(&mut Instance) -> Result<Status, FmiError>,
+) -> fmi2Status {
     // SAFETY: a non-NULL component is a pointer returned by fmi2Instantiate (FMI contract).
     let Some(h) = (unsafe { handle(c) }) else {
         return fmi2Status::fmi2Error;
@@ -148,7 +158,11 @@ unsafe fn slice<'a, T>(p: *const T, n: usize, what: &'static str) -> Result<&'a 
 }
 
 /// `n` writable elements at `p`; NULL is accepted only for `n == 0`.
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &'static str) -> Result<&'a mut [T], FmiError> {
+unsafe fn slice_mut<'a, T>(
+    p: *mut T,
+    n: usize,
+    what: &'static str,
+) -> Result<&'a mut [T], FmiError> {
     match n {
         0 => Ok(&mut []),
         _ if p.is_null() => Err(FmiError::Null(what)),
@@ -166,12 +180,17 @@ unsafe fn saved<'a>(s: fmi2FMUstate) -> Result<&'a mut SavedState, FmiError> {
     match (s as *mut SavedState).as_mut() {
         None => Err(FmiError::Null("FMUstate")),
         Some(st) if st.tag == STATE_TAG => Ok(st),
-        Some(_) => Err(FmiError::Invalid("FMUstate is not a state of this FMU".into())),
+        Some(_) => Err(FmiError::Invalid(
+            "FMUstate is not a state of this FMU".into(),
+        )),
     }
 }
 
 fn new_state(state: FmuState) -> fmi2FMUstate {
-    Box::into_raw(Box::new(SavedState { tag: STATE_TAG, state })) as fmi2FMUstate
+    Box::into_raw(Box::new(SavedState {
+        tag: STATE_TAG,
+        state,
+    })) as fmi2FMUstate
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -204,7 +223,11 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
             if p.is_null() {
                 return Err(FmiError::Null("categories[i]"));
             }
-            names.push(CStr::from_ptr(p).to_str().map_err(|_| FmiError::Invalid("category is not UTF-8".into()))?);
+            names.push(
+                CStr::from_ptr(p)
+                    .to_str()
+                    .map_err(|_| FmiError::Invalid("category is not UTF-8".into()))?,
+            );
         }
         inst.set_debug_logging(loggingOn != fmi2False, &names)
     })
@@ -283,20 +306,28 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
 ) -> fmi2Status {
     with_instance(c, Api::SetupExperiment, |inst| {
         let tolerance = (toleranceDefined != fmi2False).then_some(tolerance);
-        inst.setup_experiment(tolerance, startTime, (stopTimeDefined != fmi2False).then_some(stopTime))
+        inst.setup_experiment(
+            tolerance,
+            startTime,
+            (stopTimeDefined != fmi2False).then_some(stopTime),
+        )
     })
 }
 
 /// fmi2EnterInitializationMode.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-    with_instance(c, Api::EnterInitializationMode, |inst| inst.enter_initialization_mode())
+    with_instance(c, Api::EnterInitializationMode, |inst| {
+        inst.enter_initialization_mode()
+    })
 }
 
 /// fmi2ExitInitializationMode: builds the model and its equilibrium.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-    with_instance(c, Api::ExitInitializationMode, |inst| inst.exit_initialization_mode())
+    with_instance(c, Api::ExitInitializationMode, |inst| {
+        inst.exit_initialization_mode()
+    })
 }
 
 /// fmi2Terminate.
@@ -316,8 +347,15 @@ pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
 
 /// fmi2GetReal.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> fmi2Status {
-    with_instance(c, Api::GetReal, |inst| inst.get_real(slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?))
+pub unsafe extern "C" fn fmi2GetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    with_instance(c, Api::GetReal, |inst| {
+        inst.get_real(slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?)
+    })
 }
 
 /// fmi2GetInteger.
@@ -328,7 +366,9 @@ pub unsafe extern "C" fn fmi2GetInteger(
     nvr: usize,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    with_instance(c, Api::GetInteger, |inst| inst.get_integer(slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?))
+    with_instance(c, Api::GetInteger, |inst| {
+        inst.get_integer(slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?)
+    })
 }
 
 /// fmi2GetBoolean.
@@ -339,7 +379,9 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     nvr: usize,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    with_instance(c, Api::GetBoolean, |inst| inst.get_boolean(slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?))
+    with_instance(c, Api::GetBoolean, |inst| {
+        inst.get_boolean(slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?)
+    })
 }
 
 /// fmi2GetString: there are no String variables.
@@ -358,8 +400,15 @@ pub unsafe extern "C" fn fmi2GetString(
 
 /// fmi2SetReal: all values are checked before any is applied.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status {
-    with_instance(c, Api::SetReal, |inst| inst.set_real(slice(vr, nvr, "vr")?, slice(value, nvr, "value")?))
+pub unsafe extern "C" fn fmi2SetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    with_instance(c, Api::SetReal, |inst| {
+        inst.set_real(slice(vr, nvr, "vr")?, slice(value, nvr, "value")?)
+    })
 }
 
 /// fmi2SetInteger: all values are checked before any is applied.
@@ -370,7 +419,9 @@ pub unsafe extern "C" fn fmi2SetInteger(
     nvr: usize,
     value: *const fmi2Integer,
 ) -> fmi2Status {
-    with_instance(c, Api::SetInteger, |inst| inst.set_integer(slice(vr, nvr, "vr")?, slice(value, nvr, "value")?))
+    with_instance(c, Api::SetInteger, |inst| {
+        inst.set_integer(slice(vr, nvr, "vr")?, slice(value, nvr, "value")?)
+    })
 }
 
 /// fmi2SetBoolean: all values are checked before any is applied.
@@ -381,7 +432,9 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     nvr: usize,
     value: *const fmi2Boolean,
 ) -> fmi2Status {
-    with_instance(c, Api::SetBoolean, |inst| inst.set_boolean(slice(vr, nvr, "vr")?, slice(value, nvr, "value")?))
+    with_instance(c, Api::SetBoolean, |inst| {
+        inst.set_boolean(slice(vr, nvr, "vr")?, slice(value, nvr, "value")?)
+    })
 }
 
 /// fmi2SetString: there are no String variables.
@@ -403,7 +456,10 @@ pub unsafe extern "C" fn fmi2SetString(
 
 /// fmi2GetFMUstate: a new state, or the given one overwritten.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetFMUstate(
+    c: fmi2Component,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
     with_instance(c, Api::GetFMUstate, |inst| {
         let slot = out(FMUstate, "FMUstate")?;
         let state = inst.get_fmu_state()?;
@@ -419,15 +475,22 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FM
 /// fmi2SetFMUstate.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
-    with_instance(c, Api::SetFMUstate, |inst| inst.set_fmu_state(&saved(FMUstate)?.state))
+    with_instance(c, Api::SetFMUstate, |inst| {
+        inst.set_fmu_state(&saved(FMUstate)?.state)
+    })
 }
 
 /// fmi2FreeFMUstate: frees `*FMUstate` and sets it to NULL (NULL is ignored).
 #[no_mangle]
-pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: fmi2Component,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
     with_instance(c, Api::FreeFMUstate, |inst| {
         inst.free_fmu_state()?;
-        let Some(slot) = FMUstate.as_mut() else { return Ok(Status::Ok) };
+        let Some(slot) = FMUstate.as_mut() else {
+            return Ok(Status::Ok);
+        };
         if slot.is_null() {
             return Ok(Status::Ok);
         }
@@ -441,10 +504,16 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2F
 
 /// fmi2SerializedFMUstateSize.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, FMUstate: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
     with_instance(c, Api::SerializedFMUstateSize, |inst| {
         let size = out(size, "size")?;
-        *size = inst.serialize_fmu_state(Api::SerializedFMUstateSize, &saved(FMUstate)?.state)?.len();
+        *size = inst
+            .serialize_fmu_state(Api::SerializedFMUstateSize, &saved(FMUstate)?.state)?
+            .len();
         Ok(Status::Ok)
     })
 }
@@ -461,7 +530,10 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     with_instance(c, Api::SerializeFMUstate, |inst| {
         let bytes = inst.serialize_fmu_state(Api::SerializeFMUstate, &saved(FMUstate)?.state)?;
         if size < bytes.len() {
-            return Err(FmiError::Invalid(format!("buffer of {size} bytes is too small: {} needed", bytes.len())));
+            return Err(FmiError::Invalid(format!(
+                "buffer of {size} bytes is too small: {} needed",
+                bytes.len()
+            )));
         }
         let buffer = slice_mut(serializedState as *mut u8, bytes.len(), "serializedState")?;
         buffer.copy_from_slice(&bytes);
@@ -499,7 +571,9 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     _dvKnown: *const fmi2Real,
     _dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
-    with_instance(c, Api::GetDirectionalDerivative, |inst| inst.directional_derivative())
+    with_instance(c, Api::GetDirectionalDerivative, |inst| {
+        inst.directional_derivative()
+    })
 }
 
 /// fmi2SetRealInputDerivatives: first derivatives of inputs.
@@ -512,7 +586,11 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     value: *const fmi2Real,
 ) -> fmi2Status {
     with_instance(c, Api::SetRealInputDerivatives, |inst| {
-        inst.set_input_derivatives(slice(vr, nvr, "vr")?, slice(order, nvr, "order")?, slice(value, nvr, "value")?)
+        inst.set_input_derivatives(
+            slice(vr, nvr, "vr")?,
+            slice(order, nvr, "order")?,
+            slice(value, nvr, "value")?,
+        )
     })
 }
 
@@ -526,7 +604,11 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     value: *mut fmi2Real,
 ) -> fmi2Status {
     with_instance(c, Api::GetRealOutputDerivatives, |inst| {
-        inst.get_output_derivatives(slice(vr, nvr, "vr")?, slice(order, nvr, "order")?, slice_mut(value, nvr, "value")?)
+        inst.get_output_derivatives(
+            slice(vr, nvr, "vr")?,
+            slice(order, nvr, "order")?,
+            slice_mut(value, nvr, "value")?,
+        )
     })
 }
 
@@ -541,7 +623,9 @@ pub unsafe extern "C" fn fmi2DoStep(
     communicationStepSize: fmi2Real,
     _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
-    with_instance(c, Api::DoStep, |inst| inst.do_step(currentCommunicationPoint, communicationStepSize))
+    with_instance(c, Api::DoStep, |inst| {
+        inst.do_step(currentCommunicationPoint, communicationStepSize)
+    })
 }
 
 /// fmi2CancelStep: steps are synchronous, so there is nothing to cancel (error).
@@ -552,7 +636,11 @@ pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
 
 /// fmi2GetStatus: fmi2DoStepStatus only (always fmi2OK).
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, s: c_int, value: *mut fmi2Status) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetStatus(
+    c: fmi2Component,
+    s: c_int,
+    value: *mut fmi2Status,
+) -> fmi2Status {
     with_instance(c, Api::GetStatus, |inst| {
         let value = out(value, "value")?;
         *value = to_c(inst.status(s)?);
@@ -562,7 +650,11 @@ pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, s: c_int, value: *mut f
 
 /// fmi2GetRealStatus: fmi2LastSuccessfulTime.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: c_int, value: *mut fmi2Real) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetRealStatus(
+    c: fmi2Component,
+    s: c_int,
+    value: *mut fmi2Real,
+) -> fmi2Status {
     with_instance(c, Api::GetRealStatus, |inst| {
         let value = out(value, "value")?;
         *value = inst.real_status(s)?;
@@ -572,7 +664,11 @@ pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: c_int, value: *m
 
 /// fmi2GetIntegerStatus: none available (error).
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, s: c_int, value: *mut fmi2Integer) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: fmi2Component,
+    s: c_int,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
     with_instance(c, Api::GetIntegerStatus, |inst| {
         out(value, "value")?;
         inst.no_status(Api::GetIntegerStatus, s)
@@ -581,7 +677,11 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, s: c_int, value:
 
 /// fmi2GetBooleanStatus: fmi2Terminated (always false).
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: c_int, value: *mut fmi2Boolean) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: fmi2Component,
+    s: c_int,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
     with_instance(c, Api::GetBooleanStatus, |inst| {
         let value = out(value, "value")?;
         *value = inst.boolean_status(s)? as fmi2Boolean;
@@ -591,7 +691,11 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: c_int, value:
 
 /// fmi2GetStringStatus: none available (error).
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: c_int, value: *mut fmi2String) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    c: fmi2Component,
+    s: c_int,
+    value: *mut fmi2String,
+) -> fmi2Status {
     with_instance(c, Api::GetStringStatus, |inst| {
         out(value, "value")?;
         inst.no_status(Api::GetStringStatus, s)
@@ -601,8 +705,8 @@ pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: c_int, value: 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use std::rc::Rc;
     use std::cell::RefCell;
+    use std::rc::Rc;
 
     struct Recorder(Rc<RefCell<Vec<(Status, String)>>>);
 
@@ -617,15 +721,30 @@ mod tests {
         install_panic_hook();
         let messages = Rc::new(RefCell::new(Vec::new()));
         let instance = Instance::new("p", Box::new(Recorder(messages.clone())), false);
-        let c = Box::into_raw(Box::new(Handle { tag: INSTANCE_TAG, instance })) as fmi2Component;
+        let c = Box::into_raw(Box::new(Handle {
+            tag: INSTANCE_TAG,
+            instance,
+        })) as fmi2Component;
         let status = with_instance(c, Api::DoStep, |_| panic!("boom in the model"));
         assert_eq!(status, fmi2Status::fmi2Fatal);
         let logged = messages.borrow().last().cloned().unwrap();
         assert_eq!(logged.0, Status::Fatal);
-        assert!(logged.1.contains("fmi2DoStep: internal error") && logged.1.contains("boom in the model"), "{logged:?}");
+        assert!(
+            logged.1.contains("fmi2DoStep: internal error")
+                && logged.1.contains("boom in the model"),
+            "{logged:?}"
+        );
         // Everything but FreeInstance is refused from now on.
-        assert_eq!(unsafe { fmi2EnterInitializationMode(c) }, fmi2Status::fmi2Error);
-        assert!(messages.borrow().last().unwrap().1.contains("called in state Fatal"));
+        assert_eq!(
+            unsafe { fmi2EnterInitializationMode(c) },
+            fmi2Status::fmi2Error
+        );
+        assert!(messages
+            .borrow()
+            .last()
+            .unwrap()
+            .1
+            .contains("called in state Fatal"));
         unsafe { fmi2FreeInstance(c) };
     }
 }

@@ -67,17 +67,31 @@ impl Phase {
     /// Inverse of [`Phase::code`]; `Fatal` is never saved.
     pub(crate) fn from_code(code: u8) -> Option<Phase> {
         use Phase::*;
-        [Instantiated, InitializationMode, StepComplete, StepFailed, Terminated].get(code as usize).copied()
+        [
+            Instantiated,
+            InitializationMode,
+            StepComplete,
+            StepFailed,
+            Terminated,
+        ]
+        .get(code as usize)
+        .copied()
     }
 }
 
 /// Log categories (the modelDescription's LogCategories), with descriptions.
 pub const LOG_CATEGORIES: [(&str, &str); 6] = [
-    ("logEvents", "lifecycle events: instantiation, initialization, termination, reset, state restore"),
+    (
+        "logEvents",
+        "lifecycle events: instantiation, initialization, termination, reset, state restore",
+    ),
     ("logStatusWarning", "warnings, e.g. p_max exceeding p_limit"),
     ("logStatusDiscard", "failed integration steps (fmi2Discard)"),
     ("logStatusError", "refused calls (fmi2Error); always logged"),
-    ("logStatusFatal", "internal failures (fmi2Fatal); always logged"),
+    (
+        "logStatusFatal",
+        "internal failures (fmi2Fatal); always logged",
+    ),
     ("logAll", "all of the above"),
 ];
 
@@ -146,7 +160,13 @@ pub enum Api {
 }
 
 use Phase::{InitializationMode, Instantiated, StepComplete, StepFailed, Terminated};
-const ALIVE: &[Phase] = &[Instantiated, InitializationMode, StepComplete, StepFailed, Terminated];
+const ALIVE: &[Phase] = &[
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    StepFailed,
+    Terminated,
+];
 const READABLE: &[Phase] = &[InitializationMode, StepComplete, StepFailed, Terminated];
 const SETTABLE: &[Phase] = &[Instantiated, InitializationMode, StepComplete];
 const AFTER_STEP: &[Phase] = &[StepComplete, StepFailed, Terminated];
@@ -194,14 +214,24 @@ impl Api {
     pub fn allowed(self) -> &'static [Phase] {
         use Api::*;
         match self {
-            SetDebugLogging | Reset | GetFMUstate | SetFMUstate | FreeFMUstate | SerializedFMUstateSize
-            | SerializeFMUstate | DeSerializeFMUstate => ALIVE,
+            SetDebugLogging
+            | Reset
+            | GetFMUstate
+            | SetFMUstate
+            | FreeFMUstate
+            | SerializedFMUstateSize
+            | SerializeFMUstate
+            | DeSerializeFMUstate => ALIVE,
             SetupExperiment | EnterInitializationMode => &[Instantiated],
             ExitInitializationMode => &[InitializationMode],
             Terminate => &[StepComplete, StepFailed],
             GetReal | GetInteger | GetBoolean | GetString | GetDirectionalDerivative => READABLE,
             SetReal | SetInteger | SetBoolean | SetString | SetRealInputDerivatives => SETTABLE,
-            GetRealOutputDerivatives | GetStatus | GetRealStatus | GetIntegerStatus | GetBooleanStatus
+            GetRealOutputDerivatives
+            | GetStatus
+            | GetRealStatus
+            | GetIntegerStatus
+            | GetBooleanStatus
             | GetStringStatus => AFTER_STEP,
             DoStep => &[StepComplete],
             // Steps are never asynchronous, so there is never a step to cancel.
@@ -356,9 +386,17 @@ pub struct Instance {
 impl Instance {
     /// A new instance in phase `Instantiated` with the start values.
     pub fn new(name: &str, logger: Box<dyn Logger>, logging_on: bool) -> Self {
-        let instance =
-            Instance { name: name.to_string(), logger, log_on: [logging_on, true, true, true, true], core: Core::new() };
-        instance.log_event(&format!("instantiated `{}`, GUID {}", instance.name, super::guid()));
+        let instance = Instance {
+            name: name.to_string(),
+            logger,
+            log_on: [logging_on, true, true, true, true],
+            core: Core::new(),
+        };
+        instance.log_event(&format!(
+            "instantiated `{}`, GUID {}",
+            instance.name,
+            super::guid()
+        ));
         instance
     }
 
@@ -391,7 +429,11 @@ impl Instance {
     /// The one place where a refused call becomes a logger message: returns its status.
     pub fn report(&self, api: Api, error: &FmiError) -> Status {
         let status = error.status();
-        let category = if status == Status::Discard { Category::Discard } else { Category::Error };
+        let category = if status == Status::Discard {
+            Category::Discard
+        } else {
+            Category::Error
+        };
         match error {
             FmiError::IllegalCall { .. } => self.log(status, category, &error.to_string()),
             _ => self.log(status, category, &format!("{}: {error}", api.name())),
@@ -402,20 +444,34 @@ impl Instance {
     /// Marks the instance unusable after a panic inside `api` and logs why.
     pub fn set_fatal(&mut self, api: Api, why: &str) {
         self.core.phase = Phase::Fatal;
-        self.log(Status::Fatal, Category::Fatal, &format!("{}: internal error: {why}; the instance is unusable", api.name()));
+        self.log(
+            Status::Fatal,
+            Category::Fatal,
+            &format!(
+                "{}: internal error: {why}; the instance is unusable",
+                api.name()
+            ),
+        );
     }
 
     fn require(&self, api: Api) -> Result<(), FmiError> {
         if api.allowed().contains(&self.core.phase) {
             Ok(())
         } else {
-            Err(FmiError::IllegalCall { api, phase: self.core.phase })
+            Err(FmiError::IllegalCall {
+                api,
+                phase: self.core.phase,
+            })
         }
     }
 
     /// fmi2SetDebugLogging: switches the listed categories (all if none listed) on or off.
     /// Errors and fatal messages are always logged.
-    pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[&str]) -> Result<Status, FmiError> {
+    pub fn set_debug_logging(
+        &mut self,
+        logging_on: bool,
+        categories: &[&str],
+    ) -> Result<Status, FmiError> {
         let mut log_on = self.log_on;
         if categories.is_empty() {
             log_on = [logging_on; 5];
@@ -426,7 +482,10 @@ impl Instance {
                 Some(i) => log_on[i] = logging_on,
                 None => {
                     let known: Vec<&str> = LOG_CATEGORIES.iter().map(|c| c.0).collect();
-                    return invalid(format!("unknown log category `{name}` (known: {})", known.join(", ")));
+                    return invalid(format!(
+                        "unknown log category `{name}` (known: {})",
+                        known.join(", ")
+                    ));
                 }
             }
         }
@@ -436,14 +495,21 @@ impl Instance {
 
     /// fmi2SetupExperiment: start and stop time. The tolerance is not used: the solver's
     /// `rel_tol` and `abs_tol` parameters govern the integration.
-    pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Result<Status, FmiError> {
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Result<Status, FmiError> {
         self.require(Api::SetupExperiment)?;
         if !start.is_finite() {
             return invalid(format!("startTime = {start} s is not finite"));
         }
         if let Some(stop) = stop {
             if !(stop.is_finite() && stop >= start) {
-                return invalid(format!("stopTime = {stop} s must be finite and >= startTime = {start} s"));
+                return invalid(format!(
+                    "stopTime = {stop} s must be finite and >= startTime = {start} s"
+                ));
             }
         }
         if let Some(tol) = tolerance {
@@ -541,13 +607,21 @@ impl Instance {
 
     /// Current time (s): the simulation's, or the start time before there is one.
     pub fn time(&self) -> f64 {
-        self.core.sim.as_ref().map_or(self.core.start_time, Simulation::time)
+        self.core
+            .sim
+            .as_ref()
+            .map_or(self.core.start_time, Simulation::time)
     }
 
     fn variable(vr: u32, kind: Kind) -> Result<&'static Variable, FmiError> {
         let var = by_vr(vr).ok_or(FmiError::BadValueReference(vr))?;
         if var.kind() != kind {
-            return Err(FmiError::WrongType { name: var.name, vr, actual: var.kind(), expected: kind });
+            return Err(FmiError::WrongType {
+                name: var.name,
+                vr,
+                actual: var.kind(),
+                expected: kind,
+            });
         }
         Ok(var)
     }
@@ -568,7 +642,13 @@ impl Instance {
         })
     }
 
-    fn get_values(&mut self, api: Api, kind: Kind, vrs: &[u32], mut put: impl FnMut(usize, Value)) -> Result<Status, FmiError> {
+    fn get_values(
+        &mut self,
+        api: Api,
+        kind: Kind,
+        vrs: &[u32],
+        mut put: impl FnMut(usize, Value),
+    ) -> Result<Status, FmiError> {
         self.require(api)?;
         for (i, &vr) in vrs.iter().enumerate() {
             let var = Self::variable(vr, kind)?;
@@ -611,13 +691,22 @@ impl Instance {
             None => Ok(Status::Ok),
             Some(&vr) => match by_vr(vr) {
                 None => Err(FmiError::BadValueReference(vr)),
-                Some(var) => invalid(format!("variable `{}` (value reference {vr}) is not a String", var.name)),
+                Some(var) => invalid(format!(
+                    "variable `{}` (value reference {vr}) is not a String",
+                    var.name
+                )),
             },
         }
     }
 
     /// Checks every value first, then applies them all, so a refused element changes nothing.
-    fn set_values(&mut self, api: Api, kind: Kind, vrs: &[u32], value_at: impl Fn(usize) -> Value) -> Result<Status, FmiError> {
+    fn set_values(
+        &mut self,
+        api: Api,
+        kind: Kind,
+        vrs: &[u32],
+        value_at: impl Fn(usize) -> Value,
+    ) -> Result<Status, FmiError> {
         self.require(api)?;
         let running = self.core.phase == Phase::StepComplete;
         let mut params = None::<Params>;
@@ -627,15 +716,26 @@ impl Instance {
             let var = Self::variable(vr, kind)?;
             match var.causality {
                 Causality::Parameter | Causality::Input => {}
-                causality => return Err(FmiError::NotSettable { name: var.name, causality }),
+                causality => {
+                    return Err(FmiError::NotSettable {
+                        name: var.name,
+                        causality,
+                    })
+                }
             }
-            if running && var.causality == Causality::Parameter && var.variability == Variability::Fixed {
+            if running
+                && var.causality == Causality::Parameter
+                && var.variability == Variability::Fixed
+            {
                 return Err(FmiError::Fixed(var.name));
             }
             let value = value_at(k);
             if let Value::Real(x) = value {
                 if !x.is_finite() {
-                    return Err(FmiError::NonFinite { name: var.name, value: x });
+                    return Err(FmiError::NonFinite {
+                        name: var.name,
+                        value: x,
+                    });
                 }
             }
             if let (Access::Input(i), Value::Real(x)) = (var.access, value) {
@@ -685,12 +785,16 @@ impl Instance {
 
     /// fmi2SetInteger.
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<Status, FmiError> {
-        self.set_values(Api::SetInteger, Kind::Integer, vrs, |i| Value::Integer(values[i]))
+        self.set_values(Api::SetInteger, Kind::Integer, vrs, |i| {
+            Value::Integer(values[i])
+        })
     }
 
     /// fmi2SetBoolean (any non-zero fmi2Boolean is true).
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Result<Status, FmiError> {
-        self.set_values(Api::SetBoolean, Kind::Boolean, vrs, |i| Value::Boolean(values[i] != 0))
+        self.set_values(Api::SetBoolean, Kind::Boolean, vrs, |i| {
+            Value::Boolean(values[i] != 0)
+        })
     }
 
     fn input_index(vr: u32) -> Result<(usize, &'static str), FmiError> {
@@ -705,19 +809,29 @@ impl Instance {
         if order == 1 {
             Ok(())
         } else {
-            invalid(format!("derivative order {order} of `{name}` is not supported (only order 1)"))
+            invalid(format!(
+                "derivative order {order} of `{name}` is not supported (only order 1)"
+            ))
         }
     }
 
     /// fmi2SetRealInputDerivatives: first derivatives only; the inputs are then extrapolated
     /// linearly inside the following steps, until the input is set again.
-    pub fn set_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Result<Status, FmiError> {
+    pub fn set_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> Result<Status, FmiError> {
         self.require(Api::SetRealInputDerivatives)?;
         for (k, &vr) in vrs.iter().enumerate() {
             let (_, name) = Self::input_index(vr)?;
             Self::check_order(orders[k], name)?;
             if !values[k].is_finite() {
-                return Err(FmiError::NonFinite { name, value: values[k] });
+                return Err(FmiError::NonFinite {
+                    name,
+                    value: values[k],
+                });
             }
         }
         let running = self.core.phase == Phase::StepComplete;
@@ -735,7 +849,12 @@ impl Instance {
 
     /// fmi2GetRealOutputDerivatives, order 1: states from the equations of motion, the loads as
     /// ∂F_N/∂q·q̇, Q_max and p_max by a central difference along q̇ over ±10 ns.
-    pub fn get_output_derivatives(&mut self, vrs: &[u32], orders: &[i32], out: &mut [f64]) -> Result<Status, FmiError> {
+    pub fn get_output_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        out: &mut [f64],
+    ) -> Result<Status, FmiError> {
         self.require(Api::GetRealOutputDerivatives)?;
         let sim = self.simulation_mut()?;
         let y = *sim.state();
@@ -776,9 +895,11 @@ impl Instance {
     /// co-simulation master asks for (outputs by inputs) would be zero.
     pub fn directional_derivative(&mut self) -> Result<Status, FmiError> {
         self.require(Api::GetDirectionalDerivative)?;
-        invalid("directional derivatives are not provided (providesDirectionalDerivative=\"false\"); \
+        invalid(
+            "directional derivatives are not provided (providesDirectionalDerivative=\"false\"); \
                  the outputs do not depend directly on the inputs"
-            .to_string())
+                .to_string(),
+        )
     }
 
     /// fmi2DoStep: integrates from the current time to the next communication point. While all
@@ -787,20 +908,30 @@ impl Instance {
         self.require(Api::DoStep)?;
         let t = self.time();
         if !(current.is_finite() && (current - t).abs() <= time_tolerance(t)) {
-            return invalid(format!("currentCommunicationPoint = {current} s is not the FMU's time {t} s"));
+            return invalid(format!(
+                "currentCommunicationPoint = {current} s is not the FMU's time {t} s"
+            ));
         }
         if !(h > 0.0 && h.is_finite()) {
-            return invalid(format!("communicationStepSize = {h} s must be finite and > 0"));
+            return invalid(format!(
+                "communicationStepSize = {h} s must be finite and > 0"
+            ));
         }
         let core = &mut self.core;
         let uniform = match core.uniform_step {
             Some(h0) => h0 == h,
             None => core.steps == 0,
         };
-        let t_end = if uniform { core.start_time + (core.steps + 1) as f64 * h } else { t + h };
+        let t_end = if uniform {
+            core.start_time + (core.steps + 1) as f64 * h
+        } else {
+            t + h
+        };
         if let Some(stop) = core.stop_time {
             if t_end > stop + time_tolerance(stop) {
-                return invalid(format!("a step to {t_end} s would pass the stop time {stop} s"));
+                return invalid(format!(
+                    "a step to {t_end} s would pass the stop time {stop} s"
+                ));
             }
         }
         let sim = self.simulation_mut()?;
@@ -820,7 +951,9 @@ impl Instance {
         self.require(Api::GetStatus)?;
         match kind {
             0 => Ok(Status::Ok),
-            _ => invalid(format!("status kind {kind} is not available (steps are never pending)")),
+            _ => invalid(format!(
+                "status kind {kind} is not available (steps are never pending)"
+            )),
         }
     }
 
@@ -829,7 +962,9 @@ impl Instance {
         self.require(Api::GetRealStatus)?;
         match kind {
             2 => Ok(self.time()),
-            _ => invalid(format!("status kind {kind} is not a Real status (only fmi2LastSuccessfulTime)")),
+            _ => invalid(format!(
+                "status kind {kind} is not a Real status (only fmi2LastSuccessfulTime)"
+            )),
         }
     }
 
@@ -838,14 +973,19 @@ impl Instance {
         self.require(Api::GetBooleanStatus)?;
         match kind {
             3 => Ok(false),
-            _ => invalid(format!("status kind {kind} is not a Boolean status (only fmi2Terminated)")),
+            _ => invalid(format!(
+                "status kind {kind} is not a Boolean status (only fmi2Terminated)"
+            )),
         }
     }
 
     /// fmi2GetIntegerStatus / fmi2GetStringStatus: none available.
     pub fn no_status(&mut self, api: Api, kind: i32) -> Result<Status, FmiError> {
         self.require(api)?;
-        invalid(format!("status kind {kind} is not available from {}", api.name()))
+        invalid(format!(
+            "status kind {kind} is not available from {}",
+            api.name()
+        ))
     }
 
     /// fmi2CancelStep: steps are synchronous, so this is always an illegal call.
@@ -864,7 +1004,11 @@ impl Instance {
     pub fn set_fmu_state(&mut self, saved: &FmuState) -> Result<Status, FmiError> {
         self.require(Api::SetFMUstate)?;
         self.core = saved.0.clone();
-        self.log_event(&format!("FMU state restored: {} at t = {} s", self.core.phase, self.time()));
+        self.log_event(&format!(
+            "FMU state restored: {} at t = {} s",
+            self.core.phase,
+            self.time()
+        ));
         Ok(Status::Ok)
     }
 
@@ -883,6 +1027,8 @@ impl Instance {
     /// fmi2DeSerializeFMUstate: validates and rebuilds a saved state.
     pub fn deserialize_fmu_state(&self, bytes: &[u8]) -> Result<FmuState, FmiError> {
         self.require(Api::DeSerializeFMUstate)?;
-        state::deserialize(bytes).map(FmuState).map_err(|e| FmiError::Invalid(e.to_string()))
+        state::deserialize(bytes)
+            .map(FmuState)
+            .map_err(|e| FmiError::Invalid(e.to_string()))
     }
 }

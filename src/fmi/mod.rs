@@ -26,7 +26,14 @@ pub fn guid() -> &'static str {
     GUID.get_or_init(|| {
         let hash = fnv1a_128(canonical_table().as_bytes());
         let h = format!("{hash:032x}");
-        format!("{{{}-{}-{}-{}-{}}}", &h[0..8], &h[8..12], &h[12..16], &h[16..20], &h[20..32])
+        format!(
+            "{{{}-{}-{}-{}-{}}}",
+            &h[0..8],
+            &h[8..12],
+            &h[12..16],
+            &h[16..20],
+            &h[20..32]
+        )
     })
 }
 
@@ -57,7 +64,9 @@ pub fn canonical_table() -> String {
 pub fn fnv1a_128(bytes: &[u8]) -> u128 {
     const OFFSET: u128 = 0x6c62272e07bb014262b821756295c58d;
     const PRIME: u128 = 0x0000000001000000000000000000013b;
-    bytes.iter().fold(OFFSET, |h, &b| (h ^ b as u128).wrapping_mul(PRIME))
+    bytes
+        .iter()
+        .fold(OFFSET, |h, &b| (h ^ b as u128).wrapping_mul(PRIME))
 }
 
 /// The modelDescription.xml of the FMU, generated from the variable table.
@@ -66,7 +75,10 @@ pub fn model_description_xml() -> String {
 }
 
 fn escape_html(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
 }
 
 /// documentation/index.html: the equations, the variables (from the table), limits and the

@@ -48,7 +48,9 @@ pub enum StateError {
     #[error("serialized FMU state does not start with the magic bytes BSFMU")]
     Magic,
     /// Written by another format version.
-    #[error("serialized FMU state has format version {0}, this FMU reads version {FORMAT_VERSION}")]
+    #[error(
+        "serialized FMU state has format version {0}, this FMU reads version {FORMAT_VERSION}"
+    )]
     Version(u16),
     /// The length field disagrees with the buffer size.
     #[error("serialized FMU state declares {declared} bytes but {got} were given")]
@@ -59,7 +61,9 @@ pub enum StateError {
         got: usize,
     },
     /// The checksum does not match: the buffer was corrupted.
-    #[error("serialized FMU state is corrupted: CRC-32 {stored:08x} stored, {computed:08x} computed")]
+    #[error(
+        "serialized FMU state is corrupted: CRC-32 {stored:08x} stored, {computed:08x} computed"
+    )]
     Crc {
         /// Stored checksum.
         stored: u32,
@@ -83,7 +87,11 @@ pub fn crc32(bytes: &[u8]) -> u32 {
             let mut c = n as u32;
             let mut k = 0;
             while k < 8 {
-                c = if c & 1 != 0 { 0xEDB8_8320 ^ (c >> 1) } else { c >> 1 };
+                c = if c & 1 != 0 {
+                    0xEDB8_8320 ^ (c >> 1)
+                } else {
+                    c >> 1
+                };
                 k += 1;
             }
             table[n] = c;
@@ -91,7 +99,9 @@ pub fn crc32(bytes: &[u8]) -> u32 {
         }
         table
     };
-    !bytes.iter().fold(!0u32, |c, &b| TABLE[((c ^ b as u32) & 0xFF) as usize] ^ (c >> 8))
+    !bytes.iter().fold(!0u32, |c, &b| {
+        TABLE[((c ^ b as u32) & 0xFF) as usize] ^ (c >> 8)
+    })
 }
 
 struct Writer(Vec<u8>);
@@ -120,7 +130,10 @@ pub fn serialize(core: &Core) -> Vec<u8> {
     w.0.extend_from_slice(&[0; 4]); // length, filled in below
     w.0.extend_from_slice(super::guid().as_bytes());
     w.u8(core.phase.code());
-    for var in VARIABLES.iter().filter(|v| v.causality == Causality::Parameter) {
+    for var in VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::Parameter)
+    {
         match var.access {
             Access::RealParam(get, _) => w.f64(get(&core.params)),
             Access::IntParam(get, _) => w.0.extend_from_slice(&get(&core.params).to_le_bytes()),
@@ -165,7 +178,10 @@ struct Reader<'a> {
 impl Reader<'_> {
     fn take<const N: usize>(&mut self) -> Result<[u8; N], StateError> {
         let end = self.pos + N;
-        let chunk = self.bytes.get(self.pos..end).ok_or(StateError::Truncated { got: self.bytes.len(), expected: end })?;
+        let chunk = self.bytes.get(self.pos..end).ok_or(StateError::Truncated {
+            got: self.bytes.len(),
+            expected: end,
+        })?;
         self.pos = end;
         Ok(chunk.try_into().expect("length checked"))
     }
@@ -176,7 +192,9 @@ impl Reader<'_> {
         match self.u8()? {
             0 => Ok(false),
             1 => Ok(true),
-            b => Err(StateError::Content(format!("{what} flag is {b}, not 0 or 1"))),
+            b => Err(StateError::Content(format!(
+                "{what} flag is {b}, not 0 or 1"
+            ))),
         }
     }
     fn f64(&mut self) -> Result<f64, StateError> {
@@ -210,7 +228,10 @@ pub fn deserialize(bytes: &[u8]) -> Result<Core, StateError> {
         if bytes.len() >= MAGIC.len() && &bytes[..MAGIC.len()] != MAGIC {
             return Err(StateError::Magic);
         }
-        return Err(StateError::Truncated { got: bytes.len(), expected: HEADER + 4 });
+        return Err(StateError::Truncated {
+            got: bytes.len(),
+            expected: HEADER + 4,
+        });
     }
     if &bytes[..5] != MAGIC {
         return Err(StateError::Magic);
@@ -221,10 +242,16 @@ pub fn deserialize(bytes: &[u8]) -> Result<Core, StateError> {
     }
     let declared = u32::from_le_bytes(bytes[7..11].try_into().expect("4 bytes")) as usize;
     if declared > bytes.len() {
-        return Err(StateError::Truncated { got: bytes.len(), expected: declared });
+        return Err(StateError::Truncated {
+            got: bytes.len(),
+            expected: declared,
+        });
     }
     if declared != bytes.len() {
-        return Err(StateError::Length { declared, got: bytes.len() });
+        return Err(StateError::Length {
+            declared,
+            got: bytes.len(),
+        });
     }
     let (body, tail) = bytes.split_at(bytes.len() - 4);
     let stored = u32::from_le_bytes(tail.try_into().expect("4 bytes"));
@@ -236,21 +263,29 @@ pub fn deserialize(bytes: &[u8]) -> Result<Core, StateError> {
     if guid != super::guid().as_bytes() {
         return Err(StateError::Guid(String::from_utf8_lossy(guid).into_owned()));
     }
-    let mut r = Reader { bytes: body, pos: HEADER };
+    let mut r = Reader {
+        bytes: body,
+        pos: HEADER,
+    };
     let code = r.u8()?;
-    let phase = Phase::from_code(code).ok_or_else(|| StateError::Content(format!("phase code {code}")))?;
+    let phase =
+        Phase::from_code(code).ok_or_else(|| StateError::Content(format!("phase code {code}")))?;
     let mut params = Params::default();
-    for var in VARIABLES.iter().filter(|v| v.causality == Causality::Parameter) {
+    for var in VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::Parameter)
+    {
         match var.access {
             Access::RealParam(_, set) => set(&mut params, r.finite(var.name)?),
-            Access::IntParam(_, set) => {
-                set(&mut params, i32::from_le_bytes(r.take()?)).map_err(|e| StateError::Content(e.to_string()))?
-            }
+            Access::IntParam(_, set) => set(&mut params, i32::from_le_bytes(r.take()?))
+                .map_err(|e| StateError::Content(e.to_string()))?,
             Access::BoolParam(_, set) => set(&mut params, r.flag(var.name)?),
             _ => unreachable!("parameters are stored in Params"),
         }
     }
-    params.validate().map_err(|e| StateError::Content(e.to_string()))?;
+    params
+        .validate()
+        .map_err(|e| StateError::Content(e.to_string()))?;
     let inputs = r.finites::<5>("input")?;
     let input_rates = r.finites::<5>("input derivative")?;
     let start_time = r.finite("start time")?;
@@ -275,14 +310,24 @@ pub fn deserialize(bytes: &[u8]) -> Result<Core, StateError> {
         None
     };
     if r.pos != body.len() {
-        return Err(StateError::Content(format!("{} unexpected bytes after the last field", body.len() - r.pos)));
+        return Err(StateError::Content(format!(
+            "{} unexpected bytes after the last field",
+            body.len() - r.pos
+        )));
     }
-    let needs_sim = matches!(phase, Phase::StepComplete | Phase::StepFailed | Phase::Terminated);
+    let needs_sim = matches!(
+        phase,
+        Phase::StepComplete | Phase::StepFailed | Phase::Terminated
+    );
     if needs_sim && sim.is_none() {
-        return Err(StateError::Content(format!("phase {phase} without a simulation")));
+        return Err(StateError::Content(format!(
+            "phase {phase} without a simulation"
+        )));
     }
     if phase == Phase::Instantiated && sim.is_some() {
-        return Err(StateError::Content("phase Instantiated with a simulation".into()));
+        return Err(StateError::Content(
+            "phase Instantiated with a simulation".into(),
+        ));
     }
     Ok(Core {
         phase,

@@ -1,7 +1,12 @@
 //! The C types of the FMI 2.0 API (fmi2TypesPlatform.h, fmi2FunctionTypes.h), as the importer
 //! passes them. Enumerations that come *from* C are taken as plain `c_int` and checked, so an
 //! out-of-range value is an error instead of undefined behaviour.
-#![allow(non_camel_case_types, non_snake_case, non_upper_case_globals, missing_docs)]
+#![allow(
+    non_camel_case_types,
+    non_snake_case,
+    non_upper_case_globals,
+    missing_docs
+)]
 
 use std::ffi::{c_char, c_int, c_uint, c_void};
 

@@ -67,7 +67,10 @@ pub enum Access {
     /// A Real field of [`Params`].
     RealParam(fn(&Params) -> f64, fn(&mut Params, f64)),
     /// An Integer field of [`Params`]; the setter checks codes.
-    IntParam(fn(&Params) -> i32, fn(&mut Params, i32) -> Result<(), ParamError>),
+    IntParam(
+        fn(&Params) -> i32,
+        fn(&mut Params, i32) -> Result<(), ParamError>,
+    ),
     /// A Boolean field of [`Params`].
     BoolParam(fn(&Params) -> bool, fn(&mut Params, bool)),
     /// Input i: 0 = F_x … 4 = M_y.
@@ -165,7 +168,17 @@ const fn var(
         Parameter => Some(Initial::Exact),
         CalculatedParameter | Output => Some(Initial::Calculated),
     };
-    Variable { name, vr, causality, variability, initial, unit, display_unit, description, access }
+    Variable {
+        name,
+        vr,
+        causality,
+        variability,
+        initial,
+        unit,
+        display_unit,
+        description,
+        access,
+    }
 }
 
 /// A Real parameter stored in the `Params` field of the same name.
@@ -187,14 +200,32 @@ macro_rules! real_param {
 /// A start value, `Params::start[$i]`.
 macro_rules! start_param {
     ($vr:expr, $name:expr, $i:expr, $unit:expr, $disp:expr, $desc:expr) => {
-        var($name, $vr, Parameter, Fixed, $unit, $disp, $desc, Access::RealParam(|p| p.start[$i], |p, v| p.start[$i] = v))
+        var(
+            $name,
+            $vr,
+            Parameter,
+            Fixed,
+            $unit,
+            $disp,
+            $desc,
+            Access::RealParam(|p| p.start[$i], |p, v| p.start[$i] = v),
+        )
     };
 }
 
 /// A calculated parameter read from `Derived`.
 macro_rules! derived {
     ($vr:expr, $name:expr, $var:expr, $unit:expr, $disp:expr, $desc:expr, |$d:ident| $get:expr) => {
-        var($name, $vr, CalculatedParameter, $var, $unit, $disp, $desc, Access::Derived(|$d| $get))
+        var(
+            $name,
+            $vr,
+            CalculatedParameter,
+            $var,
+            $unit,
+            $disp,
+            $desc,
+            Access::Derived(|$d| $get),
+        )
     };
 }
 
@@ -312,7 +343,10 @@ const TABLE: [Variable; 79] = [
 const _: () = {
     let mut i = 0;
     while i < TABLE.len() {
-        assert!(TABLE[i].vr as usize == i, "value references must equal table positions");
+        assert!(
+            TABLE[i].vr as usize == i,
+            "value references must equal table positions"
+        );
         i += 1;
     }
 };

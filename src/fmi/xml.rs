@@ -24,22 +24,82 @@ const fn base(kg: i32, m: i32, s: i32, rad: i32) -> Option<[i32; 8]> {
 
 /// Every unit the variables use.
 pub const UNITS: &[Unit] = &[
-    Unit { name: "m", base: base(0, 1, 0, 0), display: &[("mm", 1e3), ("um", 1e6)] },
-    Unit { name: "rad", base: base(0, 0, 0, 1), display: &[("deg", 57.29577951308232)] },
-    Unit { name: "N", base: base(1, 1, -2, 0), display: &[] },
-    Unit { name: "N.m", base: base(1, 2, -2, 0), display: &[] },
-    Unit { name: "kg", base: base(1, 0, 0, 0), display: &[] },
-    Unit { name: "kg.m2", base: base(1, 2, 0, 0), display: &[] },
-    Unit { name: "s", base: base(0, 0, 1, 0), display: &[("ms", 1e3)] },
-    Unit { name: "Pa", base: base(1, -1, -2, 0), display: &[("MPa", 1e-6), ("GPa", 1e-9)] },
-    Unit { name: "Hz", base: base(0, 0, -1, 0), display: &[("kHz", 1e-3)] },
+    Unit {
+        name: "m",
+        base: base(0, 1, 0, 0),
+        display: &[("mm", 1e3), ("um", 1e6)],
+    },
+    Unit {
+        name: "rad",
+        base: base(0, 0, 0, 1),
+        display: &[("deg", 57.29577951308232)],
+    },
+    Unit {
+        name: "N",
+        base: base(1, 1, -2, 0),
+        display: &[],
+    },
+    Unit {
+        name: "N.m",
+        base: base(1, 2, -2, 0),
+        display: &[],
+    },
+    Unit {
+        name: "kg",
+        base: base(1, 0, 0, 0),
+        display: &[],
+    },
+    Unit {
+        name: "kg.m2",
+        base: base(1, 2, 0, 0),
+        display: &[],
+    },
+    Unit {
+        name: "s",
+        base: base(0, 0, 1, 0),
+        display: &[("ms", 1e3)],
+    },
+    Unit {
+        name: "Pa",
+        base: base(1, -1, -2, 0),
+        display: &[("MPa", 1e-6), ("GPa", 1e-9)],
+    },
+    Unit {
+        name: "Hz",
+        base: base(0, 0, -1, 0),
+        display: &[("kHz", 1e-3)],
+    },
     // The Hertz constant has m^-0.5: not expressible with integer exponents.
-    Unit { name: "N/m1.5", base: None, display: &[] },
-    Unit { name: "N.s/m", base: base(1, 0, -1, 0), display: &[] },
-    Unit { name: "N.m.s/rad", base: base(1, 2, -1, -1), display: &[] },
-    Unit { name: "m/s", base: base(0, 1, -1, 0), display: &[] },
-    Unit { name: "rad/s", base: base(0, 0, -1, 1), display: &[("rpm", 9.549296585513721)] },
-    Unit { name: "m/s2", base: base(0, 1, -2, 0), display: &[] },
+    Unit {
+        name: "N/m1.5",
+        base: None,
+        display: &[],
+    },
+    Unit {
+        name: "N.s/m",
+        base: base(1, 0, -1, 0),
+        display: &[],
+    },
+    Unit {
+        name: "N.m.s/rad",
+        base: base(1, 2, -1, -1),
+        display: &[],
+    },
+    Unit {
+        name: "m/s",
+        base: base(0, 1, -1, 0),
+        display: &[],
+    },
+    Unit {
+        name: "rad/s",
+        base: base(0, 0, -1, 1),
+        display: &[("rpm", 9.549296585513721)],
+    },
+    Unit {
+        name: "m/s2",
+        base: base(0, 1, -2, 0),
+        display: &[],
+    },
 ];
 
 /// Shortest round-trip decimal form of a double, valid as xs:double.
@@ -139,68 +199,78 @@ fn scalar_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
 
 fn unit_definitions(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     const BASE_NAMES: [&str; 8] = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"];
-    w.create_element("UnitDefinitions").write_inner_content(|w| {
-        for unit in UNITS {
-            let element = w.create_element("Unit").with_attribute(("name", unit.name));
-            if unit.base.is_none() && unit.display.is_empty() {
-                element.write_empty()?;
-                continue;
+    w.create_element("UnitDefinitions")
+        .write_inner_content(|w| {
+            for unit in UNITS {
+                let element = w.create_element("Unit").with_attribute(("name", unit.name));
+                if unit.base.is_none() && unit.display.is_empty() {
+                    element.write_empty()?;
+                    continue;
+                }
+                element.write_inner_content(|w| {
+                    if let Some(exponents) = unit.base {
+                        let values: Vec<(&str, String)> = BASE_NAMES
+                            .iter()
+                            .zip(exponents)
+                            .filter(|(_, e)| *e != 0)
+                            .map(|(n, e)| (*n, e.to_string()))
+                            .collect();
+                        w.create_element("BaseUnit")
+                            .with_attributes(values.iter().map(|(n, e)| (*n, e.as_str())))
+                            .write_empty()?;
+                    }
+                    for (name, factor) in unit.display {
+                        let factor = format_real(*factor);
+                        w.create_element("DisplayUnit")
+                            .with_attribute(("name", *name))
+                            .with_attribute(("factor", factor.as_str()))
+                            .write_empty()?;
+                    }
+                    Ok(())
+                })?;
             }
-            element.write_inner_content(|w| {
-                if let Some(exponents) = unit.base {
-                    let values: Vec<(&str, String)> = BASE_NAMES
-                        .iter()
-                        .zip(exponents)
-                        .filter(|(_, e)| *e != 0)
-                        .map(|(n, e)| (*n, e.to_string()))
-                        .collect();
-                    w.create_element("BaseUnit")
-                        .with_attributes(values.iter().map(|(n, e)| (*n, e.as_str())))
-                        .write_empty()?;
-                }
-                for (name, factor) in unit.display {
-                    let factor = format_real(*factor);
-                    w.create_element("DisplayUnit")
-                        .with_attribute(("name", *name))
-                        .with_attribute(("factor", factor.as_str()))
-                        .write_empty()?;
-                }
-                Ok(())
-            })?;
-        }
-        Ok(())
-    })?;
+            Ok(())
+        })?;
     Ok(())
 }
 
 fn model_structure(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     // ModelVariables indices are 1-based positions in the table.
     let index = |v: &Variable| (v.vr + 1).to_string();
-    w.create_element("ModelStructure").write_inner_content(|w| {
-        w.create_element("Outputs").write_inner_content(|w| {
-            // No output depends directly on an input: inputs act only through the integration.
-            for v in VARIABLES.iter().filter(|v| v.causality == Causality::Output) {
-                let i = index(v);
-                w.create_element("Unknown")
-                    .with_attribute(("index", i.as_str()))
-                    .with_attribute(("dependencies", ""))
-                    .write_empty()?;
-            }
+    w.create_element("ModelStructure")
+        .write_inner_content(|w| {
+            w.create_element("Outputs").write_inner_content(|w| {
+                // No output depends directly on an input: inputs act only through the integration.
+                for v in VARIABLES
+                    .iter()
+                    .filter(|v| v.causality == Causality::Output)
+                {
+                    let i = index(v);
+                    w.create_element("Unknown")
+                        .with_attribute(("index", i.as_str()))
+                        .with_attribute(("dependencies", ""))
+                        .write_empty()?;
+                }
+                Ok(())
+            })?;
+            w.create_element("InitialUnknowns")
+                .write_inner_content(|w| {
+                    // Dependencies left out: each may depend on every parameter.
+                    for v in VARIABLES.iter().filter(|v| {
+                        matches!(
+                            v.causality,
+                            Causality::Output | Causality::CalculatedParameter
+                        ) && v.initial == Some(Initial::Calculated)
+                    }) {
+                        let i = index(v);
+                        w.create_element("Unknown")
+                            .with_attribute(("index", i.as_str()))
+                            .write_empty()?;
+                    }
+                    Ok(())
+                })?;
             Ok(())
         })?;
-        w.create_element("InitialUnknowns").write_inner_content(|w| {
-            // Dependencies left out: each may depend on every parameter.
-            for v in VARIABLES.iter().filter(|v| {
-                matches!(v.causality, Causality::Output | Causality::CalculatedParameter)
-                    && v.initial == Some(Initial::Calculated)
-            }) {
-                let i = index(v);
-                w.create_element("Unknown").with_attribute(("index", i.as_str())).write_empty()?;
-            }
-            Ok(())
-        })?;
-        Ok(())
-    })?;
     Ok(())
 }
 
@@ -240,19 +310,23 @@ fn write(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
                 }
                 Ok(())
             })?;
-            let (start, stop, step) =
-                (format_real(DEFAULT_START_TIME), format_real(DEFAULT_STOP_TIME), format_real(DEFAULT_STEP_SIZE));
+            let (start, stop, step) = (
+                format_real(DEFAULT_START_TIME),
+                format_real(DEFAULT_STOP_TIME),
+                format_real(DEFAULT_STEP_SIZE),
+            );
             w.create_element("DefaultExperiment")
                 .with_attribute(("startTime", start.as_str()))
                 .with_attribute(("stopTime", stop.as_str()))
                 .with_attribute(("stepSize", step.as_str()))
                 .write_empty()?;
-            w.create_element("ModelVariables").write_inner_content(|w| {
-                for v in VARIABLES.iter() {
-                    scalar_variable(w, v)?;
-                }
-                Ok(())
-            })?;
+            w.create_element("ModelVariables")
+                .write_inner_content(|w| {
+                    for v in VARIABLES.iter() {
+                        scalar_variable(w, v)?;
+                    }
+                    Ok(())
+                })?;
             model_structure(w)
         })?;
     Ok(())

@@ -131,7 +131,9 @@ pub fn mode_index(model: &Model, mode: TargetMode) -> usize {
         let total: f64 = (0..5).map(|i| mass[i] * phi[i] * phi[i]).sum();
         mass[c] * phi[c] * phi[c] / total
     };
-    (0..5).max_by(|&a, &b| share(a).total_cmp(&share(b))).unwrap_or(0)
+    (0..5)
+        .max_by(|&a, &b| share(a).total_cmp(&share(b)))
+        .unwrap_or(0)
 }
 
 /// Preload deflection δ0 (m) and contact angle at preload (rad) of a model.
@@ -144,12 +146,21 @@ pub fn preload_geometry(model: &Model) -> (f64, f64) {
 }
 
 /// Finds the stiffness factor that puts `mode` at `target_hz`, and checks the result's validity.
-pub fn calibrate(params: &Params, mode: TargetMode, target_hz: f64, limits: &Limits) -> Result<Calibration, CalibrationError> {
+pub fn calibrate(
+    params: &Params,
+    mode: TargetMode,
+    target_hz: f64,
+    limits: &Limits,
+) -> Result<Calibration, CalibrationError> {
     if !(target_hz.is_finite() && target_hz > 0.0) {
         return Err(CalibrationError::Target(target_hz));
     }
     let base = Model::new(params.clone())?;
-    let refuse = |reason: String| CalibrationError::Refused { mode: mode.name(), target_hz, reason };
+    let refuse = |reason: String| CalibrationError::Refused {
+        mode: mode.name(),
+        target_hz,
+        reason,
+    };
     let mut evaluations = 0usize;
     let mut eval = |ln_s: f64| -> Result<(f64, Model), ModelError> {
         evaluations += 1;
@@ -191,7 +202,9 @@ pub fn calibrate(params: &Params, mode: TargetMode, target_hz: f64, limits: &Lim
     while ga.signum() == gb.signum() {
         expand += 1;
         if expand > 60 {
-            return Err(refuse("no stiffness factor brackets the target (the frequency does not reach it)".into()));
+            return Err(refuse(
+                "no stiffness factor brackets the target (the frequency does not reach it)".into(),
+            ));
         }
         // f grows with s: move the end that is on the wrong side.
         if ga > 0.0 {
@@ -243,7 +256,12 @@ pub fn calibrate(params: &Params, mode: TargetMode, target_hz: f64, limits: &Lim
 /// The smallest stiffness factor whose model satisfies the limits, and its frequency of `mode`,
 /// by bisection in ln s between an invalid point at or below `ln_low` and a valid one above it.
 /// (Softening raises δ0 and the contact angle, so validity is monotone in s.)
-fn validity_boundary(params: &Params, mode: TargetMode, limits: &Limits, ln_low: f64) -> Option<(f64, f64)> {
+fn validity_boundary(
+    params: &Params,
+    mode: TargetMode,
+    limits: &Limits,
+    ln_low: f64,
+) -> Option<(f64, f64)> {
     let check = |ln_s: f64| -> Option<f64> {
         let mut p = params.clone();
         p.stiffness_factor = ln_s.exp();
@@ -279,7 +297,13 @@ fn validity_boundary(params: &Params, mode: TargetMode, limits: &Limits, ln_low:
 }
 
 /// Brent's root finder on [a, b] with g(a)·g(b) < 0, to the last representable bracket.
-fn brent<E>(g: &mut dyn FnMut(f64) -> Result<f64, E>, mut a: f64, mut b: f64, mut fa: f64, mut fb: f64) -> Result<f64, E> {
+fn brent<E>(
+    g: &mut dyn FnMut(f64) -> Result<f64, E>,
+    mut a: f64,
+    mut b: f64,
+    mut fa: f64,
+    mut fb: f64,
+) -> Result<f64, E> {
     // Numerical Recipes' zbrent, with c the contrapoint of b.
     let (mut c, mut fc) = (b, fb);
     let mut d = b - a;

@@ -6,7 +6,7 @@ use super::calibrate::{calibrate, Limits, TargetMode};
 use super::compare::{compare, Quantity};
 use super::impact::{simulate, window_correction, Axis, ImpactConfig};
 use super::{frf_csv, halfpower, identify, svg, Frf, IdentifyOptions, ModeEstimate};
-use crate::model::{BallLayout, Params};
+use crate::model::Params;
 use clap::Args;
 use std::path::{Path, PathBuf};
 
@@ -36,14 +36,8 @@ impl ModelArgs {
     pub fn params(&self) -> Result<Params, CliError> {
         let mut p = Params::default();
         for item in &self.set {
-            let (name, value) = item
-                .split_once('=')
-                .ok_or_else(|| CliError(format!("--set `{item}`: expected NAME=VALUE")))?;
-            let v: f64 = value
-                .trim()
-                .parse()
-                .map_err(|_| CliError(format!("--set {name}: `{value}` is not a number")))?;
-            set_param(&mut p, name.trim(), v)?;
+            crate::analysis::setter::apply_assignment(&mut p, item)
+                .map_err(|e| CliError(e.to_string()))?;
         }
         if let Some(s) = self.stiffness_factor {
             p.stiffness_factor = s;
@@ -53,51 +47,9 @@ impl ModelArgs {
     }
 }
 
-fn set_param(p: &mut Params, name: &str, v: f64) -> Result<(), CliError> {
-    let slot: &mut f64 = match name {
-        "d_m" => &mut p.d_m,
-        "lead" => &mut p.lead,
-        "D_ball" => &mut p.D_ball,
-        "alpha_0" => &mut p.alpha_0,
-        "L_nut" => &mut p.L_nut,
-        "N_c" => &mut p.N_c,
-        "m" => &mut p.m,
-        "I_x" => &mut p.I_x,
-        "I_y" => &mut p.I_y,
-        "F_preload" => &mut p.F_preload,
-        "f_s" => &mut p.f_s,
-        "f_n" => &mut p.f_n,
-        "E" => &mut p.E,
-        "nu" => &mut p.nu,
-        "stiffness_factor" => &mut p.stiffness_factor,
-        "zeta_r" => &mut p.zeta_r,
-        "f_r" => &mut p.f_r,
-        "zeta_a" => &mut p.zeta_a,
-        "f_a" => &mut p.f_a,
-        "g" => &mut p.g,
-        "deflection_angle" => &mut p.deflection_angle,
-        "N_balls" => {
-            if v.fract() != 0.0 || !(3.0..=1e6).contains(&v) {
-                return Err(CliError(format!("--set N_balls={v}: must be an integer >= 3")));
-            }
-            p.N_balls = v as i32;
-            return Ok(());
-        }
-        "ball_layout" => {
-            if v.fract() != 0.0 || v.abs() > 1e6 {
-                return Err(CliError(format!("--set ball_layout={v}: must be 1 or 2")));
-            }
-            p.ball_layout = BallLayout::from_code(v as i32).map_err(|e| CliError(e.to_string()))?;
-            return Ok(());
-        }
-        _ => return Err(CliError(format!("--set {name}: not a settable model parameter"))),
-    };
-    *slot = v;
-    Ok(())
-}
-
 fn read_frf(path: &Path) -> Result<Frf, CliError> {
-    let text = std::fs::read_to_string(path).map_err(|e| CliError(format!("{}: {e}", path.display())))?;
+    let text =
+        std::fs::read_to_string(path).map_err(|e| CliError(format!("{}: {e}", path.display())))?;
     frf_csv::parse(&text).map_err(|e| CliError(format!("{}: {e}", path.display())))
 }
 
@@ -127,13 +79,24 @@ pub struct IdentifyArgs {
 }
 
 fn print_modes(modes: &[ModeEstimate]) {
-    println!("{:>14} {:>12} {:>14} {:>12}  (half-power | SDOF fit)", "f_n [Hz]", "zeta", "fit f_n [Hz]", "fit zeta");
+    println!(
+        "{:>14} {:>12} {:>14} {:>12}  (half-power | SDOF fit)",
+        "f_n [Hz]", "zeta", "fit f_n [Hz]", "fit zeta"
+    );
     for m in modes {
-        let z = m.damping_ratio.map_or("-".to_string(), |z| format!("{z:.4e}"));
-        let (ff, fz) = m
-            .fit
-            .map_or(("-".to_string(), "-".to_string()), |f| (format!("{:.6}", f.natural_frequency_hz), format!("{:.4e}", f.damping_ratio)));
-        println!("{:>14.6} {:>12} {:>14} {:>12}", m.natural_frequency_hz, z, ff, fz);
+        let z = m
+            .damping_ratio
+            .map_or("-".to_string(), |z| format!("{z:.4e}"));
+        let (ff, fz) = m.fit.map_or(("-".to_string(), "-".to_string()), |f| {
+            (
+                format!("{:.6}", f.natural_frequency_hz),
+                format!("{:.4e}", f.damping_ratio),
+            )
+        });
+        println!(
+            "{:>14.6} {:>12} {:>14} {:>12}",
+            m.natural_frequency_hz, z, ff, fz
+        );
         for w in &m.warnings {
             println!("    warning: {w}");
         }
@@ -147,9 +110,15 @@ pub fn run_identify(args: &IdentifyArgs) -> Result<(), CliError> {
             .split(',')
             .map(|s| s.trim().parse::<f64>())
             .collect::<Result<_, _>>()
-            .map_err(|_| CliError(format!("--half-power `{points}`: expected three numbers F1,FN,F2")))?;
+            .map_err(|_| {
+                CliError(format!(
+                    "--half-power `{points}`: expected three numbers F1,FN,F2"
+                ))
+            })?;
         if v.len() != 3 || v.iter().any(|x| !x.is_finite() || *x <= 0.0) {
-            return Err(CliError(format!("--half-power `{points}`: expected three positive numbers F1,FN,F2")));
+            return Err(CliError(format!(
+                "--half-power `{points}`: expected three positive numbers F1,FN,F2"
+            )));
         }
         let (zeta, warning) = halfpower::from_points(v[0], v[1], v[2]);
         let mode = ModeEstimate {
@@ -161,10 +130,16 @@ pub fn run_identify(args: &IdentifyArgs) -> Result<(), CliError> {
         };
         return output(args.json, std::slice::from_ref(&mode));
     }
-    let path = args.frf.as_ref().ok_or_else(|| CliError("--frf FILE is required".into()))?;
+    let path = args
+        .frf
+        .as_ref()
+        .ok_or_else(|| CliError("--frf FILE is required".into()))?;
     let frf = read_frf(path)?;
     if !args.min_prominence_db.is_finite() || args.min_prominence_db < 0.0 {
-        return Err(CliError(format!("--min-prominence-db {}: must be finite and >= 0", args.min_prominence_db)));
+        return Err(CliError(format!(
+            "--min-prominence-db {}: must be finite and >= 0",
+            args.min_prominence_db
+        )));
     }
     let opt = IdentifyOptions {
         min_prominence: 10f64.powf(args.min_prominence_db / 20.0),
@@ -176,8 +151,13 @@ pub fn run_identify(args: &IdentifyArgs) -> Result<(), CliError> {
 
 fn output(json: bool, modes: &[ModeEstimate]) -> Result<(), CliError> {
     if json {
-        let doc = super::Identification { modes: modes.to_vec() };
-        println!("{}", serde_json::to_string(&doc).map_err(|e| CliError(e.to_string()))?);
+        let doc = super::Identification {
+            modes: modes.to_vec(),
+        };
+        println!(
+            "{}",
+            serde_json::to_string(&doc).map_err(|e| CliError(e.to_string()))?
+        );
     } else {
         print_modes(modes);
     }
@@ -251,26 +231,68 @@ pub fn run_impact(args: &ImpactArgs) -> Result<(), CliError> {
     ];
     comments.extend(rec.warnings.iter().map(|w| format!("warning: {w}")));
     write_file(&args.out, &frf_csv::write(&rec.frf, &comments))?;
-    let plot_path = args.plot.clone().unwrap_or_else(|| args.out.with_extension("svg"));
-    let db: Vec<f64> = rec.frf.magnitude().iter().map(|m| 20.0 * m.log10()).collect();
-    let marks: Vec<f64> = rec.expected.iter().map(|m| m.natural_frequency_hz).collect();
-    let series = [svg::Series { label: "impact H1", x: &rec.frf.frequency_hz, y: db, color: "#1f77b4" }];
-    let title = format!("Simulated impact test, driving point {} (dashed: linear natural frequencies)", args.axis.name());
-    write_file(&plot_path, &svg::plot(&title, "frequency [Hz]", "|accelerance| [dB re 1 SI]", &series, &marks))?;
+    let plot_path = args
+        .plot
+        .clone()
+        .unwrap_or_else(|| args.out.with_extension("svg"));
+    let db: Vec<f64> = rec
+        .frf
+        .magnitude()
+        .iter()
+        .map(|m| 20.0 * m.log10())
+        .collect();
+    let marks: Vec<f64> = rec
+        .expected
+        .iter()
+        .map(|m| m.natural_frequency_hz)
+        .collect();
+    let series = [svg::Series {
+        label: "impact H1",
+        x: &rec.frf.frequency_hz,
+        y: db,
+        color: "#1f77b4",
+    }];
+    let title = format!(
+        "Simulated impact test, driving point {} (dashed: linear natural frequencies)",
+        args.axis.name()
+    );
+    write_file(
+        &plot_path,
+        &svg::plot(
+            &title,
+            "frequency [Hz]",
+            "|accelerance| [dB re 1 SI]",
+            &series,
+            &marks,
+        ),
+    )?;
     for w in &rec.warnings {
         println!("warning: {w}");
     }
     println!("wrote {} and {}", args.out.display(), plot_path.display());
-    println!("{:>12} {:>12} {:>10} | {:>12} {:>12} {:>9} {:>9}", "model f [Hz]", "model zeta", "visible", "ident f [Hz]", "ident zeta", "df [%]", "dzeta [%]");
+    println!(
+        "{:>12} {:>12} {:>10} | {:>12} {:>12} {:>9} {:>9}",
+        "model f [Hz]",
+        "model zeta",
+        "visible",
+        "ident f [Hz]",
+        "ident zeta",
+        "df [%]",
+        "dzeta [%]"
+    );
     let ident = identify(&rec.frf, &IdentifyOptions::default());
     for e in &rec.expected {
         let near = ident.modes.iter().min_by(|a, b| {
-            (a.natural_frequency_hz - e.natural_frequency_hz).abs().total_cmp(&(b.natural_frequency_hz - e.natural_frequency_hz).abs())
+            (a.natural_frequency_hz - e.natural_frequency_hz)
+                .abs()
+                .total_cmp(&(b.natural_frequency_hz - e.natural_frequency_hz).abs())
         });
         // Only the model mode nearest to a peak owns it; the others merged into it.
         let owner = near.and_then(|m| {
             rec.expected.iter().min_by(|a, b| {
-                (a.natural_frequency_hz - m.natural_frequency_hz).abs().total_cmp(&(b.natural_frequency_hz - m.natural_frequency_hz).abs())
+                (a.natural_frequency_hz - m.natural_frequency_hz)
+                    .abs()
+                    .total_cmp(&(b.natural_frequency_hz - m.natural_frequency_hz).abs())
             })
         });
         match near {
@@ -349,14 +371,28 @@ pub fn run_calibrate(args: &CalibrateArgs) -> Result<(), CliError> {
             },
             f,
         ),
-        (None, None) => return Err(CliError("give --target-axial-hz or --target-radial-hz".into())),
+        (None, None) => {
+            return Err(CliError(
+                "give --target-axial-hz or --target-radial-hz".into(),
+            ))
+        }
     };
-    let range: Vec<f64> = args.contact_angle_range_deg.split(',').filter_map(|s| s.trim().parse().ok()).collect();
+    let range: Vec<f64> = args
+        .contact_angle_range_deg
+        .split(',')
+        .filter_map(|s| s.trim().parse().ok())
+        .collect();
     if range.len() != 2 || !(range[0] < range[1]) {
-        return Err(CliError(format!("--contact-angle-range-deg `{}`: expected MIN,MAX in degrees", args.contact_angle_range_deg)));
+        return Err(CliError(format!(
+            "--contact-angle-range-deg `{}`: expected MIN,MAX in degrees",
+            args.contact_angle_range_deg
+        )));
     }
     if !(args.max_deflection_ratio > 0.0) {
-        return Err(CliError(format!("--max-deflection-ratio {}: must be > 0", args.max_deflection_ratio)));
+        return Err(CliError(format!(
+            "--max-deflection-ratio {}: must be > 0",
+            args.max_deflection_ratio
+        )));
     }
     let limits = Limits {
         max_deflection_ratio: args.max_deflection_ratio,
@@ -365,13 +401,22 @@ pub fn run_calibrate(args: &CalibrateArgs) -> Result<(), CliError> {
     };
     let cal = calibrate(&params, mode, target, &limits).map_err(|e| CliError(e.to_string()))?;
     if args.json {
-        println!("{}", serde_json::to_string(&cal).map_err(|e| CliError(e.to_string()))?);
+        println!(
+            "{}",
+            serde_json::to_string(&cal).map_err(|e| CliError(e.to_string()))?
+        );
     } else {
-        println!("{} mode calibrated to {} Hz: reached {:.12} Hz (relative error {:.1e})", cal.mode, cal.target_hz, cal.achieved_hz, cal.relative_error);
+        println!(
+            "{} mode calibrated to {} Hz: reached {:.12} Hz (relative error {:.1e})",
+            cal.mode, cal.target_hz, cal.achieved_hz, cal.relative_error
+        );
         println!("stiffness_factor = {:.15e}", cal.stiffness_factor);
         println!("K = {:.6e} N/m^1.5, z_p = {:.6e} m, preload deflection delta_0 = {:.6e} m ({:.4} A), contact angle at preload {:.3} deg",
             cal.K, cal.z_p, cal.delta_0, cal.deflection_ratio, cal.contact_angle_deg);
-        println!("natural frequencies [Hz]: {:?}", cal.f_nat.map(|f| (f * 1e4).round() / 1e4));
+        println!(
+            "natural frequencies [Hz]: {:?}",
+            cal.f_nat.map(|f| (f * 1e4).round() / 1e4)
+        );
         println!("note: this scales the Hertz contact only; a factor far from 1 means the measured mode includes more than the ball-nut contact");
     }
     Ok(())
@@ -405,22 +450,63 @@ pub fn run_compare(args: &CompareArgs) -> Result<(), CliError> {
     let params = args.model.params()?;
     let model = crate::model::Model::new(params).map_err(|e| CliError(e.to_string()))?;
     let measured = read_frf(&args.frf)?;
-    let cmp = compare(&model, &measured, args.axis, args.quantity, &IdentifyOptions::default());
-    let plot_path = args.plot.clone().unwrap_or_else(|| args.frf.with_extension("compare.svg"));
+    let cmp = compare(
+        &model,
+        &measured,
+        args.axis,
+        args.quantity,
+        &IdentifyOptions::default(),
+    );
+    let plot_path = args
+        .plot
+        .clone()
+        .unwrap_or_else(|| args.frf.with_extension("compare.svg"));
     let db = |v: Vec<f64>| v.iter().map(|m| 20.0 * m.log10()).collect::<Vec<f64>>();
     let series = [
-        svg::Series { label: "measured", x: &measured.frequency_hz, y: db(measured.magnitude()), color: "#1f77b4" },
-        svg::Series { label: "model (linear)", x: &measured.frequency_hz, y: db(cmp.model_frf.iter().map(|h| h.norm()).collect()), color: "#d62728" },
+        svg::Series {
+            label: "measured",
+            x: &measured.frequency_hz,
+            y: db(measured.magnitude()),
+            color: "#1f77b4",
+        },
+        svg::Series {
+            label: "model (linear)",
+            x: &measured.frequency_hz,
+            y: db(cmp.model_frf.iter().map(|h| h.norm()).collect()),
+            color: "#d62728",
+        },
     ];
-    let title = format!("Model vs measured FRF, {} on {}", format!("{:?}", args.quantity).to_lowercase(), args.axis.name());
-    write_file(&plot_path, &svg::plot(&title, "frequency [Hz]", "|H| [dB re 1 SI]", &series, &model.derived().f_nat))?;
+    let title = format!(
+        "Model vs measured FRF, {} on {}",
+        format!("{:?}", args.quantity).to_lowercase(),
+        args.axis.name()
+    );
+    write_file(
+        &plot_path,
+        &svg::plot(
+            &title,
+            "frequency [Hz]",
+            "|H| [dB re 1 SI]",
+            &series,
+            &model.derived().f_nat,
+        ),
+    )?;
     if args.json {
         println!("{}", serde_json::json!({ "pairs": cmp.pairs }));
     } else {
         println!("wrote {}", plot_path.display());
-        println!("{:>14} {:>14} {:>6} {:>10}", "measured [Hz]", "model [Hz]", "mode", "diff [%]");
+        println!(
+            "{:>14} {:>14} {:>6} {:>10}",
+            "measured [Hz]", "model [Hz]", "mode", "diff [%]"
+        );
         for p in &cmp.pairs {
-            println!("{:>14.4} {:>14.4} {:>6} {:>10.3}", p.measured_hz, p.model_hz, p.model_mode + 1, p.difference_percent);
+            println!(
+                "{:>14.4} {:>14.4} {:>6} {:>10.3}",
+                p.measured_hz,
+                p.model_hz,
+                p.model_mode + 1,
+                p.difference_percent
+            );
         }
         for m in &cmp.measured.modes {
             for w in &m.warnings {

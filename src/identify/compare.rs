@@ -5,7 +5,7 @@
 //! C = diag(c_r, c_r, c_a, c_phi_x, c_phi_y); receptance, mobility iω·H or accelerance −ω²·H.
 
 use super::impact::Axis;
-use super::{identify, Frf, IdentifyOptions, Identification};
+use super::{identify, Frf, Identification, IdentifyOptions};
 use crate::model::Model;
 use nalgebra::{Complex, Matrix5};
 use std::f64::consts::PI;
@@ -22,7 +22,13 @@ pub enum Quantity {
 }
 
 /// The model's linear FRF from a load on `input` to `quantity` of `output`, at each frequency (Hz).
-pub fn linear_frf(model: &Model, input: Axis, output: Axis, quantity: Quantity, freq_hz: &[f64]) -> Vec<Complex<f64>> {
+pub fn linear_frf(
+    model: &Model,
+    input: Axis,
+    output: Axis,
+    quantity: Quantity,
+    freq_hz: &[f64],
+) -> Vec<Complex<f64>> {
     let d = model.derived();
     let p = model.params();
     let jac = model.jacobian(&d.q_eq);
@@ -34,12 +40,18 @@ pub fn linear_frf(model: &Model, input: Axis, output: Axis, quantity: Quantity, 
         .map(|&f| {
             let w = 2.0 * PI * f;
             let dyn_stiffness = Matrix5::from_fn(|i, j| {
-                let diag = if i == j { Complex::new(-w * w * mass[i], w * damp[i]) } else { Complex::new(0.0, 0.0) };
+                let diag = if i == j {
+                    Complex::new(-w * w * mass[i], w * damp[i])
+                } else {
+                    Complex::new(0.0, 0.0)
+                };
                 Complex::new(k[(i, j)], 0.0) + diag
             });
-            let h = dyn_stiffness.lu().solve(&nalgebra::Vector5::from_fn(|i, _| {
-                Complex::new(if i == input.index() { 1.0 } else { 0.0 }, 0.0)
-            }));
+            let h = dyn_stiffness
+                .lu()
+                .solve(&nalgebra::Vector5::from_fn(|i, _| {
+                    Complex::new(if i == input.index() { 1.0 } else { 0.0 }, 0.0)
+                }));
             let x = h.map_or(Complex::new(f64::NAN, f64::NAN), |v| v[output.index()]);
             match quantity {
                 Quantity::Receptance => x,
@@ -75,7 +87,13 @@ pub struct Comparison {
 }
 
 /// Compares the model's driving-point FRF on `axis` with a measured one.
-pub fn compare(model: &Model, measured: &Frf, axis: Axis, quantity: Quantity, opt: &IdentifyOptions) -> Comparison {
+pub fn compare(
+    model: &Model,
+    measured: &Frf,
+    axis: Axis,
+    quantity: Quantity,
+    opt: &IdentifyOptions,
+) -> Comparison {
     let model_frf = linear_frf(model, axis, axis, quantity, &measured.frequency_hz);
     let ident = identify(measured, opt);
     let f_nat = model.derived().f_nat;
@@ -84,9 +102,20 @@ pub fn compare(model: &Model, measured: &Frf, axis: Axis, quantity: Quantity, op
         .iter()
         .map(|m| {
             let fm = m.natural_frequency_hz;
-            let j = (0..5).min_by(|&a, &b| (f_nat[a] - fm).abs().total_cmp(&(f_nat[b] - fm).abs())).unwrap_or(0);
-            ModePair { measured_hz: fm, model_hz: f_nat[j], model_mode: j, difference_percent: 100.0 * (f_nat[j] - fm) / fm }
+            let j = (0..5)
+                .min_by(|&a, &b| (f_nat[a] - fm).abs().total_cmp(&(f_nat[b] - fm).abs()))
+                .unwrap_or(0);
+            ModePair {
+                measured_hz: fm,
+                model_hz: f_nat[j],
+                model_mode: j,
+                difference_percent: 100.0 * (f_nat[j] - fm) / fm,
+            }
         })
         .collect();
-    Comparison { model_frf, measured: ident, pairs }
+    Comparison {
+        model_frf,
+        measured: ident,
+        pairs,
+    }
 }

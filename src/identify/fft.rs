@@ -9,7 +9,11 @@ pub fn fft(x: &mut [Complex<f64>]) {
     assert!(n.is_power_of_two(), "fft length {n} is not a power of two");
     let bits = n.trailing_zeros();
     for i in 0..n {
-        let j = if bits == 0 { 0 } else { i.reverse_bits() >> (usize::BITS - bits) };
+        let j = if bits == 0 {
+            0
+        } else {
+            i.reverse_bits() >> (usize::BITS - bits)
+        };
         if j > i {
             x.swap(i, j);
         }
@@ -18,8 +22,9 @@ pub fn fft(x: &mut [Complex<f64>]) {
     while len <= n {
         // Twiddles from cos/sin of each angle (no recurrence drift).
         let half = len / 2;
-        let tw: Vec<Complex<f64>> =
-            (0..half).map(|k| Complex::from_polar(1.0, -2.0 * PI * k as f64 / len as f64)).collect();
+        let tw: Vec<Complex<f64>> = (0..half)
+            .map(|k| Complex::from_polar(1.0, -2.0 * PI * k as f64 / len as f64))
+            .collect();
         for start in (0..n).step_by(len) {
             for k in 0..half {
                 let a = x[start + k];
@@ -39,7 +44,9 @@ mod tests {
     #[test]
     fn matches_a_direct_dft() {
         let n = 64;
-        let x: Vec<Complex<f64>> = (0..n).map(|i| Complex::new((i as f64 * 0.37).sin(), (i * i % 7) as f64)).collect();
+        let x: Vec<Complex<f64>> = (0..n)
+            .map(|i| Complex::new((i as f64 * 0.37).sin(), (i * i % 7) as f64))
+            .collect();
         let mut y = x.clone();
         fft(&mut y);
         for k in 0..n {

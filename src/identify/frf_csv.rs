@@ -78,11 +78,17 @@ enum Layout {
 }
 
 fn err(line: usize, message: impl Into<String>) -> CsvError {
-    CsvError { line, message: message.into() }
+    CsvError {
+        line,
+        message: message.into(),
+    }
 }
 
 fn layout_of(header: &str, line: usize) -> Result<Layout, CsvError> {
-    let names: Vec<String> = header.split(',').map(|s| s.trim().to_ascii_lowercase()).collect();
+    let names: Vec<String> = header
+        .split(',')
+        .map(|s| s.trim().to_ascii_lowercase())
+        .collect();
     let names: Vec<&str> = names.iter().map(String::as_str).collect();
     match names.as_slice() {
         ["frequency_hz", "magnitude"] => Ok(Layout::Magnitude),
@@ -101,10 +107,12 @@ fn layout_of(header: &str, line: usize) -> Result<Layout, CsvError> {
 }
 
 fn number(cell: &str, column: &str, line: usize) -> Result<f64, CsvError> {
-    let v: f64 = cell
-        .trim()
-        .parse()
-        .map_err(|_| err(line, format!("column `{column}`: `{}` is not a number", cell.trim())))?;
+    let v: f64 = cell.trim().parse().map_err(|_| {
+        err(
+            line,
+            format!("column `{column}`: `{}` is not a number", cell.trim()),
+        )
+    })?;
     if !v.is_finite() {
         return Err(err(line, format!("column `{column}`: {v} is not finite")));
     }
@@ -118,7 +126,9 @@ pub fn parse(text: &str) -> Result<Frf, CsvError> {
         .enumerate()
         .map(|(i, l)| (i + 1, l.trim_end_matches('\r')))
         .filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
-    let (header_line, header) = lines.next().ok_or_else(|| err(0, "the file has no header and no data"))?;
+    let (header_line, header) = lines
+        .next()
+        .ok_or_else(|| err(0, "the file has no header and no data"))?;
     let layout = layout_of(header, header_line)?;
     let columns: &[&str] = match layout {
         Layout::Magnitude => &["frequency_hz", "magnitude"],
@@ -132,7 +142,15 @@ pub fn parse(text: &str) -> Result<Frf, CsvError> {
     for (line, text) in lines {
         let cells: Vec<&str> = text.split(',').collect();
         if cells.len() != columns.len() {
-            return Err(err(line, format!("{} columns, expected {} ({})", cells.len(), columns.len(), columns.join(","))));
+            return Err(err(
+                line,
+                format!(
+                    "{} columns, expected {} ({})",
+                    cells.len(),
+                    columns.len(),
+                    columns.join(",")
+                ),
+            ));
         }
         let mut v = [0.0; 3];
         for (k, (cell, name)) in cells.iter().zip(columns).enumerate() {
@@ -162,13 +180,19 @@ pub fn parse(text: &str) -> Result<Frf, CsvError> {
         }
     }
     if freq.len() < 3 {
-        return Err(err(0, format!("{} data rows; at least 3 are needed", freq.len())));
+        return Err(err(
+            0,
+            format!("{} data rows; at least 3 are needed", freq.len()),
+        ));
     }
     let values = match layout {
         Layout::Magnitude | Layout::MagnitudeDb => FrfValues::Magnitude(mags),
         _ => FrfValues::Complex(cplx),
     };
-    Ok(Frf { frequency_hz: freq, values })
+    Ok(Frf {
+        frequency_hz: freq,
+        values,
+    })
 }
 
 /// Writes an FRF as CSV (`frequency_hz,real,imag` or `frequency_hz,magnitude`), each line of
@@ -220,17 +244,26 @@ mod tests {
     fn other_layouts() {
         let db = parse("frequency_hz, magnitude_dB\n1,20\n2,0\n3,-20\n").unwrap();
         let m = db.magnitude();
-        assert!((m[0] - 10.0).abs() < 1e-12 && (m[1] - 1.0).abs() < 1e-15 && (m[2] - 0.1).abs() < 1e-15);
-        let p = parse("frequency_hz,magnitude,phase_deg\r\n1,2,90\r\n2,1,180\r\n3,1,0\r\n").unwrap();
+        assert!(
+            (m[0] - 10.0).abs() < 1e-12 && (m[1] - 1.0).abs() < 1e-15 && (m[2] - 0.1).abs() < 1e-15
+        );
+        let p =
+            parse("frequency_hz,magnitude,phase_deg\r\n1,2,90\r\n2,1,180\r\n3,1,0\r\n").unwrap();
         let c = p.complex().unwrap();
-        assert!((c[0].im - 2.0).abs() < 1e-15 && c[0].re.abs() < 1e-15 && (c[1].re + 1.0).abs() < 1e-15);
+        assert!(
+            (c[0].im - 2.0).abs() < 1e-15 && c[0].re.abs() < 1e-15 && (c[1].re + 1.0).abs() < 1e-15
+        );
     }
 
     #[test]
     fn errors_name_the_line() {
         let cases = [
             ("frequency_hz,magnitude\n1,2\n2\n3,4\n", 3, "1 columns"),
-            ("frequency_hz,magnitude\n1,2\n2,abc\n3,4\n", 3, "`abc` is not a number"),
+            (
+                "frequency_hz,magnitude\n1,2\n2,abc\n3,4\n",
+                3,
+                "`abc` is not a number",
+            ),
             ("frequency_hz,magnitude\n1,2\n2,NaN\n3,4\n", 3, "not finite"),
             ("# c\nfrequency_hz,magnitude\n1,2\n3,4\n2,4\n", 5, "sorted"),
             ("frequency_hz,magnitude\n1,2\n1,4\n3,4\n", 3, "duplicate"),

@@ -41,9 +41,16 @@ pub fn find_peaks(mag: &[f64], min_prominence: f64, min_relative: f64) -> Vec<Pe
         let left = walk(&mut (0..k).rev());
         let right = walk(&mut (k + 1..n));
         let col = left.max(right);
-        let prominence = if col > 0.0 { mag[k] / col } else { f64::INFINITY };
+        let prominence = if col > 0.0 {
+            mag[k] / col
+        } else {
+            f64::INFINITY
+        };
         if prominence >= min_prominence {
-            peaks.push(Peak { index: k, prominence });
+            peaks.push(Peak {
+                index: k,
+                prominence,
+            });
         }
     }
     peaks
@@ -104,7 +111,11 @@ fn crossing(freq: &[f64], mag: &[f64], j_in: usize, j: usize, j_out: usize, leve
     let target = 1.0 / (level * level);
     let u = [j_in, j, j_out].map(|i| freq[i] * freq[i]);
     let g = [j_in, j, j_out].map(|i| 1.0 / (mag[i] * mag[i]));
-    let (lo, hi) = if u[1] < u[2] { (u[1], u[2]) } else { (u[2], u[1]) };
+    let (lo, hi) = if u[1] < u[2] {
+        (u[1], u[2])
+    } else {
+        (u[2], u[1])
+    };
     if j_in != j {
         if let Some((a, b, c)) = parabola(u, g) {
             // a·d² + b·d + (c − target) = 0 with d = u − u[1]; take the root inside (lo, hi).
@@ -112,7 +123,10 @@ fn crossing(freq: &[f64], mag: &[f64], j_in: usize, j: usize, j_out: usize, leve
             let disc = b * b - 4.0 * a * k0;
             if disc >= 0.0 {
                 let q = -0.5 * (b + if b >= 0.0 { disc.sqrt() } else { -disc.sqrt() });
-                let roots = [if a != 0.0 { q / a } else { f64::NAN }, if q != 0.0 { k0 / q } else { f64::NAN }];
+                let roots = [
+                    if a != 0.0 { q / a } else { f64::NAN },
+                    if q != 0.0 { k0 / q } else { f64::NAN },
+                ];
                 for d in roots {
                     let root = u[1] + d;
                     if root >= lo && root <= hi {
@@ -163,7 +177,14 @@ pub fn half_power(freq: &[f64], mag: &[f64], k: usize, lo: usize, hi: usize) -> 
     let lo = f_lower.unwrap_or(f_peak);
     let hi = f_upper.unwrap_or(f_peak);
     let samples_in_band = freq.iter().filter(|&&f| f > lo && f < hi).count();
-    HalfPower { f_peak, peak_magnitude, f_lower, f_upper, samples_in_band, damping_ratio }
+    HalfPower {
+        f_peak,
+        peak_magnitude,
+        f_lower,
+        f_upper,
+        samples_in_band,
+        damping_ratio,
+    }
 }
 
 /// The paper's eq. 26 from three reported frequencies, and the warning when the half-power points
@@ -197,13 +218,22 @@ mod tests {
     #[test]
     fn exact_for_sdof_receptance_even_when_coarse() {
         for df in [0.05, 0.7, 1.9] {
-            let freq: Vec<f64> = (1..(200.0 / df) as usize).map(|i| 3.3 + i as f64 * df).collect();
-            let mag: Vec<f64> = freq.iter().map(|&f| sdof_receptance(f, 101.0, 0.01)).collect();
+            let freq: Vec<f64> = (1..(200.0 / df) as usize)
+                .map(|i| 3.3 + i as f64 * df)
+                .collect();
+            let mag: Vec<f64> = freq
+                .iter()
+                .map(|&f| sdof_receptance(f, 101.0, 0.01))
+                .collect();
             let peaks = find_peaks(&mag, 2f64.sqrt(), 1e-4);
             assert_eq!(peaks.len(), 1);
             let hp = half_power(&freq, &mag, peaks[0].index, 0, freq.len() - 1);
             let f_peak_exact = 101.0 * (1.0 - 2.0 * 0.01f64.powi(2)).sqrt();
-            assert!((hp.f_peak - f_peak_exact).abs() < 1e-9, "{df}: {}", hp.f_peak);
+            assert!(
+                (hp.f_peak - f_peak_exact).abs() < 1e-9,
+                "{df}: {}",
+                hp.f_peak
+            );
             // Exact half-power points of the SDOF receptance: r² = 1 − 2ζ² ∓ 2ζ√(1 − ζ²).
             let z = 0.01f64;
             let r1 = (1.0 - 2.0 * z * z - 2.0 * z * (1.0 - z * z).sqrt()).sqrt();

@@ -146,7 +146,11 @@ pub fn expected_modes(model: &Model, axis: Axis) -> Vec<ExpectedMode> {
             let omega = 2.0 * PI * d.f_nat[j];
             let zeta = (0..5).map(|i| c[i] * phi[i] * phi[i]).sum::<f64>() / (2.0 * omega);
             let a = phi[axis.index()];
-            ExpectedMode { natural_frequency_hz: d.f_nat[j], damping_ratio: zeta, visibility: a * a / (2.0 * zeta) }
+            ExpectedMode {
+                natural_frequency_hz: d.f_nat[j],
+                damping_ratio: zeta,
+                visibility: a * a / (2.0 * zeta),
+            }
         })
         .collect();
     let top = modes.iter().map(|m| m.visibility).fold(0.0, f64::max);
@@ -194,7 +198,9 @@ pub fn auto_samples(expected: &[ExpectedMode], sample_rate: f64) -> usize {
             t = t.max(20.0 / sigma).max(10.0 / bw);
         }
     }
-    ((t * sample_rate).ceil() as usize).clamp(1024, 1 << 22).next_power_of_two()
+    ((t * sample_rate).ceil() as usize)
+        .clamp(1024, 1 << 22)
+        .next_power_of_two()
 }
 
 /// Small deterministic PRNG (SplitMix64) and a Gaussian from it (Box–Muller).
@@ -218,21 +224,50 @@ impl SplitMix64 {
     }
 }
 
-fn check(name: &'static str, value: f64, ok: bool, allowed: &'static str) -> Result<(), ImpactError> {
+fn check(
+    name: &'static str,
+    value: f64,
+    ok: bool,
+    allowed: &'static str,
+) -> Result<(), ImpactError> {
     if ok && value.is_finite() {
         Ok(())
     } else {
-        Err(ImpactError::Config { name, value, allowed })
+        Err(ImpactError::Config {
+            name,
+            value,
+            allowed,
+        })
     }
 }
 
 /// Runs the impact test on a model built from `params` (its solver settings are replaced by RK4,
 /// its start by the equilibrium and its built-in excitation switched off).
 pub fn simulate(params: &Params, cfg: &ImpactConfig) -> Result<ImpactRecord, ImpactError> {
-    check("peak_force", cfg.peak_force, cfg.peak_force != 0.0, "finite and non-zero")?;
-    check("pulse_duration", cfg.pulse_duration, cfg.pulse_duration > 0.0, "finite and > 0")?;
-    check("sample_rate", cfg.sample_rate, cfg.sample_rate > 0.0, "finite and > 0")?;
-    check("step_size", cfg.step_size, cfg.step_size > 0.0, "finite and > 0")?;
+    check(
+        "peak_force",
+        cfg.peak_force,
+        cfg.peak_force != 0.0,
+        "finite and non-zero",
+    )?;
+    check(
+        "pulse_duration",
+        cfg.pulse_duration,
+        cfg.pulse_duration > 0.0,
+        "finite and > 0",
+    )?;
+    check(
+        "sample_rate",
+        cfg.sample_rate,
+        cfg.sample_rate > 0.0,
+        "finite and > 0",
+    )?;
+    check(
+        "step_size",
+        cfg.step_size,
+        cfg.step_size > 0.0,
+        "finite and > 0",
+    )?;
     check("noise", cfg.noise, cfg.noise >= 0.0, "finite and >= 0")?;
     check("averages", cfg.averages as f64, cfg.averages >= 1, ">= 1")?;
     if let Some(tau) = cfg.exp_window_tau {
@@ -251,14 +286,25 @@ pub fn simulate(params: &Params, cfg: &ImpactConfig) -> Result<ImpactRecord, Imp
     let expected = expected_modes(&model, cfg.axis);
     let n = match cfg.samples {
         Some(n) => {
-            check("samples", n as f64, n.is_power_of_two() && n >= 16, "a power of two >= 16")?;
+            check(
+                "samples",
+                n as f64,
+                n.is_power_of_two() && n >= 16,
+                "a power of two >= 16",
+            )?;
             n
         }
         None => auto_samples(&expected, cfg.sample_rate),
     };
     let warnings = record_warnings(&expected, n as f64 * dt, cfg);
     let axis = cfg.axis.index();
-    let pulse = |t: f64| if t < cfg.pulse_duration { cfg.peak_force * (PI * t / cfg.pulse_duration).sin() } else { 0.0 };
+    let pulse = |t: f64| {
+        if t < cfg.pulse_duration {
+            cfg.peak_force * (PI * t / cfg.pulse_duration).sin()
+        } else {
+            0.0
+        }
+    };
     let mut sim = Simulation::new(model, 0.0);
     let mut force = Vec::with_capacity(n);
     let mut response = Vec::with_capacity(n);
@@ -271,7 +317,11 @@ pub fn simulate(params: &Params, cfg: &ImpactConfig) -> Result<ImpactRecord, Imp
             // Node by node: the force is linear between RK4 nodes.
             for i in 0..sub {
                 let t_i = t + i as f64 * h;
-                let t_next = if i + 1 == sub { (k + 1) as f64 * dt } else { t + (i + 1) as f64 * h };
+                let t_next = if i + 1 == sub {
+                    (k + 1) as f64 * dt
+                } else {
+                    t + (i + 1) as f64 * h
+                };
                 sim.set_input(axis, pulse(t_i));
                 sim.set_input_rate(axis, (pulse(t_next) - pulse(t_i)) / (t_next - t_i));
                 sim.advance(t_next)?;
@@ -284,7 +334,14 @@ pub fn simulate(params: &Params, cfg: &ImpactConfig) -> Result<ImpactRecord, Imp
         }
     }
     let frf = h1(&force, &response, dt, cfg);
-    Ok(ImpactRecord { dt, force, response, frf, expected, warnings })
+    Ok(ImpactRecord {
+        dt,
+        force,
+        response,
+        frf,
+        expected,
+        warnings,
+    })
 }
 
 /// The H1 estimate from one force and one (noise-free) response record, per the module doc.
@@ -302,7 +359,9 @@ pub fn h1(force: &[f64], response: &[f64], dt: f64, cfg: &ImpactConfig) -> Frf {
             .enumerate()
             .map(|(i, &v)| {
                 let noisy = v + cfg.noise * peak * if cfg.noise > 0.0 { rng.normal() } else { 0.0 };
-                let w = cfg.exp_window_tau.map_or(1.0, |tau| (-(i as f64) * dt / tau).exp());
+                let w = cfg
+                    .exp_window_tau
+                    .map_or(1.0, |tau| (-(i as f64) * dt / tau).exp());
                 Complex::new(noisy * w, 0.0)
             })
             .collect();
@@ -323,12 +382,14 @@ pub fn h1(force: &[f64], response: &[f64], dt: f64, cfg: &ImpactConfig) -> Frf {
 fn record_warnings(expected: &[ExpectedMode], duration: f64, cfg: &ImpactConfig) -> Vec<String> {
     let mut w = Vec::new();
     let df = 1.0 / duration;
-    let mut visible: Vec<&ExpectedMode> = expected.iter().filter(|m| m.visibility >= 1e-2).collect();
+    let mut visible: Vec<&ExpectedMode> =
+        expected.iter().filter(|m| m.visibility >= 1e-2).collect();
     visible.sort_by(|a, b| a.natural_frequency_hz.total_cmp(&b.natural_frequency_hz));
     for pair in visible.windows(2) {
         let (a, b) = (pair[0], pair[1]);
         let gap = b.natural_frequency_hz - a.natural_frequency_hz;
-        let bw = (2.0 * a.damping_ratio * a.natural_frequency_hz).max(2.0 * b.damping_ratio * b.natural_frequency_hz);
+        let bw = (2.0 * a.damping_ratio * a.natural_frequency_hz)
+            .max(2.0 * b.damping_ratio * b.natural_frequency_hz);
         if gap < bw.max(df) {
             w.push(format!(
                 "modes at {:.3} Hz and {:.3} Hz are {:.3} Hz apart, less than their half-power bandwidth ({:.3} Hz) or the resolution ({:.4} Hz): on axis {} they merge into one peak and neither estimate is that of a single mode",
@@ -337,7 +398,10 @@ fn record_warnings(expected: &[ExpectedMode], duration: f64, cfg: &ImpactConfig)
         }
     }
     if cfg.exp_window_tau.is_none() {
-        let slowest = expected.iter().map(|m| m.damping_ratio * 2.0 * PI * m.natural_frequency_hz).fold(f64::INFINITY, f64::min);
+        let slowest = expected
+            .iter()
+            .map(|m| m.damping_ratio * 2.0 * PI * m.natural_frequency_hz)
+            .fold(f64::INFINITY, f64::min);
         if duration * slowest < 8.0 {
             w.push(format!(
                 "the record ({duration:.3} s) is shorter than 8 decay times of the slowest mode ({:.3} s): leakage biases ζ; use a longer record or an exponential window",

@@ -91,15 +91,24 @@ pub fn identify(frf: &Frf, opt: &IdentifyOptions) -> Identification {
     let noise = noise_level(frf);
     // A resonance must also stand out from the measurement noise by 10 of its RMS, so that the
     // noise's own wiggles are not counted (with noise-free data this test is void).
-    let peaks: Vec<halfpower::Peak> = halfpower::find_peaks(&mag, opt.min_prominence, opt.min_relative)
-        .into_iter()
-        .filter(|p| mag[p.index] * (1.0 - 1.0 / p.prominence) > 10.0 * noise)
-        .collect();
+    let peaks: Vec<halfpower::Peak> =
+        halfpower::find_peaks(&mag, opt.min_prominence, opt.min_relative)
+            .into_iter()
+            .filter(|p| mag[p.index] * (1.0 - 1.0 / p.prominence) > 10.0 * noise)
+            .collect();
     let mut modes = Vec::with_capacity(peaks.len());
     for (p, peak) in peaks.iter().enumerate() {
         let k = peak.index;
-        let lo_limit = if p > 0 { valley(&mag, peaks[p - 1].index, k) } else { 0 };
-        let hi_limit = if p + 1 < peaks.len() { valley(&mag, k, peaks[p + 1].index) } else { freq.len() - 1 };
+        let lo_limit = if p > 0 {
+            valley(&mag, peaks[p - 1].index, k)
+        } else {
+            0
+        };
+        let hi_limit = if p + 1 < peaks.len() {
+            valley(&mag, k, peaks[p + 1].index)
+        } else {
+            freq.len() - 1
+        };
         let hp = halfpower::half_power(freq, &mag, k, lo_limit, hi_limit);
         let mut warnings = Vec::new();
         let (f1, f2) = (hp.f_lower, hp.f_upper);
@@ -186,7 +195,10 @@ pub fn identify(frf: &Frf, opt: &IdentifyOptions) -> Identification {
         modes.push(ModeEstimate {
             natural_frequency_hz: hp.f_peak,
             damping_ratio: hp.damping_ratio,
-            fit: fit.map(|f| FitEstimate { natural_frequency_hz: f.natural_frequency_hz, damping_ratio: f.damping_ratio }),
+            fit: fit.map(|f| FitEstimate {
+                natural_frequency_hz: f.natural_frequency_hz,
+                damping_ratio: f.damping_ratio,
+            }),
             warnings,
             half_power_points: (f1, f2),
         });
@@ -199,8 +211,14 @@ pub fn identify(frf: &Frf, opt: &IdentifyOptions) -> Identification {
 /// little to the median because resonances occupy few samples.
 pub fn noise_level(frf: &Frf) -> f64 {
     let mut d2: Vec<f64> = match &frf.values {
-        FrfValues::Complex(c) => c.windows(3).map(|w| (w[0] + w[2] - w[1] * 2.0).norm()).collect(),
-        FrfValues::Magnitude(m) => m.windows(3).map(|w| (w[0] + w[2] - 2.0 * w[1]).abs()).collect(),
+        FrfValues::Complex(c) => c
+            .windows(3)
+            .map(|w| (w[0] + w[2] - w[1] * 2.0).norm())
+            .collect(),
+        FrfValues::Magnitude(m) => m
+            .windows(3)
+            .map(|w| (w[0] + w[2] - 2.0 * w[1]).abs())
+            .collect(),
     };
     if d2.is_empty() {
         return 0.0;
@@ -211,5 +229,7 @@ pub fn noise_level(frf: &Frf) -> f64 {
 
 /// Index of the smallest magnitude between samples a and b.
 fn valley(mag: &[f64], a: usize, b: usize) -> usize {
-    (a..=b).min_by(|&i, &j| mag[i].total_cmp(&mag[j])).unwrap_or(a)
+    (a..=b)
+        .min_by(|&i, &j| mag[i].total_cmp(&mag[j]))
+        .unwrap_or(a)
 }

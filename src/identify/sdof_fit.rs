@@ -74,7 +74,12 @@ fn residual(a: DMatrix<Complex<f64>>, b: DVector<Complex<f64>>) -> f64 {
 }
 
 /// Minimises f over R² by Nelder–Mead from x0 with initial steps `step`.
-fn nelder_mead(f: impl Fn([f64; 2]) -> f64, x0: [f64; 2], step: [f64; 2], tol: [f64; 2]) -> [f64; 2] {
+fn nelder_mead(
+    f: impl Fn([f64; 2]) -> f64,
+    x0: [f64; 2],
+    step: [f64; 2],
+    tol: [f64; 2],
+) -> [f64; 2] {
     let mut s = [x0, [x0[0] + step[0], x0[1]], [x0[0], x0[1] + step[1]]];
     let mut v = s.map(&f);
     for _ in 0..2000 {
@@ -141,7 +146,12 @@ pub fn fit(freq: &[f64], data: FitData, f_n0: f64, zeta0: f64) -> Option<SdofFit
         FitData::Magnitude(m) => m.iter().map(|a| a.powi(4)).sum(),
     };
     let relative_residual = (objective(x) / norm).sqrt();
-    Some(SdofFit { natural_frequency_hz: f_n, damping_ratio: zeta, relative_residual, samples: n })
+    Some(SdofFit {
+        natural_frequency_hz: f_n,
+        damping_ratio: zeta,
+        relative_residual,
+        samples: n,
+    })
 }
 
 #[cfg(test)]
@@ -154,12 +164,17 @@ mod tests {
         let freq: Vec<f64> = (0..40).map(|i| 246.0 + 0.2 * i as f64).collect();
         let h: Vec<Complex<f64>> = freq
             .iter()
-            .map(|&f| -Complex::new(f * f, 0.0) / pole(f, f_n, zeta) * 1e-3 + Complex::new(2e-4, 1e-5))
+            .map(|&f| {
+                -Complex::new(f * f, 0.0) / pole(f, f_n, zeta) * 1e-3 + Complex::new(2e-4, 1e-5)
+            })
             .collect();
         let r = fit(&freq, FitData::Complex(&h), 250.3, 0.005).unwrap();
         assert!((r.natural_frequency_hz / f_n - 1.0).abs() < 1e-6, "{r:?}");
         assert!((r.damping_ratio / zeta - 1.0).abs() < 1e-3, "{r:?}");
-        let m: Vec<f64> = freq.iter().map(|&f| 1.0 / pole(f, f_n, zeta).norm()).collect();
+        let m: Vec<f64> = freq
+            .iter()
+            .map(|&f| 1.0 / pole(f, f_n, zeta).norm())
+            .collect();
         let r = fit(&freq, FitData::Magnitude(&m), 249.5, 0.003).unwrap();
         assert!((r.natural_frequency_hz / f_n - 1.0).abs() < 1e-9, "{r:?}");
         assert!((r.damping_ratio / zeta - 1.0).abs() < 1e-6, "{r:?}");

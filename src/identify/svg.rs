@@ -15,22 +15,38 @@ pub struct Series<'a> {
 }
 
 fn esc(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
 }
 
 /// Renders the series on linear axes with ticks, a legend and dashed vertical markers at `marks` (Hz).
 pub fn plot(title: &str, x_label: &str, y_label: &str, series: &[Series], marks: &[f64]) -> String {
     let (w, h, left, right, top, bottom) = (900.0, 540.0, 80.0, 20.0, 40.0, 60.0);
     let finite = |v: &f64| v.is_finite();
-    let xs = series.iter().flat_map(|s| s.x.iter().copied()).filter(finite);
-    let (x0, x1) = xs.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
-    let ys = series.iter().flat_map(|s| s.y.iter().copied()).filter(finite);
-    let (mut y0, mut y1) = ys.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
+    let xs = series
+        .iter()
+        .flat_map(|s| s.x.iter().copied())
+        .filter(finite);
+    let (x0, x1) = xs.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+        (a.min(v), b.max(v))
+    });
+    let ys = series
+        .iter()
+        .flat_map(|s| s.y.iter().copied())
+        .filter(finite);
+    let (mut y0, mut y1) = ys.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+        (a.min(v), b.max(v))
+    });
     if !(y1 > y0) {
         y0 -= 1.0;
         y1 += 1.0;
     }
-    let (x0, x1) = if x1 > x0 { (x0, x1) } else { (x0 - 1.0, x0 + 1.0) };
+    let (x0, x1) = if x1 > x0 {
+        (x0, x1)
+    } else {
+        (x0 - 1.0, x0 + 1.0)
+    };
     let px = |x: f64| left + (x - x0) / (x1 - x0) * (w - left - right);
     let py = |y: f64| top + (y1 - y) / (y1 - y0) * (h - top - bottom);
     let mut s = format!(
@@ -43,7 +59,11 @@ pub fn plot(title: &str, x_label: &str, y_label: &str, series: &[Series], marks:
     let nice = |lo: f64, hi: f64| {
         let raw = (hi - lo) / 8.0;
         let mag = 10f64.powf(raw.log10().floor());
-        let step = [1.0, 2.0, 5.0, 10.0].iter().map(|m| m * mag).find(|st| *st >= raw).unwrap_or(10.0 * mag);
+        let step = [1.0, 2.0, 5.0, 10.0]
+            .iter()
+            .map(|m| m * mag)
+            .find(|st| *st >= raw)
+            .unwrap_or(10.0 * mag);
         let mut t = (lo / step).ceil() * step;
         let mut out = Vec::new();
         while t <= hi + 1e-9 * step {
@@ -91,7 +111,11 @@ pub fn plot(title: &str, x_label: &str, y_label: &str, series: &[Series], marks:
             .filter(|(x, y)| x.is_finite() && y.is_finite())
             .map(|(&x, &y)| format!("{:.2},{:.2}", px(x), py(y)))
             .collect();
-        s += &format!("<polyline fill=\"none\" stroke=\"{}\" stroke-width=\"1.2\" points=\"{}\"/>\n", ser.color, pts.join(" "));
+        s += &format!(
+            "<polyline fill=\"none\" stroke=\"{}\" stroke-width=\"1.2\" points=\"{}\"/>\n",
+            ser.color,
+            pts.join(" ")
+        );
         let ly = top + 16.0 + 16.0 * i as f64;
         s += &format!(
             "<line x1=\"{0}\" y1=\"{1}\" x2=\"{2}\" y2=\"{1}\" stroke=\"{3}\" stroke-width=\"2\"/><text x=\"{4}\" y=\"{5}\">{6}</text>\n",

@@ -22,12 +22,21 @@ unsafe extern "C" fn record(
 ) {
     let log = &*(env as *const Log);
     let text = |p: fmi2String| CStr::from_ptr(p).to_string_lossy().into_owned();
-    log.0.lock().unwrap().push((status, text(category), text(message)));
+    log.0
+        .lock()
+        .unwrap()
+        .push((status, text(category), text(message)));
 }
 
 /// The recording logger as the (variadic) FMI logger type; it reads only the fixed arguments.
 pub fn logger() -> fmi2CallbackLogger {
-    type Fixed = unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String);
+    type Fixed = unsafe extern "C" fn(
+        fmi2ComponentEnvironment,
+        fmi2String,
+        fmi2Status,
+        fmi2String,
+        fmi2String,
+    );
     unsafe { std::mem::transmute::<Fixed, fmi2CallbackLogger>(record) }
 }
 
@@ -48,7 +57,15 @@ pub fn instantiate(guid: &str, fmu_type: i32) -> (fmi2Component, Box<Log>) {
     let name = CString::new("test").unwrap();
     let guid = CString::new(guid).unwrap();
     let c = unsafe {
-        fmi2Instantiate(name.as_ptr(), fmu_type, guid.as_ptr(), ptr::null(), &functions, fmi2False, fmi2True)
+        fmi2Instantiate(
+            name.as_ptr(),
+            fmu_type,
+            guid.as_ptr(),
+            ptr::null(),
+            &functions,
+            fmi2False,
+            fmi2True,
+        )
     };
     (c, log)
 }
@@ -58,12 +75,18 @@ pub const ERROR: fmi2Status = fmi2Status::fmi2Error;
 
 /// Value reference of a variable, by name.
 pub fn vr(name: &str) -> u32 {
-    by_name(name).unwrap_or_else(|| panic!("no variable {name}")).vr
+    by_name(name)
+        .unwrap_or_else(|| panic!("no variable {name}"))
+        .vr
 }
 
 /// Names of all Real outputs.
 pub fn real_outputs() -> Vec<&'static str> {
-    VARIABLES.iter().filter(|v| v.causality == Causality::Output && v.kind() == Kind::Real).map(|v| v.name).collect()
+    VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::Output && v.kind() == Kind::Real)
+        .map(|v| v.name)
+        .collect()
 }
 
 /// One instance, freed on drop.
@@ -75,12 +98,22 @@ pub struct Fmu {
 impl Fmu {
     pub fn new() -> Self {
         let (c, log) = instantiate(ballscrew::fmi::guid(), fmi2CoSimulation);
-        assert!(!c.is_null(), "instantiate failed: {:?}", log.0.lock().unwrap());
+        assert!(
+            !c.is_null(),
+            "instantiate failed: {:?}",
+            log.0.lock().unwrap()
+        );
         Fmu { c, log }
     }
 
     pub fn messages(&self) -> Vec<String> {
-        self.log.0.lock().unwrap().iter().map(|m| m.2.clone()).collect()
+        self.log
+            .0
+            .lock()
+            .unwrap()
+            .iter()
+            .map(|m| m.2.clone())
+            .collect()
     }
 
     pub fn entries(&self) -> Vec<(fmi2Status, String, String)> {
@@ -93,11 +126,22 @@ impl Fmu {
 
     /// True if some message contains all the fragments.
     pub fn logged(&self, fragments: &[&str]) -> bool {
-        self.messages().iter().any(|m| fragments.iter().all(|f| m.contains(f)))
+        self.messages()
+            .iter()
+            .any(|m| fragments.iter().all(|f| m.contains(f)))
     }
 
     pub fn setup(&self, start: f64, stop: Option<f64>) -> fmi2Status {
-        unsafe { fmi2SetupExperiment(self.c, fmi2False, 0.0, start, stop.is_some() as i32, stop.unwrap_or(0.0)) }
+        unsafe {
+            fmi2SetupExperiment(
+                self.c,
+                fmi2False,
+                0.0,
+                start,
+                stop.is_some() as i32,
+                stop.unwrap_or(0.0),
+            )
+        }
     }
 
     pub fn enter(&self) -> fmi2Status {
@@ -168,7 +212,10 @@ impl Fmu {
 
     pub fn last_successful_time(&self) -> f64 {
         let mut t = f64::NAN;
-        assert_eq!(unsafe { fmi2GetRealStatus(self.c, fmi2LastSuccessfulTime, &mut t) }, OK);
+        assert_eq!(
+            unsafe { fmi2GetRealStatus(self.c, fmi2LastSuccessfulTime, &mut t) },
+            OK
+        );
         t
     }
 
@@ -186,15 +233,28 @@ impl Fmu {
 
     pub fn serialize(&self, s: fmi2FMUstate) -> Vec<u8> {
         let mut size = 0usize;
-        assert_eq!(unsafe { fmi2SerializedFMUstateSize(self.c, s, &mut size) }, OK);
+        assert_eq!(
+            unsafe { fmi2SerializedFMUstateSize(self.c, s, &mut size) },
+            OK
+        );
         let mut bytes = vec![0u8; size];
-        assert_eq!(unsafe { fmi2SerializeFMUstate(self.c, s, bytes.as_mut_ptr() as *mut fmi2Byte, size) }, OK);
+        assert_eq!(
+            unsafe { fmi2SerializeFMUstate(self.c, s, bytes.as_mut_ptr() as *mut fmi2Byte, size) },
+            OK
+        );
         bytes
     }
 
     pub fn deserialize(&self, bytes: &[u8]) -> (fmi2Status, fmi2FMUstate) {
         let mut s: fmi2FMUstate = ptr::null_mut();
-        let status = unsafe { fmi2DeSerializeFMUstate(self.c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut s) };
+        let status = unsafe {
+            fmi2DeSerializeFMUstate(
+                self.c,
+                bytes.as_ptr() as *const fmi2Byte,
+                bytes.len(),
+                &mut s,
+            )
+        };
         (status, s)
     }
 
