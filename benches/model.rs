@@ -1,9 +1,13 @@
-//! Criterion benches of the model core: one right-hand-side evaluation with the default 46 balls,
-//! the analytic Jacobian, and simulated time per wall-clock time for RK4 and the adaptive solver
-//! at the paper's strongly forced operating point (F0 = 6000 N, ω = 1000 rad/s).
+//! Criterion benches of the model core: one right-hand-side evaluation with the default 46 balls
+//! (independent calls, and a dependent chain as inside a Runge–Kutta step), the kernel alone and
+//! its hardware floor, the analytic Jacobian, and simulated time per wall-clock time for RK4,
+//! Dormand–Prince 5(4) and DOP853 at the paper's strongly forced operating point (F0 = 6000 N,
+//! ω = 1000 rad/s). Before timing, the solver group prints each solver's right-hand-side
+//! evaluations and rejected steps per simulated second: a machine-independent measure of work.
 
-use ballscrew::model::{Applied, Model, Params, SolverKind, N_STATE};
-use ballscrew::simulation::Simulation;
+use ballscrew::model::{Applied, Model, Params, SolverKind, State, N_STATE};
+use ballscrew::simulation::{absolute_tolerances, Simulation};
+use ballscrew::solver::{Dop853, Dopri5, Dopri5Options, OdeSystem, Rk4, Stats};
 use criterion::{black_box, criterion_group, criterion_main, Criterion, Throughput};
 use std::time::Duration;
 
@@ -22,6 +26,18 @@ fn rhs(c: &mut Criterion) {
             model.rhs(black_box(&y), black_box(&applied), &mut dy);
             black_box(&dy);
         })
+    });
+    // Each call's input depends on the previous call's output, as the stages of a step do: shows
+    // whether the independent-call figure above hides latency that an integrator would see.
+    c.bench_function("rhs_46_balls_dependent_chain", |b| {
+        let mut yy = y;
+        b.iter(|| {
+            model.rhs(&yy, &applied, &mut dy);
+            for i in 0..N_STATE {
+                yy[i] = y[i] + 1e-30 * dy[i];
+            }
+        });
+        black_box(&yy);
     });
     let qy = [y[0], y[1], y[2], y[3], y[4]];
     c.bench_function("restoring_46_balls", |b| {
@@ -44,6 +60,87 @@ fn rhs(c: &mut Criterion) {
     c.bench_function("jacobian_46_balls", |b| {
         b.iter(|| black_box(model.jacobian(black_box(&q))))
     });
+}
+
+/// The model forced at its `exc_omega`, no inputs: what `Simulation` integrates in a sweep.
+struct Forced<'a>(&'a Model);
+
+impl OdeSystem<N_STATE> for Forced<'_> {
+    fn rhs(&self, t: f64, y: &State, dy: &mut State) {
+        let phase = self.0.params().exc_omega * t;
+        let applied = Applied {
+            inputs: [0.0; 5],
+            phase,
+        };
+        self.0.rhs(y, &applied, dy);
+    }
+}
+
+/// Integrates forcing periods j0+1 … j0+n from `y0`, one call per period as a Poincaré sweep
+/// does, with solver `which` (0 = RK4 at step_size, 5 = Dopri5, 8 = DOP853).
+fn run_solver(model: &Model, which: u8, y0: State, j0: u64, n: u64) -> (State, Stats) {
+    let p = model.params();
+    let options = Dopri5Options {
+        rel_tol: p.rel_tol,
+        abs_tol: absolute_tolerances(model),
+        max_step: p.max_step,
+        ..Dopri5Options::default()
+    };
+    let (mut d5, mut d8) = (Dopri5::new(options), Dop853::new(options));
+    let rk4 = Rk4 {
+        max_step: p.step_size,
+    };
+    let sys = Forced(model);
+    let period = std::f64::consts::TAU / p.exc_omega;
+    let mut y = y0;
+    let mut stats = Stats::default();
+    for j in j0..j0 + n {
+        let (t0, t1) = (j as f64 * period, (j + 1) as f64 * period);
+        stats += match which {
+            0 => rk4.integrate(&sys, t0, t1, &mut y),
+            5 => d5.integrate(&sys, t0, t1, &mut y),
+            _ => d8.integrate(&sys, t0, t1, &mut y),
+        }
+        .unwrap();
+    }
+    (y, stats)
+}
+
+fn evaluations_per_simulated_second(c: &mut Criterion) {
+    let p = Params {
+        exc_F0: 6000.0,
+        exc_omega: 1000.0,
+        ..Params::default()
+    };
+    let model = Model::new(p).unwrap();
+    let period = std::f64::consts::TAU / 1000.0;
+    let mut group = c.benchmark_group("solvers_F0_6000N_omega_1000_20_periods");
+    group
+        .sample_size(10)
+        .measurement_time(Duration::from_secs(8));
+    // Throughput in "elements" = simulated microseconds, so criterion's rate reads as µs/s.
+    group.throughput(Throughput::Elements((20.0 * period * 1e6) as u64));
+    for (name, which) in [
+        ("rk4_dt_5e-6", 0),
+        ("dopri5_rtol_1e-8", 5),
+        ("dop853_rtol_1e-8", 8),
+    ] {
+        // 20 periods after a 100-period transient: the work of the settled motion, not of the
+        // start from equilibrium.
+        let (settled, _) = run_solver(&model, which, model.initial_state(), 0, 100);
+        let (_, stats) = run_solver(&model, which, settled, 100, 20);
+        let per_s = 1.0 / (20.0 * period);
+        eprintln!(
+            "{name}: {:.3e} rhs evaluations, {:.3e} accepted and {:.3e} rejected steps per simulated second",
+            stats.evaluations as f64 * per_s,
+            stats.accepted as f64 * per_s,
+            stats.rejected as f64 * per_s
+        );
+        group.bench_function(name, |b| {
+            b.iter(|| black_box(run_solver(&model, which, black_box(settled), 100, 20).0[0]))
+        });
+    }
+    group.finish();
 }
 
 fn simulated_time(c: &mut Criterion) {
@@ -76,5 +173,10 @@ fn simulated_time(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, rhs, simulated_time);
+criterion_group!(
+    benches,
+    rhs,
+    evaluations_per_simulated_second,
+    simulated_time
+);
 criterion_main!(benches);

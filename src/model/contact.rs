@@ -7,6 +7,7 @@
 
 use super::params::BallLayout;
 use nalgebra::{Matrix5, Vector5};
+use wide::CmpGt;
 
 /// Balls per block: the width of one SIMD vector.
 pub const LANES: usize = 2;
@@ -162,6 +163,12 @@ impl BallSet {
             let sa = b.s0 + z - h * w;
             let rho = (r * r + sa * sa).sqrt();
             let delta = (rho - a_dist).max(zero);
+            // Both balls of the block unloaded: their terms are exact zeros, so skipping the
+            // square root and division changes no result (at F0 = 6000 N a whole nut section
+            // unloads for part of every period).
+            if delta.cmp_gt(zero).none() {
+                continue;
+            }
             let q_over_rho = b.k * delta * delta.sqrt() / rho;
             let fr = q_over_rho * r;
             let fs = q_over_rho * sa;
@@ -235,5 +242,52 @@ impl BallSet {
                 + (gr * gr.transpose() + gs * gs.transpose()) * (load / rho);
         }
         jac
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{Model, Params};
+
+    /// The ball-by-ball scalar formulas of the contract, for comparison with the block kernel.
+    fn scalar_load(set: &BallSet, q: &Coords) -> Coords {
+        let mut f = [0.0; 5];
+        for j in 0..set.count {
+            let (r, sa, gr, gs) = set.ball(j, q);
+            let rho = (r * r + sa * sa).sqrt();
+            let delta = rho - set.a_dist;
+            if delta > 0.0 {
+                let load = set.k_hertz * delta * delta.sqrt();
+                for i in 0..5 {
+                    f[i] += load * (gr[i] * r + gs[i] * sa) / rho;
+                }
+            }
+        }
+        f
+    }
+
+    #[test]
+    fn the_block_kernel_equals_the_scalar_sum_with_a_section_unloaded() {
+        let m = Model::new(Params::default()).unwrap();
+        let set = m.balls();
+        let q0 = m.derived().q_eq;
+        // Axially pushed far enough that one nut section loses all its balls, and tilted so
+        // that some blocks have one ball loaded and one not.
+        for (dz, phi) in [(0.0, 0.0), (2e-5, 0.0), (-2e-5, 0.0), (1.2e-5, 3e-4)] {
+            let q = [q0[0], q0[1], q0[2] + dz, q0[3] + phi, q0[4]];
+            let n = set.state(&q).n_contact;
+            let (a, b) = (set.load(&q), scalar_load(set, &q));
+            let scale = b.iter().fold(0.0_f64, |s, v| s.max(v.abs()));
+            for i in 0..5 {
+                assert!(
+                    (a[i] - b[i]).abs() <= 1e-12 * scale,
+                    "dz {dz:e}, {n} balls loaded: {a:?} vs {b:?}"
+                );
+            }
+            if dz != 0.0 && phi == 0.0 {
+                assert_eq!(n, 23, "dz {dz:e}: one section should carry all the load");
+            }
+        }
     }
 }

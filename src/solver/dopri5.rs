@@ -1,4 +1,4 @@
-use super::{all_finite, check_span, OdeSystem, SolverError, Stats};
+use super::{all_finite, check_span, initial_step, OdeSystem, SolverError, Stats};
 
 /// Tolerances and limits of [`Dopri5`].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -102,45 +102,6 @@ impl<const N: usize> Dopri5<N> {
         norm
     }
 
-    /// Hairer's starting step: from the sizes of y, f(y) and a second derivative estimate.
-    fn initial_step<S: OdeSystem<N>>(
-        &self,
-        sys: &S,
-        t: f64,
-        y: &[f64; N],
-        f0: &[f64; N],
-        span: f64,
-    ) -> f64 {
-        let scale = |i: usize| self.options.abs_tol[i] + self.options.rel_tol * y[i].abs();
-        let (mut d0, mut d1) = (0.0_f64, 0.0_f64);
-        for i in 0..N {
-            d0 = d0.max((y[i] / scale(i)).abs());
-            d1 = d1.max((f0[i] / scale(i)).abs());
-        }
-        let h0 = if d0 < 1e-5 || d1 < 1e-5 {
-            1e-6
-        } else {
-            0.01 * d0 / d1
-        };
-        let h0 = h0.min(self.options.max_step).min(span);
-        let mut y1 = [0.0; N];
-        for i in 0..N {
-            y1[i] = y[i] + h0 * f0[i];
-        }
-        let mut f1 = [0.0; N];
-        sys.rhs(t + h0, &y1, &mut f1);
-        let mut d2 = 0.0_f64;
-        for i in 0..N {
-            d2 = d2.max(((f1[i] - f0[i]) / scale(i)).abs() / h0);
-        }
-        let h1 = if d1.max(d2) <= 1e-15 {
-            (h0 * 1e-3).max(1e-6)
-        } else {
-            (0.01 / d1.max(d2)).powf(0.2)
-        };
-        (100.0 * h0).min(h1).min(self.options.max_step)
-    }
-
     /// Advances `y` from `t0` to exactly `t1`. On error `y` keeps its value at `t0`.
     pub fn integrate<S: OdeSystem<N>>(
         &mut self,
@@ -169,7 +130,7 @@ impl<const N: usize> Dopri5<N> {
             self.next_step
         } else {
             stats.evaluations += 1;
-            self.initial_step(sys, t, &cur, &k[0], t1 - t0)
+            initial_step(sys, &self.options, 5, t, &cur, &k[0], t1 - t0)
         };
         let mut rejected_last = false;
         loop {

@@ -1,10 +1,12 @@
 //! Integrators for systems of N first-order ODEs: fixed-step classical RK4 and the adaptive
-//! Dormand–Prince 5(4) pair. Both land exactly on the requested end time and report a
+//! Dormand–Prince 5(4) and 8(5,3) pairs. Both land exactly on the requested end time and report a
 //! non-finite state or a step-size underflow as an error, leaving the caller's state unchanged.
 
+mod dop853;
 mod dopri5;
 mod rk4;
 
+pub use dop853::Dop853;
 pub use dopri5::{Dopri5, Dopri5Options};
 pub use rk4::Rk4;
 
@@ -77,4 +79,45 @@ fn check_span(t0: f64, t1: f64) -> Result<(), SolverError> {
 
 fn all_finite<const N: usize>(y: &[f64; N]) -> bool {
     y.iter().all(|v| v.is_finite())
+}
+
+/// Hairer's starting step for a method of order `order`: from the sizes of y, f(y) and a
+/// finite-difference estimate of the second derivative (one extra evaluation).
+fn initial_step<S: OdeSystem<N>, const N: usize>(
+    sys: &S,
+    options: &Dopri5Options<N>,
+    order: i32,
+    t: f64,
+    y: &[f64; N],
+    f0: &[f64; N],
+    span: f64,
+) -> f64 {
+    let scale = |i: usize| options.abs_tol[i] + options.rel_tol * y[i].abs();
+    let (mut d0, mut d1) = (0.0_f64, 0.0_f64);
+    for i in 0..N {
+        d0 = d0.max((y[i] / scale(i)).abs());
+        d1 = d1.max((f0[i] / scale(i)).abs());
+    }
+    let h0 = if d0 < 1e-5 || d1 < 1e-5 {
+        1e-6
+    } else {
+        0.01 * d0 / d1
+    };
+    let h0 = h0.min(options.max_step).min(span);
+    let mut y1 = [0.0; N];
+    for i in 0..N {
+        y1[i] = y[i] + h0 * f0[i];
+    }
+    let mut f1 = [0.0; N];
+    sys.rhs(t + h0, &y1, &mut f1);
+    let mut d2 = 0.0_f64;
+    for i in 0..N {
+        d2 = d2.max(((f1[i] - f0[i]) / scale(i)).abs() / h0);
+    }
+    let h1 = if d1.max(d2) <= 1e-15 {
+        (h0 * 1e-3).max(1e-6)
+    } else {
+        (0.01 / d1.max(d2)).powf(1.0 / order as f64)
+    };
+    (100.0 * h0).min(h1).min(options.max_step)
 }
