@@ -703,3 +703,68 @@ fn rig_coupling_error_is_first_order_in_the_step() {
         }
     }
 }
+
+#[test]
+fn the_rig_ssd_uses_the_tables_names_and_the_defaults_of_the_rust_rig() {
+    // systems/shaker_rig.ssd is what libcosim and the Python master run; the Rust rig tests
+    // above run the defaults. Both are the same system only if the .ssd's values are those.
+    use quick_xml::events::Event;
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/systems/shaker_rig.ssd");
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut reader = quick_xml::Reader::from_str(&text);
+    let (mut component, mut parameter) = (String::new(), String::new());
+    let mut seen = 0;
+    loop {
+        match reader.read_event().unwrap() {
+            Event::Eof => break,
+            Event::Start(e) | Event::Empty(e) => {
+                let attr = |key: &str| {
+                    e.attributes()
+                        .flatten()
+                        .find(|a| a.key.as_ref() == key.as_bytes())
+                        .map(|a| String::from_utf8(a.value.to_vec()).unwrap())
+                };
+                match e.name().as_ref() {
+                    b"ssd:Component" => component = attr("name").unwrap(),
+                    b"ssv:Parameter" => parameter = attr("name").unwrap(),
+                    b"ssd:Connector" => {
+                        let table = match component.as_str() {
+                            "Shaker" => shaker::VARIABLES,
+                            "Controller" => controller::VARIABLES,
+                            _ => continue,
+                        };
+                        let name = attr("name").unwrap();
+                        let v = find_var_by_name(table, &name)
+                            .unwrap_or_else(|| panic!("{component}.{name}"));
+                        let kind = match v.causality {
+                            Causality::Input => "input",
+                            Causality::Output => "output",
+                            _ => "parameter",
+                        };
+                        assert_eq!(attr("kind").unwrap(), kind, "{component}.{name}");
+                    }
+                    b"ssv:Real" | b"ssv:Integer" | b"ssv:Boolean" => {
+                        let table = match component.as_str() {
+                            "Shaker" => shaker::VARIABLES,
+                            "Controller" => controller::VARIABLES,
+                            _ => continue,
+                        };
+                        let v = find_var_by_name(table, &parameter).unwrap_or_else(|| {
+                            panic!("{component}.{parameter} is not in its table")
+                        });
+                        assert_eq!(v.causality, Causality::Parameter, "{component}.{parameter}");
+                        let value: f64 = attr("value").unwrap().parse().unwrap();
+                        assert_eq!(Some(value), v.start, "{component}.{parameter} in the .ssd");
+                        seen += 1;
+                    }
+                    _ => {}
+                }
+            }
+            _ => {}
+        }
+    }
+    assert!(
+        seen >= 20,
+        "only {seen} companion parameters found in the .ssd"
+    );
+}
