@@ -7,7 +7,7 @@
 //! after the NULL checks.
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 
-use super::instance::{Api, FmiError, FmuState, Instance, Logger, Status};
+use super::instance::{Api, Component, FmiError, FmuState, Logger, Status};
 use super::types::*;
 use std::any::Any;
 use std::cell::Cell;
@@ -21,10 +21,10 @@ const INSTANCE_TAG: u64 = 0x4253_4655_494e_5354;
 /// Marks a live FMU state.
 const STATE_TAG: u64 = 0x4253_4655_5354_4154;
 
-/// What an fmi2Component points to.
+/// What an fmi2Component points to: an instance of any model.
 struct Handle {
     tag: u64,
-    instance: Instance,
+    instance: Box<dyn Component>,
 }
 
 /// What an fmi2FMUstate points to.
@@ -124,13 +124,13 @@ unsafe fn handle<'a>(c: fmi2Component) -> Option<&'a mut Handle> {
 fn with_instance(
     c: fmi2Component,
     api: Api,
-    body: impl FnOnce(&mut Instance) -> Result<Status, FmiError>,
+    body: impl FnOnce(&mut dyn Component) -> Result<Status, FmiError>,
 ) -> fmi2Status {
     // SAFETY: a non-NULL component is a pointer returned by fmi2Instantiate (FMI contract).
     let Some(h) = (unsafe { handle(c) }) else {
         return fmi2Status::fmi2Error;
     };
-    let instance: *mut Instance = &mut h.instance;
+    let instance: *mut dyn Component = &mut *h.instance;
     // SAFETY: `instance` is valid for this call and only one reference is used at a time.
     let outcome = guarded(|| {
         let instance = unsafe { &mut *instance };
@@ -233,7 +233,8 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     })
 }
 
-/// fmi2Instantiate: a co-simulation instance, or NULL (logged) for a wrong GUID, fmuType or name.
+/// fmi2Instantiate: a co-simulation instance of the model whose GUID is given, or NULL (logged)
+/// for an unknown GUID, a wrong fmuType or name.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Instantiate(
     instanceName: fmi2String,
@@ -265,20 +266,27 @@ pub unsafe extern "C" fn fmi2Instantiate(
         };
         if fmuType != fmi2CoSimulation {
             return refuse(format!(
-                "fmuType {fmuType} is not supported: BallScrew is a co-simulation FMU only (fmi2CoSimulation = 1)"
+                "fmuType {fmuType} is not supported: every model of this binary is a co-simulation FMU only (fmi2CoSimulation = 1)"
             ));
         }
-        let guid = super::guid();
+        let known = || {
+            super::MODELS
+                .iter()
+                .map(|e| format!("{} {}", e.identifier, (e.guid)()))
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
         if fmuGUID.is_null() {
-            return refuse(format!("fmuGUID must not be NULL (expected {guid})"));
+            return refuse(format!("fmuGUID must not be NULL (expected one of: {})", known()));
         }
         let given = CStr::from_ptr(fmuGUID).to_string_lossy();
-        if given != guid {
+        let Some(entry) = super::model_by_guid(&given) else {
             return refuse(format!(
-                "fmuGUID {given} does not match this binary's {guid}: the modelDescription.xml belongs to another build"
+                "fmuGUID {given} does not match any model of this binary ({}): the modelDescription.xml belongs to another build",
+                known()
             ));
-        }
-        let instance = Instance::new(&name, Box::new(logger), loggingOn != fmi2False);
+        };
+        let instance = (entry.instantiate)(&name, Box::new(logger), loggingOn != fmi2False);
         Box::into_raw(Box::new(Handle { tag: INSTANCE_TAG, instance })) as fmi2Component
     })
     .unwrap_or(ptr::null_mut())
@@ -720,7 +728,13 @@ mod tests {
     fn a_panic_becomes_fatal_and_is_logged_not_printed() {
         install_panic_hook();
         let messages = Rc::new(RefCell::new(Vec::new()));
-        let instance = Instance::new("p", Box::new(Recorder(messages.clone())), false);
+        let instance: Box<dyn Component> = Box::new(
+            crate::fmi::instance::Instance::<crate::fmi::ball_screw::BallScrewFmu>::new(
+                "p",
+                Box::new(Recorder(messages.clone())),
+                false,
+            ),
+        );
         let c = Box::into_raw(Box::new(Handle {
             tag: INSTANCE_TAG,
             instance,

@@ -1,4 +1,4 @@
-//! A safe FMU instance: the FMI 2.0 co-simulation state machine around a [`Simulation`].
+//! A safe FMU instance: the FMI 2.0 co-simulation state machine around any [`FmuModel`].
 //!
 //! Every API method first checks that it may be called in the current [`Phase`] (as the
 //! Reference-FMUs do) and returns `Result<Status, FmiError>`; the C shims in `export.rs` turn an
@@ -12,11 +12,12 @@
 //! leave the instance unchanged and in its phase, so a master can correct the call and go on.
 //! Only a failed integration changes the phase (to `StepFailed`), and a panic (to `Fatal`).
 
+use super::model::FmuModel;
 use super::state;
-use super::variables::{by_vr, Access, Causality, Kind, Value, Variability, Variable};
-use crate::model::{Model, ModelError, ParamError, Params, N_STATE};
-use crate::simulation::{Outputs, Simulation};
+use super::variables::{find, Access, Causality, Kind, Value, Variability, Variable};
+use crate::model::ParamError;
 use crate::solver::SolverError;
+use std::any::Any;
 use std::fmt;
 use thiserror::Error;
 
@@ -79,13 +80,14 @@ impl Phase {
     }
 }
 
-/// Log categories (the modelDescription's LogCategories), with descriptions.
+/// Log categories (the modelDescription's LogCategories), with descriptions; the warning
+/// category's description is the model's ([`log_categories`]).
 pub const LOG_CATEGORIES: [(&str, &str); 6] = [
     (
         "logEvents",
         "lifecycle events: instantiation, initialization, termination, reset, state restore",
     ),
-    ("logStatusWarning", "warnings, e.g. p_max exceeding p_limit"),
+    ("logStatusWarning", "warnings"),
     ("logStatusDiscard", "failed integration steps (fmi2Discard)"),
     ("logStatusError", "refused calls (fmi2Error); always logged"),
     (
@@ -94,6 +96,13 @@ pub const LOG_CATEGORIES: [(&str, &str); 6] = [
     ),
     ("logAll", "all of the above"),
 ];
+
+/// The log categories of model `M`: [`LOG_CATEGORIES`] with the model's warnings described.
+pub fn log_categories<M: FmuModel>() -> [(&'static str, &'static str); 6] {
+    let mut c = LOG_CATEGORIES;
+    c[1].1 = M::INFO.warnings;
+    c
+}
 
 /// A message category; the index into [`LOG_CATEGORIES`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -290,7 +299,7 @@ pub enum FmiError {
     Param(#[from] ParamError),
     /// The model could not be built from the parameters.
     #[error("cannot build the model: {0}")]
-    Model(#[from] ModelError),
+    Model(String),
     /// The integration failed; the instance stays at `t_last` (s).
     #[error("integration failed: {error}; the FMU stays at its last successful time {t_last} s")]
     Solver {
@@ -329,15 +338,15 @@ fn time_tolerance(t: f64) -> f64 {
 
 /// Everything an FMU state saves: the whole evolving part of an instance (not its name, logger
 /// or logging settings).
-#[derive(Clone, Debug, PartialEq)]
-pub struct Core {
+#[derive(Clone, Debug)]
+pub struct Core<M: FmuModel> {
     pub(crate) phase: Phase,
     /// Parameters as set (tunable changes included).
-    pub(crate) params: Params,
-    /// Inputs as last set (F_x … M_y).
-    pub(crate) inputs: [f64; 5],
+    pub(crate) params: M::Params,
+    /// Inputs as last set.
+    pub(crate) inputs: Vec<f64>,
     /// Input derivatives as last set.
-    pub(crate) input_rates: [f64; 5],
+    pub(crate) input_rates: Vec<f64>,
     pub(crate) start_time: f64,
     pub(crate) stop_time: Option<f64>,
     /// DoSteps since initialisation.
@@ -345,45 +354,53 @@ pub struct Core {
     /// The communication step of all steps so far, while they are all equal.
     pub(crate) uniform_step: Option<f64>,
     /// Present from the first read in initialization mode on.
-    pub(crate) sim: Option<Simulation>,
-    /// p_max has exceeded p_limit (warned once).
-    pub(crate) pressure_warned: bool,
-    /// Outputs at the current state, computed on first use after each change.
-    pub(crate) outputs: Option<Outputs>,
+    pub(crate) sim: Option<M>,
+    /// Bit k: limit k of the model has been exceeded (warned once).
+    pub(crate) warned: u8,
 }
 
-impl Core {
+impl<M: FmuModel> Core<M> {
     fn new() -> Self {
         Core {
             phase: Phase::Instantiated,
-            params: Params::default(),
-            inputs: [0.0; 5],
-            input_rates: [0.0; 5],
+            params: M::Params::default(),
+            inputs: vec![0.0; M::N_INPUTS],
+            input_rates: vec![0.0; M::N_INPUTS],
             start_time: 0.0,
             stop_time: None,
             steps: 0,
             uniform_step: None,
             sim: None,
-            pressure_warned: false,
-            outputs: None,
+            warned: 0,
         }
     }
 }
 
-/// A saved FMU state (fmi2GetFMUstate / fmi2DeSerializeFMUstate).
-#[derive(Clone, Debug, PartialEq)]
-pub struct FmuState(pub(crate) Core);
+/// A saved FMU state (fmi2GetFMUstate / fmi2DeSerializeFMUstate) of any model.
+pub struct FmuState(Box<dyn Any>);
 
-/// One FMU instance.
-pub struct Instance {
+impl FmuState {
+    /// The saved core, if it belongs to model `M`.
+    fn core<M: FmuModel>(&self) -> Result<&Core<M>, FmiError> {
+        self.0.downcast_ref::<Core<M>>().ok_or_else(|| {
+            FmiError::Invalid(format!(
+                "FMUstate was saved by another model, not by {}",
+                M::INFO.identifier
+            ))
+        })
+    }
+}
+
+/// One FMU instance of model `M`.
+pub struct Instance<M: FmuModel> {
     name: String,
     logger: Box<dyn Logger>,
     /// Per [`Category`]: forward messages of this category. Errors and fatal ones always are.
     log_on: [bool; 5],
-    core: Core,
+    core: Core<M>,
 }
 
-impl Instance {
+impl<M: FmuModel> Instance<M> {
     /// A new instance in phase `Instantiated` with the start values.
     pub fn new(name: &str, logger: Box<dyn Logger>, logging_on: bool) -> Self {
         let instance = Instance {
@@ -393,25 +410,16 @@ impl Instance {
             core: Core::new(),
         };
         instance.log_event(&format!(
-            "instantiated `{}`, GUID {}",
+            "instantiated `{}` of {}, GUID {}",
             instance.name,
-            super::guid()
+            M::INFO.identifier,
+            super::guid_of::<M>()
         ));
         instance
     }
 
-    /// The instance name given to fmi2Instantiate.
-    pub fn name(&self) -> &str {
-        &self.name
-    }
-
-    /// The current phase.
-    pub fn phase(&self) -> Phase {
-        self.core.phase
-    }
-
-    /// The running simulation, once built.
-    pub fn simulation(&self) -> Option<&Simulation> {
+    /// The running model, once built.
+    pub fn run(&self) -> Option<&M> {
         self.core.sim.as_ref()
     }
 
@@ -426,34 +434,6 @@ impl Instance {
         self.log(Status::Ok, Category::Events, message);
     }
 
-    /// The one place where a refused call becomes a logger message: returns its status.
-    pub fn report(&self, api: Api, error: &FmiError) -> Status {
-        let status = error.status();
-        let category = if status == Status::Discard {
-            Category::Discard
-        } else {
-            Category::Error
-        };
-        match error {
-            FmiError::IllegalCall { .. } => self.log(status, category, &error.to_string()),
-            _ => self.log(status, category, &format!("{}: {error}", api.name())),
-        }
-        status
-    }
-
-    /// Marks the instance unusable after a panic inside `api` and logs why.
-    pub fn set_fatal(&mut self, api: Api, why: &str) {
-        self.core.phase = Phase::Fatal;
-        self.log(
-            Status::Fatal,
-            Category::Fatal,
-            &format!(
-                "{}: internal error: {why}; the instance is unusable",
-                api.name()
-            ),
-        );
-    }
-
     fn require(&self, api: Api) -> Result<(), FmiError> {
         if api.allowed().contains(&self.core.phase) {
             Ok(())
@@ -465,156 +445,54 @@ impl Instance {
         }
     }
 
-    /// fmi2SetDebugLogging: switches the listed categories (all if none listed) on or off.
-    /// Errors and fatal messages are always logged.
-    pub fn set_debug_logging(
-        &mut self,
-        logging_on: bool,
-        categories: &[&str],
-    ) -> Result<Status, FmiError> {
-        let mut log_on = self.log_on;
-        if categories.is_empty() {
-            log_on = [logging_on; 5];
-        }
-        for name in categories {
-            match LOG_CATEGORIES.iter().position(|(c, _)| c == name) {
-                Some(5) => log_on = [logging_on; 5],
-                Some(i) => log_on[i] = logging_on,
-                None => {
-                    let known: Vec<&str> = LOG_CATEGORIES.iter().map(|c| c.0).collect();
-                    return invalid(format!(
-                        "unknown log category `{name}` (known: {})",
-                        known.join(", ")
-                    ));
-                }
-            }
-        }
-        self.log_on = log_on;
-        Ok(Status::Ok)
-    }
-
-    /// fmi2SetupExperiment: start and stop time. The tolerance is not used: the solver's
-    /// `rel_tol` and `abs_tol` parameters govern the integration.
-    pub fn setup_experiment(
-        &mut self,
-        tolerance: Option<f64>,
-        start: f64,
-        stop: Option<f64>,
-    ) -> Result<Status, FmiError> {
-        self.require(Api::SetupExperiment)?;
-        if !start.is_finite() {
-            return invalid(format!("startTime = {start} s is not finite"));
-        }
-        if let Some(stop) = stop {
-            if !(stop.is_finite() && stop >= start) {
-                return invalid(format!(
-                    "stopTime = {stop} s must be finite and >= startTime = {start} s"
-                ));
-            }
-        }
-        if let Some(tol) = tolerance {
-            self.log_event(&format!(
-                "tolerance {tol} ignored: the parameters rel_tol and abs_tol set the solver's tolerances"
-            ));
-        }
-        self.core.start_time = start;
-        self.core.stop_time = stop;
-        Ok(Status::Ok)
-    }
-
-    /// fmi2EnterInitializationMode.
-    pub fn enter_initialization_mode(&mut self) -> Result<Status, FmiError> {
-        self.require(Api::EnterInitializationMode)?;
-        self.core.phase = Phase::InitializationMode;
-        self.log_event("entered initialization mode");
-        Ok(Status::Ok)
-    }
-
-    /// fmi2ExitInitializationMode: builds the model (equilibrium, modes) if not done yet. If
-    /// that fails the instance stays in initialization mode, so parameters can be corrected.
-    pub fn exit_initialization_mode(&mut self) -> Result<Status, FmiError> {
-        self.require(Api::ExitInitializationMode)?;
-        self.simulation_mut()?;
-        self.core.phase = Phase::StepComplete;
-        self.core.steps = 0;
-        self.core.uniform_step = None;
-        self.log_event(&format!("initialized at t = {} s", self.core.start_time));
-        self.check_pressure()
-    }
-
-    /// fmi2Terminate.
-    pub fn terminate(&mut self) -> Result<Status, FmiError> {
-        self.require(Api::Terminate)?;
-        self.core.phase = Phase::Terminated;
-        self.log_event("terminated");
-        Ok(Status::Ok)
-    }
-
-    /// fmi2Reset: back to `Instantiated` with the start values; every value set is discarded.
-    pub fn reset(&mut self) -> Result<Status, FmiError> {
-        self.require(Api::Reset)?;
-        self.core = Core::new();
-        self.log_event("reset to the start values");
-        Ok(Status::Ok)
-    }
-
-    /// The simulation, building the provisional one in initialization mode if needed.
-    fn simulation_mut(&mut self) -> Result<&mut Simulation, FmiError> {
+    /// The run, building the provisional one in initialization mode if needed.
+    fn simulation_mut(&mut self) -> Result<&mut M, FmiError> {
         let core = &mut self.core;
         if core.sim.is_none() {
-            let model = Model::new(core.params.clone())?;
-            let mut sim = Simulation::new(model, core.start_time);
-            for i in 0..5 {
+            let mut sim = M::instantiate(&core.params, core.start_time).map_err(FmiError::Model)?;
+            for i in 0..M::N_INPUTS {
                 sim.set_input(i, core.inputs[i]);
                 if core.input_rates[i] != 0.0 {
                     sim.set_input_rate(i, core.input_rates[i]);
                 }
             }
             core.sim = Some(sim);
-            core.outputs = None;
         }
         Ok(core.sim.as_mut().expect("just built"))
     }
 
-    fn outputs(&mut self) -> Result<Outputs, FmiError> {
-        if let Some(o) = self.core.outputs {
-            return Ok(o);
+    /// Logs a warning the first time each of the model's limits is exceeded in a run.
+    fn check_limits(&mut self) -> Result<Status, FmiError> {
+        let mut status = Status::Ok;
+        for k in 0..M::INFO.limits.len() {
+            if self.core.warned & (1 << k) != 0 {
+                continue;
+            }
+            let params = self.core.params.clone();
+            if let Some(message) = self.simulation_mut()?.limit_exceeded(&params, k) {
+                self.core.warned |= 1 << k;
+                let t = self.time();
+                self.log(
+                    Status::Warning,
+                    Category::Warning,
+                    &format!("{message} at t = {t} s (warned once per run)"),
+                );
+                status = Status::Warning;
+            }
         }
-        let o = self.simulation_mut()?.outputs();
-        self.core.outputs = Some(o);
-        Ok(o)
+        Ok(status)
     }
 
-    /// Logs a warning the first time p_max exceeds p_limit.
-    fn check_pressure(&mut self) -> Result<Status, FmiError> {
-        if self.core.pressure_warned {
-            return Ok(Status::Ok);
-        }
-        let p_max = self.outputs()?.p_max;
-        let p_limit = self.core.params.p_limit;
-        if p_max > p_limit {
-            self.core.pressure_warned = true;
-            let t = self.time();
-            self.log(
-                Status::Warning,
-                Category::Warning,
-                &format!("p_max = {p_max:.4e} Pa exceeds p_limit = {p_limit:.4e} Pa at t = {t} s (warned once per run)"),
-            );
-            return Ok(Status::Warning);
-        }
-        Ok(Status::Ok)
-    }
-
-    /// Current time (s): the simulation's, or the start time before there is one.
+    /// Current time (s): the run's, or the start time before there is one.
     pub fn time(&self) -> f64 {
         self.core
             .sim
             .as_ref()
-            .map_or(self.core.start_time, Simulation::time)
+            .map_or(self.core.start_time, M::time)
     }
 
-    fn variable(vr: u32, kind: Kind) -> Result<&'static Variable, FmiError> {
-        let var = by_vr(vr).ok_or(FmiError::BadValueReference(vr))?;
+    fn variable(vr: u32, kind: Kind) -> Result<&'static Variable<M::Params, M::Output>, FmiError> {
+        let var = find(M::variables(), vr).ok_or(FmiError::BadValueReference(vr))?;
         if var.kind() != kind {
             return Err(FmiError::WrongType {
                 name: var.name,
@@ -626,19 +504,14 @@ impl Instance {
         Ok(var)
     }
 
-    fn value(&mut self, var: &Variable) -> Result<Value, FmiError> {
-        let p = &self.core.params;
+    fn value(&mut self, var: &Variable<M::Params, M::Output>) -> Result<Value, FmiError> {
+        if let Some(v) = var.param_value(&self.core.params) {
+            return Ok(v);
+        }
         Ok(match var.access {
-            Access::RealParam(get, _) => Value::Real(get(p)),
-            Access::IntParam(get, _) => Value::Integer(get(p)),
-            Access::BoolParam(get, _) => Value::Boolean(get(p)),
             Access::Input(i) => Value::Real(self.core.inputs[i]),
-            Access::State(i) => Value::Real(self.simulation_mut()?.state()[i]),
-            Access::Load(i) => Value::Real(self.outputs()?.load[i]),
-            Access::NContact => Value::Integer(self.outputs()?.n_contact),
-            Access::QMax => Value::Real(self.outputs()?.q_max),
-            Access::PMax => Value::Real(self.outputs()?.p_max),
-            Access::Derived(get) => Value::Real(get(self.simulation_mut()?.model().derived())),
+            Access::Output(_, o) => self.simulation_mut()?.output(o),
+            _ => unreachable!("parameters are handled above"),
         })
     }
 
@@ -657,48 +530,6 @@ impl Instance {
         Ok(Status::Ok)
     }
 
-    /// fmi2GetReal.
-    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<Status, FmiError> {
-        self.get_values(Api::GetReal, Kind::Real, vrs, |i, v| {
-            if let Value::Real(x) = v {
-                out[i] = x;
-            }
-        })
-    }
-
-    /// fmi2GetInteger.
-    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<Status, FmiError> {
-        self.get_values(Api::GetInteger, Kind::Integer, vrs, |i, v| {
-            if let Value::Integer(x) = v {
-                out[i] = x;
-            }
-        })
-    }
-
-    /// fmi2GetBoolean (values as fmi2Boolean: 1 true, 0 false).
-    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<Status, FmiError> {
-        self.get_values(Api::GetBoolean, Kind::Boolean, vrs, |i, v| {
-            if let Value::Boolean(b) = v {
-                out[i] = b as i32;
-            }
-        })
-    }
-
-    /// fmi2GetString / fmi2SetString: there are no String variables.
-    pub fn strings(&mut self, api: Api, vrs: &[u32]) -> Result<Status, FmiError> {
-        self.require(api)?;
-        match vrs.first() {
-            None => Ok(Status::Ok),
-            Some(&vr) => match by_vr(vr) {
-                None => Err(FmiError::BadValueReference(vr)),
-                Some(var) => invalid(format!(
-                    "variable `{}` (value reference {vr}) is not a String",
-                    var.name
-                )),
-            },
-        }
-    }
-
     /// Checks every value first, then applies them all, so a refused element changes nothing.
     fn set_values(
         &mut self,
@@ -709,9 +540,9 @@ impl Instance {
     ) -> Result<Status, FmiError> {
         self.require(api)?;
         let running = self.core.phase == Phase::StepComplete;
-        let mut params = None::<Params>;
-        let mut inputs = self.core.inputs;
-        let mut inputs_set = [false; 5];
+        let mut params = None::<M::Params>;
+        let mut inputs = self.core.inputs.clone();
+        let mut inputs_set = vec![false; M::N_INPUTS];
         for (k, &vr) in vrs.iter().enumerate() {
             let var = Self::variable(vr, kind)?;
             match var.causality {
@@ -745,28 +576,26 @@ impl Instance {
             }
             let p = params.get_or_insert_with(|| self.core.params.clone());
             match (var.access, value) {
-                (Access::RealParam(_, set), Value::Real(x)) => set(p, x),
-                (Access::IntParam(_, set), Value::Integer(n)) => set(p, n)?,
-                (Access::BoolParam(_, set), Value::Boolean(b)) => set(p, b),
+                (Access::Real(_, set), Value::Real(x)) => set(p, x),
+                (Access::Integer(_, set), Value::Integer(n)) => set(p, n)?,
+                (Access::Boolean(_, set), Value::Boolean(b)) => set(p, b),
                 _ => return invalid(format!("variable `{}` cannot be set", var.name)),
             }
         }
         if let Some(p) = &params {
             // The current parameters are valid, so any range error is in the new values.
-            p.validate()?;
+            M::validate(p)?;
         }
         // Apply.
         if let Some(p) = params {
             if running {
-                let sim = self.simulation_mut()?;
-                sim.model_mut().set_excitation(p.exc_F0, p.exc_omega)?;
-                sim.model_mut().set_damping_ratios(p.zeta_r, p.zeta_a)?;
+                self.simulation_mut()?.set_tunables(&p)?;
             } else {
                 self.core.sim = None;
             }
             self.core.params = p;
         }
-        for i in (0..5).filter(|&i| inputs_set[i]) {
+        for i in (0..M::N_INPUTS).filter(|&i| inputs_set[i]) {
             self.core.inputs[i] = inputs[i];
             self.core.input_rates[i] = 0.0;
             if running {
@@ -778,25 +607,6 @@ impl Instance {
         Ok(Status::Ok)
     }
 
-    /// fmi2SetReal.
-    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<Status, FmiError> {
-        self.set_values(Api::SetReal, Kind::Real, vrs, |i| Value::Real(values[i]))
-    }
-
-    /// fmi2SetInteger.
-    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<Status, FmiError> {
-        self.set_values(Api::SetInteger, Kind::Integer, vrs, |i| {
-            Value::Integer(values[i])
-        })
-    }
-
-    /// fmi2SetBoolean (any non-zero fmi2Boolean is true).
-    pub fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Result<Status, FmiError> {
-        self.set_values(Api::SetBoolean, Kind::Boolean, vrs, |i| {
-            Value::Boolean(values[i] != 0)
-        })
-    }
-
     fn input_index(vr: u32) -> Result<(usize, &'static str), FmiError> {
         let var = Self::variable(vr, Kind::Real)?;
         match var.access {
@@ -804,20 +614,280 @@ impl Instance {
             _ => invalid(format!("variable `{}` is not an input", var.name)),
         }
     }
+}
 
-    fn check_order(order: i32, name: &str) -> Result<(), FmiError> {
-        if order == 1 {
-            Ok(())
+fn check_order(order: i32, name: &str) -> Result<(), FmiError> {
+    if order == 1 {
+        Ok(())
+    } else {
+        invalid(format!(
+            "derivative order {order} of `{name}` is not supported (only order 1)"
+        ))
+    }
+}
+
+/// The FMI API of one instance, whatever its model: what the C shims in `export.rs` call.
+/// Every method first checks that it may be called in the current [`Phase`].
+pub trait Component {
+    /// The instance name given to fmi2Instantiate.
+    fn name(&self) -> &str;
+    /// The current phase.
+    fn phase(&self) -> Phase;
+    /// The one place where a refused call becomes a logger message: returns its status.
+    fn report(&self, api: Api, error: &FmiError) -> Status;
+    /// Marks the instance unusable after a panic inside `api` and logs why.
+    fn set_fatal(&mut self, api: Api, why: &str);
+    /// fmi2SetDebugLogging: switches the listed categories (all if none listed) on or off.
+    /// Errors and fatal messages are always logged.
+    fn set_debug_logging(&mut self, logging_on: bool, categories: &[&str])
+        -> Result<Status, FmiError>;
+    /// fmi2SetupExperiment: start and stop time. The tolerance is not used: the model's own
+    /// parameters set its steps and tolerances.
+    fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Result<Status, FmiError>;
+    /// fmi2EnterInitializationMode.
+    fn enter_initialization_mode(&mut self) -> Result<Status, FmiError>;
+    /// fmi2ExitInitializationMode: builds the run if not done yet. If that fails the instance
+    /// stays in initialization mode, so parameters can be corrected.
+    fn exit_initialization_mode(&mut self) -> Result<Status, FmiError>;
+    /// fmi2Terminate.
+    fn terminate(&mut self) -> Result<Status, FmiError>;
+    /// fmi2Reset: back to `Instantiated` with the start values; every value set is discarded.
+    fn reset(&mut self) -> Result<Status, FmiError>;
+    /// fmi2GetReal.
+    fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<Status, FmiError>;
+    /// fmi2GetInteger.
+    fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<Status, FmiError>;
+    /// fmi2GetBoolean (values as fmi2Boolean: 1 true, 0 false).
+    fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<Status, FmiError>;
+    /// fmi2GetString / fmi2SetString: there are no String variables.
+    fn strings(&mut self, api: Api, vrs: &[u32]) -> Result<Status, FmiError>;
+    /// fmi2SetReal.
+    fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<Status, FmiError>;
+    /// fmi2SetInteger.
+    fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<Status, FmiError>;
+    /// fmi2SetBoolean (any non-zero fmi2Boolean is true).
+    fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Result<Status, FmiError>;
+    /// fmi2SetRealInputDerivatives: first derivatives only; the inputs are then extrapolated
+    /// linearly inside the following steps, until the input is set again.
+    fn set_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> Result<Status, FmiError>;
+    /// fmi2GetRealOutputDerivatives, order 1, as the model provides them.
+    fn get_output_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        out: &mut [f64],
+    ) -> Result<Status, FmiError>;
+    /// fmi2GetDirectionalDerivative: not provided (providesDirectionalDerivative = false).
+    fn directional_derivative(&mut self) -> Result<Status, FmiError>;
+    /// fmi2DoStep: advances from the current time to the next communication point. While all
+    /// steps are equal the time is t_start + n·h exactly; afterwards steps accumulate.
+    fn do_step(&mut self, current: f64, h: f64) -> Result<Status, FmiError>;
+    /// fmi2GetStatus: only fmi2DoStepStatus, which is always fmi2OK (steps are synchronous).
+    fn status(&mut self, kind: i32) -> Result<Status, FmiError>;
+    /// fmi2GetRealStatus: fmi2LastSuccessfulTime (s).
+    fn real_status(&mut self, kind: i32) -> Result<f64, FmiError>;
+    /// fmi2GetBooleanStatus: fmi2Terminated, always false (the FMU never ends a run itself).
+    fn boolean_status(&mut self, kind: i32) -> Result<bool, FmiError>;
+    /// fmi2GetIntegerStatus / fmi2GetStringStatus: none available.
+    fn no_status(&mut self, api: Api, kind: i32) -> Result<Status, FmiError>;
+    /// fmi2CancelStep: steps are synchronous, so this is always an illegal call.
+    fn cancel_step(&mut self) -> Result<Status, FmiError>;
+    /// fmi2GetFMUstate.
+    fn get_fmu_state(&self) -> Result<FmuState, FmiError>;
+    /// fmi2SetFMUstate.
+    fn set_fmu_state(&mut self, saved: &FmuState) -> Result<Status, FmiError>;
+    /// Checks that fmi2FreeFMUstate may be called.
+    fn free_fmu_state(&self) -> Result<Status, FmiError>;
+    /// fmi2SerializedFMUstateSize / fmi2SerializeFMUstate: the portable byte form.
+    fn serialize_fmu_state(&self, api: Api, saved: &FmuState) -> Result<Vec<u8>, FmiError>;
+    /// fmi2DeSerializeFMUstate: validates and rebuilds a saved state.
+    fn deserialize_fmu_state(&self, bytes: &[u8]) -> Result<FmuState, FmiError>;
+}
+
+impl<M: FmuModel> Component for Instance<M> {
+    fn name(&self) -> &str {
+        &self.name
+    }
+
+    fn phase(&self) -> Phase {
+        self.core.phase
+    }
+
+    fn report(&self, api: Api, error: &FmiError) -> Status {
+        let status = error.status();
+        let category = if status == Status::Discard {
+            Category::Discard
         } else {
-            invalid(format!(
-                "derivative order {order} of `{name}` is not supported (only order 1)"
-            ))
+            Category::Error
+        };
+        match error {
+            FmiError::IllegalCall { .. } => self.log(status, category, &error.to_string()),
+            _ => self.log(status, category, &format!("{}: {error}", api.name())),
+        }
+        status
+    }
+
+    fn set_fatal(&mut self, api: Api, why: &str) {
+        self.core.phase = Phase::Fatal;
+        self.log(
+            Status::Fatal,
+            Category::Fatal,
+            &format!(
+                "{}: internal error: {why}; the instance is unusable",
+                api.name()
+            ),
+        );
+    }
+
+    fn set_debug_logging(
+        &mut self,
+        logging_on: bool,
+        categories: &[&str],
+    ) -> Result<Status, FmiError> {
+        let mut log_on = self.log_on;
+        if categories.is_empty() {
+            log_on = [logging_on; 5];
+        }
+        for name in categories {
+            match LOG_CATEGORIES.iter().position(|(c, _)| c == name) {
+                Some(5) => log_on = [logging_on; 5],
+                Some(i) => log_on[i] = logging_on,
+                None => {
+                    let known: Vec<&str> = LOG_CATEGORIES.iter().map(|c| c.0).collect();
+                    return invalid(format!(
+                        "unknown log category `{name}` (known: {})",
+                        known.join(", ")
+                    ));
+                }
+            }
+        }
+        self.log_on = log_on;
+        Ok(Status::Ok)
+    }
+
+    fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Result<Status, FmiError> {
+        self.require(Api::SetupExperiment)?;
+        if !start.is_finite() {
+            return invalid(format!("startTime = {start} s is not finite"));
+        }
+        if let Some(stop) = stop {
+            if !(stop.is_finite() && stop >= start) {
+                return invalid(format!(
+                    "stopTime = {stop} s must be finite and >= startTime = {start} s"
+                ));
+            }
+        }
+        if let Some(tol) = tolerance {
+            self.log_event(&format!(
+                "tolerance {tol} ignored: the model's own parameters set its steps and tolerances"
+            ));
+        }
+        self.core.start_time = start;
+        self.core.stop_time = stop;
+        Ok(Status::Ok)
+    }
+
+    fn enter_initialization_mode(&mut self) -> Result<Status, FmiError> {
+        self.require(Api::EnterInitializationMode)?;
+        self.core.phase = Phase::InitializationMode;
+        self.log_event("entered initialization mode");
+        Ok(Status::Ok)
+    }
+
+    fn exit_initialization_mode(&mut self) -> Result<Status, FmiError> {
+        self.require(Api::ExitInitializationMode)?;
+        self.simulation_mut()?;
+        self.core.phase = Phase::StepComplete;
+        self.core.steps = 0;
+        self.core.uniform_step = None;
+        self.log_event(&format!("initialized at t = {} s", self.core.start_time));
+        self.check_limits()
+    }
+
+    fn terminate(&mut self) -> Result<Status, FmiError> {
+        self.require(Api::Terminate)?;
+        self.core.phase = Phase::Terminated;
+        self.log_event("terminated");
+        Ok(Status::Ok)
+    }
+
+    fn reset(&mut self) -> Result<Status, FmiError> {
+        self.require(Api::Reset)?;
+        self.core = Core::new();
+        self.log_event("reset to the start values");
+        Ok(Status::Ok)
+    }
+
+    fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<Status, FmiError> {
+        self.get_values(Api::GetReal, Kind::Real, vrs, |i, v| {
+            if let Value::Real(x) = v {
+                out[i] = x;
+            }
+        })
+    }
+
+    fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<Status, FmiError> {
+        self.get_values(Api::GetInteger, Kind::Integer, vrs, |i, v| {
+            if let Value::Integer(x) = v {
+                out[i] = x;
+            }
+        })
+    }
+
+    fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<Status, FmiError> {
+        self.get_values(Api::GetBoolean, Kind::Boolean, vrs, |i, v| {
+            if let Value::Boolean(b) = v {
+                out[i] = b as i32;
+            }
+        })
+    }
+
+    fn strings(&mut self, api: Api, vrs: &[u32]) -> Result<Status, FmiError> {
+        self.require(api)?;
+        match vrs.first() {
+            None => Ok(Status::Ok),
+            Some(&vr) => match find(M::variables(), vr) {
+                None => Err(FmiError::BadValueReference(vr)),
+                Some(var) => invalid(format!(
+                    "variable `{}` (value reference {vr}) is not a String",
+                    var.name
+                )),
+            },
         }
     }
 
-    /// fmi2SetRealInputDerivatives: first derivatives only; the inputs are then extrapolated
-    /// linearly inside the following steps, until the input is set again.
-    pub fn set_input_derivatives(
+    fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<Status, FmiError> {
+        self.set_values(Api::SetReal, Kind::Real, vrs, |i| Value::Real(values[i]))
+    }
+
+    fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<Status, FmiError> {
+        self.set_values(Api::SetInteger, Kind::Integer, vrs, |i| {
+            Value::Integer(values[i])
+        })
+    }
+
+    fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Result<Status, FmiError> {
+        self.set_values(Api::SetBoolean, Kind::Boolean, vrs, |i| {
+            Value::Boolean(values[i] != 0)
+        })
+    }
+
+    fn set_input_derivatives(
         &mut self,
         vrs: &[u32],
         orders: &[i32],
@@ -826,7 +896,7 @@ impl Instance {
         self.require(Api::SetRealInputDerivatives)?;
         for (k, &vr) in vrs.iter().enumerate() {
             let (_, name) = Self::input_index(vr)?;
-            Self::check_order(orders[k], name)?;
+            check_order(orders[k], name)?;
             if !values[k].is_finite() {
                 return Err(FmiError::NonFinite {
                     name,
@@ -847,64 +917,43 @@ impl Instance {
         Ok(Status::Ok)
     }
 
-    /// fmi2GetRealOutputDerivatives, order 1: states from the equations of motion, the loads as
-    /// ∂F_N/∂q·q̇, Q_max and p_max by a central difference along q̇ over ±10 ns.
-    pub fn get_output_derivatives(
+    fn get_output_derivatives(
         &mut self,
         vrs: &[u32],
         orders: &[i32],
         out: &mut [f64],
     ) -> Result<Status, FmiError> {
         self.require(Api::GetRealOutputDerivatives)?;
-        let sim = self.simulation_mut()?;
-        let y = *sim.state();
-        let q = [y[0], y[1], y[2], y[3], y[4]];
-        let q_dot = [y[5], y[6], y[7], y[8], y[9]];
-        let mut dy: Option<[f64; N_STATE]> = None;
         for (k, &vr) in vrs.iter().enumerate() {
             let var = Self::variable(vr, Kind::Real)?;
-            Self::check_order(orders[k], var.name)?;
-            out[k] = match var.access {
-                Access::State(i) => dy.get_or_insert_with(|| sim.derivative())[i],
-                Access::Load(i) => {
-                    let jac = sim.model().jacobian(&q);
-                    (0..5).map(|j| jac[(i, j)] * q_dot[j]).sum()
-                }
-                Access::QMax | Access::PMax => {
-                    const TAU: f64 = 1e-8;
-                    let model = sim.model();
-                    let at = |sign: f64| {
-                        let qs: [f64; 5] = std::array::from_fn(|j| q[j] + sign * TAU * q_dot[j]);
-                        let q_max = model.contact_state(&qs).q_max;
-                        if matches!(var.access, Access::QMax) || q_max <= 0.0 {
-                            q_max
-                        } else {
-                            model.max_pressure(q_max)
-                        }
-                    };
-                    (at(1.0) - at(-1.0)) / (2.0 * TAU)
-                }
+            check_order(orders[k], var.name)?;
+            let o = match var.access {
+                Access::Output(_, o) if var.causality == Causality::Output => o,
                 _ => return invalid(format!("variable `{}` is not a Real output", var.name)),
+            };
+            out[k] = match self.simulation_mut()?.output_derivative(o) {
+                Some(d) => d,
+                None => {
+                    return invalid(format!(
+                        "the derivative of `{}` is not provided (maxOutputDerivativeOrder = {})",
+                        var.name,
+                        M::INFO.max_output_derivative_order
+                    ))
+                }
             };
         }
         Ok(Status::Ok)
     }
 
-    /// fmi2GetDirectionalDerivative: not provided (providesDirectionalDerivative = false). The
-    /// outputs have no direct feedthrough from the inputs, so the partial derivatives a
-    /// co-simulation master asks for (outputs by inputs) would be zero.
-    pub fn directional_derivative(&mut self) -> Result<Status, FmiError> {
+    fn directional_derivative(&mut self) -> Result<Status, FmiError> {
         self.require(Api::GetDirectionalDerivative)?;
         invalid(
-            "directional derivatives are not provided (providesDirectionalDerivative=\"false\"); \
-                 the outputs do not depend directly on the inputs"
+            "directional derivatives are not provided (providesDirectionalDerivative=\"false\")"
                 .to_string(),
         )
     }
 
-    /// fmi2DoStep: integrates from the current time to the next communication point. While all
-    /// steps are equal the time is t_start + n·h exactly; afterwards steps accumulate.
-    pub fn do_step(&mut self, current: f64, h: f64) -> Result<Status, FmiError> {
+    fn do_step(&mut self, current: f64, h: f64) -> Result<Status, FmiError> {
         self.require(Api::DoStep)?;
         let t = self.time();
         if !(current.is_finite() && (current - t).abs() <= time_tolerance(t)) {
@@ -935,19 +984,17 @@ impl Instance {
             }
         }
         let sim = self.simulation_mut()?;
-        if let Err(error) = sim.advance(t_end) {
+        if let Err(error) = sim.do_step(t_end) {
             self.core.phase = Phase::StepFailed;
             return Err(FmiError::Solver { error, t_last: t });
         }
         let core = &mut self.core;
         core.uniform_step = if uniform { Some(h) } else { None };
         core.steps += 1;
-        core.outputs = None;
-        self.check_pressure()
+        self.check_limits()
     }
 
-    /// fmi2GetStatus: only fmi2DoStepStatus, which is always fmi2OK (steps are synchronous).
-    pub fn status(&mut self, kind: i32) -> Result<Status, FmiError> {
+    fn status(&mut self, kind: i32) -> Result<Status, FmiError> {
         self.require(Api::GetStatus)?;
         match kind {
             0 => Ok(Status::Ok),
@@ -957,8 +1004,7 @@ impl Instance {
         }
     }
 
-    /// fmi2GetRealStatus: fmi2LastSuccessfulTime (s).
-    pub fn real_status(&mut self, kind: i32) -> Result<f64, FmiError> {
+    fn real_status(&mut self, kind: i32) -> Result<f64, FmiError> {
         self.require(Api::GetRealStatus)?;
         match kind {
             2 => Ok(self.time()),
@@ -968,8 +1014,7 @@ impl Instance {
         }
     }
 
-    /// fmi2GetBooleanStatus: fmi2Terminated, always false (the FMU never ends a run itself).
-    pub fn boolean_status(&mut self, kind: i32) -> Result<bool, FmiError> {
+    fn boolean_status(&mut self, kind: i32) -> Result<bool, FmiError> {
         self.require(Api::GetBooleanStatus)?;
         match kind {
             3 => Ok(false),
@@ -979,8 +1024,7 @@ impl Instance {
         }
     }
 
-    /// fmi2GetIntegerStatus / fmi2GetStringStatus: none available.
-    pub fn no_status(&mut self, api: Api, kind: i32) -> Result<Status, FmiError> {
+    fn no_status(&mut self, api: Api, kind: i32) -> Result<Status, FmiError> {
         self.require(api)?;
         invalid(format!(
             "status kind {kind} is not available from {}",
@@ -988,22 +1032,19 @@ impl Instance {
         ))
     }
 
-    /// fmi2CancelStep: steps are synchronous, so this is always an illegal call.
-    pub fn cancel_step(&mut self) -> Result<Status, FmiError> {
+    fn cancel_step(&mut self) -> Result<Status, FmiError> {
         self.require(Api::CancelStep)?;
         Ok(Status::Ok)
     }
 
-    /// fmi2GetFMUstate.
-    pub fn get_fmu_state(&self) -> Result<FmuState, FmiError> {
+    fn get_fmu_state(&self) -> Result<FmuState, FmiError> {
         self.require(Api::GetFMUstate)?;
-        Ok(FmuState(self.core.clone()))
+        Ok(FmuState(Box::new(self.core.clone())))
     }
 
-    /// fmi2SetFMUstate.
-    pub fn set_fmu_state(&mut self, saved: &FmuState) -> Result<Status, FmiError> {
+    fn set_fmu_state(&mut self, saved: &FmuState) -> Result<Status, FmiError> {
         self.require(Api::SetFMUstate)?;
-        self.core = saved.0.clone();
+        self.core = saved.core::<M>()?.clone();
         self.log_event(&format!(
             "FMU state restored: {} at t = {} s",
             self.core.phase,
@@ -1012,23 +1053,20 @@ impl Instance {
         Ok(Status::Ok)
     }
 
-    /// Checks that fmi2FreeFMUstate may be called.
-    pub fn free_fmu_state(&self) -> Result<Status, FmiError> {
+    fn free_fmu_state(&self) -> Result<Status, FmiError> {
         self.require(Api::FreeFMUstate)?;
         Ok(Status::Ok)
     }
 
-    /// fmi2SerializedFMUstateSize / fmi2SerializeFMUstate: the portable byte form.
-    pub fn serialize_fmu_state(&self, api: Api, saved: &FmuState) -> Result<Vec<u8>, FmiError> {
+    fn serialize_fmu_state(&self, api: Api, saved: &FmuState) -> Result<Vec<u8>, FmiError> {
         self.require(api)?;
-        Ok(state::serialize(&saved.0))
+        Ok(state::serialize(saved.core::<M>()?))
     }
 
-    /// fmi2DeSerializeFMUstate: validates and rebuilds a saved state.
-    pub fn deserialize_fmu_state(&self, bytes: &[u8]) -> Result<FmuState, FmiError> {
+    fn deserialize_fmu_state(&self, bytes: &[u8]) -> Result<FmuState, FmiError> {
         self.require(Api::DeSerializeFMUstate)?;
-        state::deserialize(bytes)
-            .map(FmuState)
+        state::deserialize::<M>(bytes)
+            .map(|core| FmuState(Box::new(core)))
             .map_err(|e| FmiError::Invalid(e.to_string()))
     }
 }

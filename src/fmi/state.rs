@@ -1,4 +1,5 @@
-//! The serialized FMU state: a versioned, portable little-endian byte format.
+//! The serialized FMU state: a versioned, portable little-endian byte format, the same for
+//! every model.
 //!
 //! Layout (all integers and floats little-endian):
 //!
@@ -7,23 +8,25 @@
 //! | 5 | magic `BSFMU` |
 //! | 2 | format version (u16) = [`FORMAT_VERSION`] |
 //! | 4 | total length in bytes, this header and the CRC included (u32) |
-//! | 38 | the GUID, ASCII `{8-4-4-4-12}` |
+//! | 38 | the model's GUID, ASCII `{8-4-4-4-12}` |
 //! | 1 | phase code |
 //! | … | every parameter in variable-table order: Real f64, Integer i32, Boolean u8 |
-//! | 80 | inputs and input derivatives as set (5 + 5 f64) |
+//! | 16·n | the n inputs and input derivatives as set (n + n f64) |
 //! | 17 | start time f64, stop time defined u8, stop time f64 |
 //! | 17 | steps u64, uniform step defined u8, uniform step f64 |
-//! | 1 | p_max warning given u8 |
-//! | 1 | simulation present u8, then if 1: time, state (10), phase, inputs (5), input rates (5), input times (5), next step, last error error norm (all f64) |
+//! | 1 | limit warnings given, one bit per limit of the model (u8) |
+//! | 1 | run present u8, then if 1: the model's run state, its fields in the model's fixed order ([`FmuModel::write_run`]) |
 //! | 4 | CRC-32 (IEEE) of everything before it |
+//!
+//! The ball screw's run state is: time, state (10), excitation phase, inputs (5), input rates
+//! (5), input times (5), next step, last error norm (all f64).
 //!
 //! The model itself is not stored: it is rebuilt from the parameters, which is deterministic,
 //! so a restored run continues bit for bit, in any process on any platform.
 
 use super::instance::{Core, Phase};
-use super::variables::{Access, Causality, VARIABLES};
-use crate::model::{Model, Params, N_STATE};
-use crate::simulation::{Simulation, Snapshot};
+use super::model::FmuModel;
+use super::variables::{Access, Causality};
 use thiserror::Error;
 
 /// Magic bytes at the start of every serialized state.
@@ -44,7 +47,7 @@ pub enum StateError {
         /// Bytes needed.
         expected: usize,
     },
-    /// Not a BallScrew state.
+    /// Not a state of these FMUs.
     #[error("serialized FMU state does not start with the magic bytes BSFMU")]
     Magic,
     /// Written by another format version.
@@ -104,40 +107,57 @@ pub fn crc32(bytes: &[u8]) -> u32 {
     })
 }
 
-struct Writer(Vec<u8>);
+/// Appends the fields of a serialized state.
+pub struct Writer(Vec<u8>);
 
 impl Writer {
-    fn f64(&mut self, v: f64) {
+    /// An f64.
+    pub fn f64(&mut self, v: f64) {
         self.0.extend_from_slice(&v.to_le_bytes());
     }
-    fn f64s(&mut self, v: &[f64]) {
+    /// f64s in order.
+    pub fn f64s(&mut self, v: &[f64]) {
         v.iter().for_each(|&x| self.f64(x));
     }
-    fn u8(&mut self, v: u8) {
+    /// A byte.
+    pub fn u8(&mut self, v: u8) {
         self.0.push(v);
     }
-    fn flag_f64(&mut self, v: Option<f64>) {
+    /// A flag as 0 or 1.
+    pub fn flag(&mut self, v: bool) {
+        self.u8(v as u8);
+    }
+    /// A u64.
+    pub fn u64(&mut self, v: u64) {
+        self.0.extend_from_slice(&v.to_le_bytes());
+    }
+    /// An i32.
+    pub fn i32(&mut self, v: i32) {
+        self.0.extend_from_slice(&v.to_le_bytes());
+    }
+    /// An optional f64: a defined flag, then the value (0 if undefined).
+    pub fn flag_f64(&mut self, v: Option<f64>) {
         self.u8(v.is_some() as u8);
         self.f64(v.unwrap_or(0.0));
     }
 }
 
 /// The bytes of a saved state.
-pub fn serialize(core: &Core) -> Vec<u8> {
+pub fn serialize<M: FmuModel>(core: &Core<M>) -> Vec<u8> {
     let mut w = Writer(Vec::with_capacity(1024));
     w.0.extend_from_slice(MAGIC);
     w.0.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
     w.0.extend_from_slice(&[0; 4]); // length, filled in below
-    w.0.extend_from_slice(super::guid().as_bytes());
+    w.0.extend_from_slice(super::guid_of::<M>().as_bytes());
     w.u8(core.phase.code());
-    for var in VARIABLES
+    for var in M::variables()
         .iter()
         .filter(|v| v.causality == Causality::Parameter)
     {
         match var.access {
-            Access::RealParam(get, _) => w.f64(get(&core.params)),
-            Access::IntParam(get, _) => w.0.extend_from_slice(&get(&core.params).to_le_bytes()),
-            Access::BoolParam(get, _) => w.u8(get(&core.params) as u8),
+            Access::Real(get, _) => w.f64(get(&core.params)),
+            Access::Integer(get, _) => w.i32(get(&core.params)),
+            Access::Boolean(get, _) => w.u8(get(&core.params) as u8),
             _ => unreachable!("parameters are stored in Params"),
         }
     }
@@ -145,22 +165,14 @@ pub fn serialize(core: &Core) -> Vec<u8> {
     w.f64s(&core.input_rates);
     w.f64(core.start_time);
     w.flag_f64(core.stop_time);
-    w.0.extend_from_slice(&core.steps.to_le_bytes());
+    w.u64(core.steps);
     w.flag_f64(core.uniform_step);
-    w.u8(core.pressure_warned as u8);
+    w.u8(core.warned);
     match &core.sim {
         None => w.u8(0),
         Some(sim) => {
             w.u8(1);
-            let s = sim.snapshot();
-            w.f64(s.time);
-            w.f64s(&s.state);
-            w.f64(s.phase);
-            w.f64s(&s.inputs);
-            w.f64s(&s.input_rates);
-            w.f64s(&s.input_times);
-            w.f64(s.next_step);
-            w.f64(s.last_error);
+            sim.write_run(&mut w);
         }
     }
     let len = (w.0.len() + 4) as u32;
@@ -170,13 +182,15 @@ pub fn serialize(core: &Core) -> Vec<u8> {
     w.0
 }
 
-struct Reader<'a> {
+/// Reads the fields of a serialized state, checking each.
+pub struct Reader<'a> {
     bytes: &'a [u8],
     pos: usize,
 }
 
 impl Reader<'_> {
-    fn take<const N: usize>(&mut self) -> Result<[u8; N], StateError> {
+    /// The next N bytes.
+    pub fn take<const N: usize>(&mut self) -> Result<[u8; N], StateError> {
         let end = self.pos + N;
         let chunk = self.bytes.get(self.pos..end).ok_or(StateError::Truncated {
             got: self.bytes.len(),
@@ -185,10 +199,12 @@ impl Reader<'_> {
         self.pos = end;
         Ok(chunk.try_into().expect("length checked"))
     }
-    fn u8(&mut self) -> Result<u8, StateError> {
+    /// A byte.
+    pub fn u8(&mut self) -> Result<u8, StateError> {
         Ok(self.take::<1>()?[0])
     }
-    fn flag(&mut self, what: &str) -> Result<bool, StateError> {
+    /// A flag, 0 or 1.
+    pub fn flag(&mut self, what: &str) -> Result<bool, StateError> {
         match self.u8()? {
             0 => Ok(false),
             1 => Ok(true),
@@ -197,10 +213,12 @@ impl Reader<'_> {
             ))),
         }
     }
-    fn f64(&mut self) -> Result<f64, StateError> {
+    /// An f64, any value.
+    pub fn f64(&mut self) -> Result<f64, StateError> {
         Ok(f64::from_le_bytes(self.take()?))
     }
-    fn finite(&mut self, what: &str) -> Result<f64, StateError> {
+    /// A finite f64.
+    pub fn finite(&mut self, what: &str) -> Result<f64, StateError> {
         let v = self.f64()?;
         if v.is_finite() {
             Ok(v)
@@ -208,22 +226,32 @@ impl Reader<'_> {
             Err(StateError::Content(format!("{what} = {v} is not finite")))
         }
     }
-    fn finites<const N: usize>(&mut self, what: &str) -> Result<[f64; N], StateError> {
+    /// N finite f64s.
+    pub fn finites<const N: usize>(&mut self, what: &str) -> Result<[f64; N], StateError> {
         let mut out = [0.0; N];
         for v in &mut out {
             *v = self.finite(what)?;
         }
         Ok(out)
     }
-    fn flag_f64(&mut self, what: &str) -> Result<Option<f64>, StateError> {
+    /// An optional finite f64.
+    pub fn flag_f64(&mut self, what: &str) -> Result<Option<f64>, StateError> {
         let defined = self.flag(what)?;
         let v = self.finite(what)?;
         Ok(defined.then_some(v))
     }
+    /// A u64.
+    pub fn u64(&mut self) -> Result<u64, StateError> {
+        Ok(u64::from_le_bytes(self.take()?))
+    }
+    /// An i32.
+    pub fn i32(&mut self) -> Result<i32, StateError> {
+        Ok(i32::from_le_bytes(self.take()?))
+    }
 }
 
 /// Validates a buffer (magic, version, length, CRC, GUID, every field) and rebuilds the state.
-pub fn deserialize(bytes: &[u8]) -> Result<Core, StateError> {
+pub fn deserialize<M: FmuModel>(bytes: &[u8]) -> Result<Core<M>, StateError> {
     if bytes.len() < HEADER + 4 {
         if bytes.len() >= MAGIC.len() && &bytes[..MAGIC.len()] != MAGIC {
             return Err(StateError::Magic);
@@ -260,7 +288,7 @@ pub fn deserialize(bytes: &[u8]) -> Result<Core, StateError> {
         return Err(StateError::Crc { stored, computed });
     }
     let guid = &body[11..HEADER];
-    if guid != super::guid().as_bytes() {
+    if guid != super::guid_of::<M>().as_bytes() {
         return Err(StateError::Guid(String::from_utf8_lossy(guid).into_owned()));
     }
     let mut r = Reader {
@@ -270,42 +298,43 @@ pub fn deserialize(bytes: &[u8]) -> Result<Core, StateError> {
     let code = r.u8()?;
     let phase =
         Phase::from_code(code).ok_or_else(|| StateError::Content(format!("phase code {code}")))?;
-    let mut params = Params::default();
-    for var in VARIABLES
+    let mut params = M::Params::default();
+    for var in M::variables()
         .iter()
         .filter(|v| v.causality == Causality::Parameter)
     {
         match var.access {
-            Access::RealParam(_, set) => set(&mut params, r.finite(var.name)?),
-            Access::IntParam(_, set) => set(&mut params, i32::from_le_bytes(r.take()?))
-                .map_err(|e| StateError::Content(e.to_string()))?,
-            Access::BoolParam(_, set) => set(&mut params, r.flag(var.name)?),
+            Access::Real(_, set) => set(&mut params, r.finite(var.name)?),
+            Access::Integer(_, set) => {
+                set(&mut params, r.i32()?).map_err(|e| StateError::Content(e.to_string()))?
+            }
+            Access::Boolean(_, set) => set(&mut params, r.flag(var.name)?),
             _ => unreachable!("parameters are stored in Params"),
         }
     }
-    params
-        .validate()
-        .map_err(|e| StateError::Content(e.to_string()))?;
-    let inputs = r.finites::<5>("input")?;
-    let input_rates = r.finites::<5>("input derivative")?;
+    M::validate(&params).map_err(|e| StateError::Content(e.to_string()))?;
+    let mut inputs = vec![0.0; M::N_INPUTS];
+    for v in &mut inputs {
+        *v = r.finite("input")?;
+    }
+    let mut input_rates = vec![0.0; M::N_INPUTS];
+    for v in &mut input_rates {
+        *v = r.finite("input derivative")?;
+    }
     let start_time = r.finite("start time")?;
     let stop_time = r.flag_f64("stop time")?;
-    let steps = u64::from_le_bytes(r.take()?);
+    let steps = r.u64()?;
     let uniform_step = r.flag_f64("uniform step")?;
-    let pressure_warned = r.flag("p_max warning")?;
+    let warned = r.u8()?;
+    let all_limits = (1u16 << M::INFO.limits.len()) - 1;
+    if u16::from(warned) > all_limits {
+        return Err(StateError::Content(format!(
+            "limit warning flags are {warned:#x}, the model has {} limit(s)",
+            M::INFO.limits.len()
+        )));
+    }
     let sim = if r.flag("simulation")? {
-        let snap = Snapshot {
-            time: r.finite("time")?,
-            state: r.finites::<N_STATE>("state")?,
-            phase: r.finite("excitation phase")?,
-            inputs: r.finites::<5>("simulation input")?,
-            input_rates: r.finites::<5>("simulation input derivative")?,
-            input_times: r.finites::<5>("input time")?,
-            next_step: r.finite("next step")?,
-            last_error: r.finite("last error norm")?,
-        };
-        let model = Model::new(params.clone()).map_err(|e| StateError::Content(e.to_string()))?;
-        Some(Simulation::restore(model, snap))
+        Some(M::read_run(&params, &mut r)?)
     } else {
         None
     };
@@ -339,7 +368,6 @@ pub fn deserialize(bytes: &[u8]) -> Result<Core, StateError> {
         steps,
         uniform_step,
         sim,
-        pressure_warned,
-        outputs: None,
+        warned,
     })
 }

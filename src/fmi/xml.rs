@@ -1,106 +1,11 @@
-//! The modelDescription.xml, written from the variable table with quick-xml.
+//! The modelDescription.xml of any model, written from its variable table with quick-xml.
 
-use super::instance::LOG_CATEGORIES;
-use super::variables::{Causality, Initial, Kind, Value, Variability, Variable, VARIABLES};
+use super::instance::log_categories;
+use super::model::FmuModel;
+use super::variables::{find, Causality, Initial, Kind, Value, Variability, Variable};
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 use std::io;
-
-/// A unit: name, SI base-unit exponents (kg, m, s, A, K, mol, cd, rad) and display units with
-/// their factors (display = factor · value).
-pub struct Unit {
-    /// Unit name, as used by the variables.
-    pub name: &'static str,
-    /// Exponents of kg, m, s, A, K, mol, cd, rad; `None` where an exponent is not an integer
-    /// (FMI 2.0 base-unit exponents are integers).
-    pub base: Option<[i32; 8]>,
-    /// Display units: name and factor.
-    pub display: &'static [(&'static str, f64)],
-}
-
-const fn base(kg: i32, m: i32, s: i32, rad: i32) -> Option<[i32; 8]> {
-    Some([kg, m, s, 0, 0, 0, 0, rad])
-}
-
-/// Every unit the variables use.
-pub const UNITS: &[Unit] = &[
-    Unit {
-        name: "m",
-        base: base(0, 1, 0, 0),
-        display: &[("mm", 1e3), ("um", 1e6)],
-    },
-    Unit {
-        name: "rad",
-        base: base(0, 0, 0, 1),
-        display: &[("deg", 57.29577951308232)],
-    },
-    Unit {
-        name: "N",
-        base: base(1, 1, -2, 0),
-        display: &[],
-    },
-    Unit {
-        name: "N.m",
-        base: base(1, 2, -2, 0),
-        display: &[],
-    },
-    Unit {
-        name: "kg",
-        base: base(1, 0, 0, 0),
-        display: &[],
-    },
-    Unit {
-        name: "kg.m2",
-        base: base(1, 2, 0, 0),
-        display: &[],
-    },
-    Unit {
-        name: "s",
-        base: base(0, 0, 1, 0),
-        display: &[("ms", 1e3)],
-    },
-    Unit {
-        name: "Pa",
-        base: base(1, -1, -2, 0),
-        display: &[("MPa", 1e-6), ("GPa", 1e-9)],
-    },
-    Unit {
-        name: "Hz",
-        base: base(0, 0, -1, 0),
-        display: &[("kHz", 1e-3)],
-    },
-    // The Hertz constant has m^-0.5: not expressible with integer exponents.
-    Unit {
-        name: "N/m1.5",
-        base: None,
-        display: &[],
-    },
-    Unit {
-        name: "N.s/m",
-        base: base(1, 0, -1, 0),
-        display: &[],
-    },
-    Unit {
-        name: "N.m.s/rad",
-        base: base(1, 2, -1, -1),
-        display: &[],
-    },
-    Unit {
-        name: "m/s",
-        base: base(0, 1, -1, 0),
-        display: &[],
-    },
-    Unit {
-        name: "rad/s",
-        base: base(0, 0, -1, 1),
-        display: &[("rpm", 9.549296585513721)],
-    },
-    Unit {
-        name: "m/s2",
-        base: base(0, 1, -2, 0),
-        display: &[],
-    },
-];
 
 /// Shortest round-trip decimal form of a double, valid as xs:double.
 pub fn format_real(v: f64) -> String {
@@ -157,17 +62,10 @@ pub fn kind_name(k: Kind) -> &'static str {
     }
 }
 
-/// Model-wide facts shared by the XML and the documentation.
-pub const DEFAULT_START_TIME: f64 = 0.0;
-/// Default stop time (s).
-pub const DEFAULT_STOP_TIME: f64 = 0.1;
-/// Default communication step (s).
-pub const DEFAULT_STEP_SIZE: f64 = 1e-4;
-
-const DESCRIPTION: &str = "Nonlinear 5-DOF dynamic model of a preloaded single-nut ball screw \
-    (exact Hertz contact of every ball, held deflection angle, harmonic excitation)";
-
-fn scalar_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
+fn scalar_variable<P: Default, O: Copy>(
+    w: &mut Writer<Vec<u8>>,
+    v: &Variable<P, O>,
+) -> io::Result<()> {
     let vr = v.vr.to_string();
     let mut el = w
         .create_element("ScalarVariable")
@@ -197,11 +95,11 @@ fn scalar_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
     Ok(())
 }
 
-fn unit_definitions(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+fn unit_definitions<M: FmuModel>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     const BASE_NAMES: [&str; 8] = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"];
     w.create_element("UnitDefinitions")
         .write_inner_content(|w| {
-            for unit in UNITS {
+            for unit in M::INFO.units {
                 let element = w.create_element("Unit").with_attribute(("name", unit.name));
                 if unit.base.is_none() && unit.display.is_empty() {
                     element.write_empty()?;
@@ -234,21 +132,41 @@ fn unit_definitions(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     Ok(())
 }
 
-fn model_structure(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+/// The ModelStructure's `dependencies` of output `vr`: 1-based indices of the inputs it
+/// depends on directly, space-separated ("" for none).
+pub fn output_dependencies<M: FmuModel>(vr: u32) -> String {
+    let table = M::variables();
+    M::output_dependencies(vr)
+        .iter()
+        .map(|&input| {
+            let position = table
+                .iter()
+                .position(|v| v.vr == input)
+                .expect("dependencies name variables of the table");
+            debug_assert!(find(table, input).is_some_and(|v| v.causality == Causality::Input));
+            (position + 1).to_string()
+        })
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+fn model_structure<M: FmuModel>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     // ModelVariables indices are 1-based positions in the table.
-    let index = |v: &Variable| (v.vr + 1).to_string();
+    let table = M::variables();
+    let index = |v: &Variable<M::Params, M::Output>| {
+        (table.iter().position(|u| u.vr == v.vr).expect("in the table") + 1).to_string()
+    };
     w.create_element("ModelStructure")
         .write_inner_content(|w| {
             w.create_element("Outputs").write_inner_content(|w| {
-                // No output depends directly on an input: inputs act only through the integration.
-                for v in VARIABLES
-                    .iter()
-                    .filter(|v| v.causality == Causality::Output)
-                {
+                // Direct feedthrough as the model declares it; other inputs act only through
+                // the integration.
+                for v in table.iter().filter(|v| v.causality == Causality::Output) {
                     let i = index(v);
+                    let dependencies = output_dependencies::<M>(v.vr);
                     w.create_element("Unknown")
                         .with_attribute(("index", i.as_str()))
-                        .with_attribute(("dependencies", ""))
+                        .with_attribute(("dependencies", dependencies.as_str()))
                         .write_empty()?;
                 }
                 Ok(())
@@ -256,7 +174,7 @@ fn model_structure(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
             w.create_element("InitialUnknowns")
                 .write_inner_content(|w| {
                     // Dependencies left out: each may depend on every parameter.
-                    for v in VARIABLES.iter().filter(|v| {
+                    for v in table.iter().filter(|v| {
                         matches!(
                             v.causality,
                             Causality::Output | Causality::CalculatedParameter
@@ -274,25 +192,27 @@ fn model_structure(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     Ok(())
 }
 
-fn write(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+fn write<M: FmuModel>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+    let info = &M::INFO;
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
     let generation_tool = format!("ballscrew {} (Rust, quick-xml)", env!("CARGO_PKG_VERSION"));
+    let max_order = info.max_output_derivative_order.to_string();
     w.create_element("fmiModelDescription")
         .with_attribute(("fmiVersion", "2.0"))
-        .with_attribute(("modelName", "BallScrew"))
-        .with_attribute(("guid", super::guid()))
-        .with_attribute(("description", DESCRIPTION))
+        .with_attribute(("modelName", info.identifier))
+        .with_attribute(("guid", super::guid_of::<M>()))
+        .with_attribute(("description", info.description))
         .with_attribute(("version", env!("CARGO_PKG_VERSION")))
         .with_attribute(("generationTool", generation_tool.as_str()))
         .with_attribute(("variableNamingConvention", "flat"))
         .with_attribute(("numberOfEventIndicators", "0"))
         .write_inner_content(|w| {
             w.create_element("CoSimulation")
-                .with_attribute(("modelIdentifier", "BallScrew"))
+                .with_attribute(("modelIdentifier", info.identifier))
                 .with_attribute(("needsExecutionTool", "false"))
                 .with_attribute(("canHandleVariableCommunicationStepSize", "true"))
                 .with_attribute(("canInterpolateInputs", "true"))
-                .with_attribute(("maxOutputDerivativeOrder", "1"))
+                .with_attribute(("maxOutputDerivativeOrder", max_order.as_str()))
                 .with_attribute(("canRunAsynchronuously", "false"))
                 .with_attribute(("canBeInstantiatedOnlyOncePerProcess", "false"))
                 .with_attribute(("canNotUseMemoryManagementFunctions", "true"))
@@ -300,9 +220,9 @@ fn write(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
                 .with_attribute(("canSerializeFMUstate", "true"))
                 .with_attribute(("providesDirectionalDerivative", "false"))
                 .write_empty()?;
-            unit_definitions(w)?;
+            unit_definitions::<M>(w)?;
             w.create_element("LogCategories").write_inner_content(|w| {
-                for (name, description) in LOG_CATEGORIES {
+                for (name, description) in log_categories::<M>() {
                     w.create_element("Category")
                         .with_attribute(("name", name))
                         .with_attribute(("description", description))
@@ -310,11 +230,7 @@ fn write(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
                 }
                 Ok(())
             })?;
-            let (start, stop, step) = (
-                format_real(DEFAULT_START_TIME),
-                format_real(DEFAULT_STOP_TIME),
-                format_real(DEFAULT_STEP_SIZE),
-            );
+            let [start, stop, step] = info.default_experiment.map(format_real);
             w.create_element("DefaultExperiment")
                 .with_attribute(("startTime", start.as_str()))
                 .with_attribute(("stopTime", stop.as_str()))
@@ -322,20 +238,20 @@ fn write(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
                 .write_empty()?;
             w.create_element("ModelVariables")
                 .write_inner_content(|w| {
-                    for v in VARIABLES.iter() {
+                    for v in M::variables().iter() {
                         scalar_variable(w, v)?;
                     }
                     Ok(())
                 })?;
-            model_structure(w)
+            model_structure::<M>(w)
         })?;
     Ok(())
 }
 
-/// The complete modelDescription.xml.
-pub fn model_description() -> String {
+/// The complete modelDescription.xml of model `M`.
+pub fn model_description<M: FmuModel>() -> String {
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
-    write(&mut w).expect("writing to a Vec cannot fail");
+    write::<M>(&mut w).expect("writing to a Vec cannot fail");
     let mut xml = String::from_utf8(w.into_inner()).expect("quick-xml writes UTF-8");
     xml.push('\n');
     xml

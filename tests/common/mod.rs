@@ -4,7 +4,8 @@
 
 use ballscrew::fmi::export::*;
 use ballscrew::fmi::types::*;
-use ballscrew::fmi::variables::{by_name, Causality, Kind, VARIABLES};
+use ballscrew::fmi::ball_screw::{by_name, VARIABLES};
+use ballscrew::fmi::variables::{Causality, Kind};
 use std::ffi::{c_void, CStr, CString};
 use std::ptr;
 use std::sync::Mutex;

@@ -1,0 +1,107 @@
+//! The one trait a model implements to become an FMU. Everything else of the FMI layer — the
+//! state machine, the call-order, NULL and NaN checks, the panic boundary, the logger, the
+//! GUID, the serialized state, the modelDescription and the documentation's variable table —
+//! is written once against this trait (as the FMI project's Reference-FMUs share all plumbing
+//! and give each model a variable table and its equations).
+//!
+//! A model provides:
+//! - its static variable table ([`FmuModel::variables`]): parameters are fields of
+//!   [`FmuModel::Params`] read and written through the table's accessors, inputs are dense
+//!   indices, outputs and calculated parameters are [`FmuModel::Output`] selectors;
+//! - its [`ModelInfo`]: identifier, descriptions, units, default experiment, capabilities,
+//!   the limits it warns about and its documentation text;
+//! - its equations: [`instantiate`](FmuModel::instantiate) from the parameters,
+//!   [`do_step`](FmuModel::do_step), [`output`](FmuModel::output), output derivatives, tunable
+//!   parameters and the limit checks;
+//! - its run state in a fixed field order for the serialized FMU state.
+
+use super::state::{Reader, StateError, Writer};
+use super::variables::{Unit, Value, Variable};
+use crate::model::ParamError;
+use crate::solver::SolverError;
+use std::fmt;
+
+/// Model-wide facts for the modelDescription, the documentation and the log.
+pub struct ModelInfo {
+    /// FMI `modelIdentifier` (and `modelName`): names the binary inside the FMU.
+    pub identifier: &'static str,
+    /// The modelDescription's `description` attribute.
+    pub description: &'static str,
+    /// One line for the documentation's title paragraph.
+    pub summary: &'static str,
+    /// Every unit the variables use (the UnitDefinitions, in this order).
+    pub units: &'static [Unit],
+    /// DefaultExperiment: start time, stop time, step size (s).
+    pub default_experiment: [f64; 3],
+    /// `maxOutputDerivativeOrder` (0 or 1).
+    pub max_output_derivative_order: u32,
+    /// Description of the logStatusWarning category: what the model warns about.
+    pub warnings: &'static str,
+    /// Limits warned about once per run, by index (see [`FmuModel::limit_exceeded`]).
+    pub limits: &'static [&'static str],
+    /// The documentation's model-specific HTML sections (equations, behaviour, limits),
+    /// placed before the generated variable table.
+    pub documentation: &'static str,
+}
+
+/// A model that the FMI layer can run as a co-simulation FMU. `Self` is the run state: built
+/// from the parameters at the end of initialisation (or at the first read in initialization
+/// mode), advanced by `do_step`, saved and restored as a whole.
+pub trait FmuModel: Sized + Clone + fmt::Debug + 'static {
+    /// The parameters, with `Default` = the start values of the modelDescription.
+    type Params: Clone + Default + PartialEq + fmt::Debug + 'static;
+    /// Selects one output or calculated parameter (the payload of `Access::Output`).
+    type Output: Copy + fmt::Debug + 'static;
+
+    /// Model-wide facts.
+    const INFO: ModelInfo;
+    /// Number of Real inputs (`Access::Input(0 .. N_INPUTS)`).
+    const N_INPUTS: usize;
+
+    /// The variable table, in modelDescription order.
+    fn variables() -> &'static [Variable<Self::Params, Self::Output>];
+
+    /// Checks a whole parameter set; the first invalid parameter is returned.
+    fn validate(params: &Self::Params) -> Result<(), ParamError>;
+
+    /// The run at `t_start` with zero inputs, built from valid parameters.
+    fn instantiate(params: &Self::Params, t_start: f64) -> Result<Self, String>;
+
+    /// Current time (s).
+    fn time(&self) -> f64;
+
+    /// Sets input `i` at the current time (its derivative back to 0).
+    fn set_input(&mut self, i: usize, value: f64);
+
+    /// Sets the first derivative of input `i` from the current time on.
+    fn set_input_rate(&mut self, i: usize, rate: f64);
+
+    /// Advances to exactly `t_end`; on error the run is unchanged.
+    fn do_step(&mut self, t_end: f64) -> Result<(), SolverError>;
+
+    /// The value of an output or calculated parameter now.
+    fn output(&mut self, o: Self::Output) -> Value;
+
+    /// The first time derivative of a Real output now, `None` if not provided for it.
+    fn output_derivative(&mut self, o: Self::Output) -> Option<f64>;
+
+    /// Takes the tunable parameters of `params` (already validated) during the run.
+    fn set_tunables(&mut self, params: &Self::Params) -> Result<(), ParamError>;
+
+    /// If limit `k` of [`ModelInfo::limits`] is exceeded now, the warning's text (the layer
+    /// adds the time and logs it once per run).
+    fn limit_exceeded(&mut self, params: &Self::Params, k: usize) -> Option<String>;
+
+    /// The value references of the inputs that output `vr` depends on directly (direct
+    /// feedthrough), for the ModelStructure; empty by default.
+    fn output_dependencies(_vr: u32) -> &'static [u32] {
+        &[]
+    }
+
+    /// Writes the run state, every field in a fixed order.
+    fn write_run(&self, w: &mut Writer);
+
+    /// Reads what [`write_run`](FmuModel::write_run) wrote and rebuilds the run with `params`
+    /// (already validated).
+    fn read_run(params: &Self::Params, r: &mut Reader) -> Result<Self, StateError>;
+}
