@@ -5,7 +5,27 @@ use ballscrew::companions::controller::{
     self, AntiWindup, Controller, ControllerInput, ControllerMode, ControllerParams,
 };
 use ballscrew::companions::shaker::{self, Shaker, ShakerInput, ShakerParams};
-use ballscrew::companions::{find_var_by_name, Causality, CompanionVar, Initial};
+use ballscrew::companions::{find_var_by_name, Causality, Initial, Variable};
+use ballscrew::fmi::variables::Value;
+
+/// A start value as f64 (Integer and Boolean as whole numbers).
+fn start_f64<P: Default, O: Copy>(v: &Variable<P, O>) -> Option<f64> {
+    v.start().map(|s| match s {
+        Value::Real(x) => x,
+        Value::Integer(n) => n as f64,
+        Value::Boolean(b) => b as i32 as f64,
+    })
+}
+
+/// Causality and start value of a companion variable by component and name.
+fn companion_var(component: &str, name: &str) -> Option<Option<(Causality, Option<f64>)>> {
+    let row = |c, s| Some((c, s));
+    match component {
+        "Shaker" => Some(find_var_by_name(shaker::VARIABLES, name).and_then(|v| row(v.causality, start_f64(v)))),
+        "Controller" => Some(find_var_by_name(controller::VARIABLES, name).and_then(|v| row(v.causality, start_f64(v)))),
+        _ => None,
+    }
+}
 use ballscrew::model::{Model, Params};
 use ballscrew::simulation::Simulation;
 use nalgebra::Matrix3;
@@ -18,7 +38,10 @@ fn rel(a: f64, b: f64) -> f64 {
 
 // ---------------------------------------------------------------- variable tables
 
-fn check_table(table: &'static [CompanionVar], value: impl Fn(u32) -> Option<f64>) {
+fn check_table<P: Default, O: Copy>(
+    table: &'static [Variable<P, O>],
+    value: impl Fn(u32) -> Option<f64>,
+) {
     let names: HashSet<_> = table.iter().map(|v| v.name).collect();
     let vrs: HashSet<_> = table.iter().map(|v| v.vr).collect();
     assert_eq!(names.len(), table.len(), "duplicate names");
@@ -30,11 +53,11 @@ fn check_table(table: &'static [CompanionVar], value: impl Fn(u32) -> Option<f64
             Causality::Input => assert_eq!(v.initial, None, "{}", v.name),
             Causality::Output | Causality::CalculatedParameter => {
                 assert_eq!(v.initial, Some(Initial::Calculated), "{}", v.name);
-                assert_eq!(v.start, None, "{}", v.name);
+                assert_eq!(start_f64(v), None, "{}", v.name);
             }
             Causality::Parameter => assert_eq!(v.initial, Some(Initial::Exact), "{}", v.name),
         }
-        if let Some(start) = v.start {
+        if let Some(start) = start_f64(v) {
             // The table's start values are the defaults the model runs with.
             assert_eq!(
                 now, start,
@@ -69,7 +92,9 @@ fn variable_tables_match_the_models() {
 
 #[test]
 fn setting_by_value_reference_reaches_the_model() {
-    let vr = |t: &'static [CompanionVar], n| find_var_by_name(t, n).unwrap().vr;
+    fn vr<P, O>(t: &'static [Variable<P, O>], n: &str) -> u32 {
+        find_var_by_name(t, n).unwrap().vr
+    }
     let mut p = ShakerParams::default();
     p.set(vr(shaker::VARIABLES, "R"), 2.5).unwrap();
     assert_eq!(p.R, 2.5);
@@ -728,15 +753,12 @@ fn the_rig_ssd_uses_the_tables_names_and_the_defaults_of_the_rust_rig() {
                     b"ssd:Component" => component = attr("name").unwrap(),
                     b"ssv:Parameter" => parameter = attr("name").unwrap(),
                     b"ssd:Connector" => {
-                        let table = match component.as_str() {
-                            "Shaker" => shaker::VARIABLES,
-                            "Controller" => controller::VARIABLES,
-                            _ => continue,
-                        };
                         let name = attr("name").unwrap();
-                        let v = find_var_by_name(table, &name)
-                            .unwrap_or_else(|| panic!("{component}.{name}"));
-                        let kind = match v.causality {
+                        let Some(found) = companion_var(&component, &name) else {
+                            continue;
+                        };
+                        let (causality, _) = found.unwrap_or_else(|| panic!("{component}.{name}"));
+                        let kind = match causality {
                             Causality::Input => "input",
                             Causality::Output => "output",
                             _ => "parameter",
@@ -744,17 +766,15 @@ fn the_rig_ssd_uses_the_tables_names_and_the_defaults_of_the_rust_rig() {
                         assert_eq!(attr("kind").unwrap(), kind, "{component}.{name}");
                     }
                     b"ssv:Real" | b"ssv:Integer" | b"ssv:Boolean" => {
-                        let table = match component.as_str() {
-                            "Shaker" => shaker::VARIABLES,
-                            "Controller" => controller::VARIABLES,
-                            _ => continue,
+                        let Some(found) = companion_var(&component, &parameter) else {
+                            continue;
                         };
-                        let v = find_var_by_name(table, &parameter).unwrap_or_else(|| {
+                        let (causality, start) = found.unwrap_or_else(|| {
                             panic!("{component}.{parameter} is not in its table")
                         });
-                        assert_eq!(v.causality, Causality::Parameter, "{component}.{parameter}");
+                        assert_eq!(causality, Causality::Parameter, "{component}.{parameter}");
                         let value: f64 = attr("value").unwrap().parse().unwrap();
-                        assert_eq!(Some(value), v.start, "{component}.{parameter} in the .ssd");
+                        assert_eq!(Some(value), start, "{component}.{parameter} in the .ssd");
                         seen += 1;
                     }
                     _ => {}

@@ -32,10 +32,10 @@
 //! sampled length, and out = A ∈ [0, min(u_max, −u_min)] (so the sine itself never clips).
 //! A is therefore constant over every period it is measured in.
 
-use super::{
-    check, find_var, samples_before, Causality, CompanionVar, Initial, VarAccessError, VarType,
-    Variability,
-};
+use super::{check, find_var, param_get, param_set, samples_before, VarAccessError};
+use crate::fmi::model::{FmuModel, ModelInfo};
+use crate::fmi::state::{Reader, StateError, Writer};
+use crate::fmi::variables::{base, variable, Access, Kind, Unit, Value, Variability, Variable};
 use crate::model::ParamError;
 use crate::solver::SolverError;
 use std::f64::consts::TAU;
@@ -203,52 +203,16 @@ impl ControllerParams {
         Ok(())
     }
 
-    /// The parameter with value reference `vr`, if it is one.
+    /// The parameter with value reference `vr`, if it is one (Integer codes as f64).
     pub fn get(&self, vr: u32) -> Option<f64> {
-        let v = find_var(VARIABLES, vr)?;
-        Some(match v.name {
-            "mode" => self.mode.code() as f64,
-            "k_p" => self.k_p,
-            "k_i" => self.k_i,
-            "k_d" => self.k_d,
-            "T_f" => self.T_f,
-            "Ts" => self.Ts,
-            "u_min" => self.u_min,
-            "u_max" => self.u_max,
-            "anti_windup" => self.anti_windup.code() as f64,
-            "T_t" => self.T_t,
-            "f_sine" => self.f_sine,
-            "amplitude_target" => self.amplitude_target,
-            _ => return None,
-        })
+        param_get(find_var(VARIABLES, vr)?, self)
     }
 
     /// Sets the parameter with value reference `vr` (before initialisation; Integer
     /// parameters as f64 holding a whole number). Codes are checked now, ranges by
     /// [`validate`](Self::validate).
     pub fn set(&mut self, vr: u32, value: f64) -> Result<(), VarAccessError> {
-        let v = find_var(VARIABLES, vr).ok_or(VarAccessError::Unknown(vr))?;
-        check(v.name, value, true, "finite")?;
-        let code = || -> Result<i32, ParamError> {
-            check(v.name, value, value.fract() == 0.0, "a whole number")?;
-            Ok(value as i32)
-        };
-        match v.name {
-            "mode" => self.mode = ControllerMode::from_code(code()?)?,
-            "anti_windup" => self.anti_windup = AntiWindup::from_code(code()?)?,
-            "k_p" => self.k_p = value,
-            "k_i" => self.k_i = value,
-            "k_d" => self.k_d = value,
-            "T_f" => self.T_f = value,
-            "Ts" => self.Ts = value,
-            "u_min" => self.u_min = value,
-            "u_max" => self.u_max = value,
-            "T_t" => self.T_t = value,
-            "f_sine" => self.f_sine = value,
-            "amplitude_target" => self.amplitude_target = value,
-            name => return Err(VarAccessError::NotSettable(name)),
-        }
-        Ok(())
+        param_set(find_var(VARIABLES, vr).ok_or(VarAccessError::Unknown(vr))?, self, value)
     }
 }
 
@@ -542,17 +506,36 @@ impl Controller {
         self.snap = snap;
     }
 
+    /// Takes the tunable parameters (gains and target amplitude) of `p` during the run.
+    pub fn retune(&mut self, p: &ControllerParams) -> Result<(), ParamError> {
+        let mut q = self.params.clone();
+        q.k_p = p.k_p;
+        q.k_i = p.k_i;
+        q.k_d = p.k_d;
+        q.amplitude_target = p.amplitude_target;
+        q.validate()?;
+        self.params = q;
+        Ok(())
+    }
+
+    /// An output.
+    pub fn output_value(&self, o: ControllerOut) -> f64 {
+        match o {
+            ControllerOut::U => self.u(),
+            ControllerOut::AmplitudeMeasured => self.amplitude_measured(),
+            ControllerOut::AmplitudeCommand => self.amplitude_command(),
+        }
+    }
+
     /// Any variable by value reference: parameters, inputs, outputs.
     pub fn value(&self, vr: u32) -> Option<f64> {
-        if let Some(v) = self.params.get(vr) {
+        let var = find_var(VARIABLES, vr)?;
+        if let Some(v) = param_get(var, &self.params) {
             return Some(v);
         }
-        Some(match find_var(VARIABLES, vr)?.name {
-            "setpoint" => self.input_at(0, self.snap.time),
-            "measurement" => self.input_at(1, self.snap.time),
-            "u" => self.u(),
-            "amplitude_measured" => self.amplitude_measured(),
-            "amplitude_command" => self.amplitude_command(),
+        Some(match var.access {
+            Access::Input(j) => self.input_at(j, self.snap.time),
+            Access::Output(_, o) => self.output_value(o),
             _ => return None,
         })
     }
@@ -562,9 +545,8 @@ impl Controller {
     pub fn set(&mut self, vr: u32, value: f64) -> Result<(), VarAccessError> {
         let v = find_var(VARIABLES, vr).ok_or(VarAccessError::Unknown(vr))?;
         check(v.name, value, true, "finite")?;
-        match v.name {
-            "setpoint" => self.set_input(ControllerInput::Setpoint, value),
-            "measurement" => self.set_input(ControllerInput::Measurement, value),
+        match v.access {
+            Access::Input(j) => self.set_input(INPUTS[j], value),
             _ => self.set_tunable(vr, value)?,
         }
         Ok(())
@@ -572,209 +554,218 @@ impl Controller {
 
     /// The input for `fmi2SetRealInputDerivatives` by value reference.
     pub fn input_of(vr: u32) -> Option<ControllerInput> {
-        match find_var(VARIABLES, vr)?.name {
-            "setpoint" => Some(ControllerInput::Setpoint),
-            "measurement" => Some(ControllerInput::Measurement),
+        match find_var(VARIABLES, vr)?.access {
+            Access::Input(j) => Some(INPUTS[j]),
             _ => None,
         }
     }
 }
 
-#[allow(clippy::too_many_arguments)]
-const fn var(
-    name: &'static str,
-    vr: u32,
-    ty: VarType,
-    causality: Causality,
-    variability: Variability,
-    start: Option<f64>,
-    unit: &'static str,
-    description: &'static str,
-) -> CompanionVar {
-    let initial = match causality {
-        Causality::Input => None,
-        Causality::Output | Causality::CalculatedParameter => Some(Initial::Calculated),
-        Causality::Parameter => Some(Initial::Exact),
-    };
-    CompanionVar {
-        name,
-        vr,
-        ty,
-        causality,
-        variability,
-        initial,
-        start,
-        unit,
-        description,
-    }
+/// The inputs in table order (`Access::Input(j)` is `INPUTS[j]`).
+const INPUTS: [ControllerInput; 2] = [ControllerInput::Setpoint, ControllerInput::Measurement];
+
+/// An output of the controller.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ControllerOut {
+    /// The command.
+    U,
+    /// The measured amplitude.
+    AmplitudeMeasured,
+    /// The reference sine's amplitude.
+    AmplitudeCommand,
 }
 
-use Causality::{Input as In, Output as Out, Parameter as Par};
-use VarType::{Integer as Int, Real};
-use Variability::{Continuous as Cont, Discrete as Disc, Fixed, Tunable as Tun};
+/// A row of the controller's table.
+pub type ControllerVar = Variable<ControllerParams, ControllerOut>;
+
+use crate::fmi::variables::Causality::{Input as In, Output as Out, Parameter as Par};
+use crate::fmi::variables::Variability::{Continuous as Cont, Discrete as Disc, Fixed, Tunable as Tun};
+
+/// A Real parameter stored in the `ControllerParams` field of the same name.
+macro_rules! real {
+    ($field:ident, $vr:expr, $var:expr, $unit:expr, $desc:expr) => {
+        variable(
+            stringify!($field),
+            $vr,
+            Par,
+            $var,
+            $unit,
+            None,
+            $desc,
+            Access::Real(|p: &ControllerParams| p.$field, |p: &mut ControllerParams, v| p.$field = v),
+        )
+    };
+}
 
 /// The controller's FMI variables: the single source of truth for names, value references,
 /// causality, start values (= [`ControllerParams::default`]), units and descriptions.
-pub const VARIABLES: &[CompanionVar] = &[
-    var(
-        "mode",
-        0,
-        Int,
-        Par,
-        Fixed,
-        Some(2.0),
-        "",
-        "1 = PID on setpoint, 2 = sine amplitude",
-    ),
-    var(
-        "k_p",
-        1,
-        Real,
-        Par,
-        Tun,
-        Some(0.005),
-        "",
-        "proportional gain (e.g. V/N)",
-    ),
-    var(
-        "k_i",
-        2,
-        Real,
-        Par,
-        Tun,
-        Some(1.5),
-        "",
-        "integral gain (e.g. V/(N.s))",
-    ),
-    var(
-        "k_d",
-        3,
-        Real,
-        Par,
-        Tun,
-        Some(0.0),
-        "",
-        "derivative gain (e.g. V.s/N)",
-    ),
-    var(
-        "T_f",
-        4,
-        Real,
-        Par,
-        Fixed,
-        Some(1e-3),
-        "s",
-        "derivative filter time constant",
-    ),
-    var("Ts", 5, Real, Par, Fixed, Some(1e-4), "s", "sample time"),
-    var(
-        "u_min",
-        6,
-        Real,
-        Par,
-        Fixed,
-        Some(-10.0),
-        "V",
-        "lower command limit",
-    ),
-    var(
-        "u_max",
-        7,
-        Real,
-        Par,
-        Fixed,
-        Some(10.0),
-        "V",
-        "upper command limit",
-    ),
-    var(
-        "anti_windup",
-        8,
-        Int,
-        Par,
-        Fixed,
-        Some(1.0),
-        "",
-        "0 = off, 1 = back-calculation, 2 = clamping",
-    ),
-    var(
-        "T_t",
-        9,
-        Real,
-        Par,
-        Fixed,
-        Some(1e-3),
-        "s",
-        "back-calculation tracking time constant",
-    ),
-    var(
-        "f_sine",
-        10,
-        Real,
-        Par,
-        Fixed,
-        Some(100.0),
-        "Hz",
-        "reference sine frequency (mode 2)",
-    ),
-    var(
-        "amplitude_target",
-        11,
-        Real,
-        Par,
-        Tun,
-        Some(50.0),
-        "",
-        "target amplitude of the measurement (mode 2, e.g. N)",
-    ),
-    var(
-        "setpoint",
-        20,
-        Real,
-        In,
-        Cont,
-        Some(0.0),
-        "",
-        "setpoint (mode 1, measurement unit)",
-    ),
-    var(
-        "measurement",
-        21,
-        Real,
-        In,
-        Cont,
-        Some(0.0),
-        "",
-        "measured signal (e.g. force, N)",
-    ),
-    var(
-        "u",
-        30,
-        Real,
-        Out,
-        Disc,
-        None,
-        "V",
-        "command, held between samples",
-    ),
-    var(
-        "amplitude_measured",
-        31,
-        Real,
-        Out,
-        Disc,
-        None,
-        "",
-        "measured amplitude over the last reference period (mode 2)",
-    ),
-    var(
-        "amplitude_command",
-        32,
-        Real,
-        Out,
-        Disc,
-        None,
-        "V",
-        "amplitude of the reference sine (mode 2)",
-    ),
+#[rustfmt::skip]
+pub const VARIABLES: &[ControllerVar] = &[
+    variable("mode", 0, Par, Fixed, None, None, "1 = PID on setpoint, 2 = sine amplitude",
+        Access::Integer(|p: &ControllerParams| p.mode.code(), |p, v| { p.mode = ControllerMode::from_code(v)?; Ok(()) })),
+    real!(k_p, 1, Tun, None, "proportional gain (e.g. V/N)"),
+    real!(k_i, 2, Tun, None, "integral gain (e.g. V/(N.s))"),
+    real!(k_d, 3, Tun, None, "derivative gain (e.g. V.s/N)"),
+    real!(T_f, 4, Fixed, Some("s"), "derivative filter time constant"),
+    real!(Ts, 5, Fixed, Some("s"), "sample time"),
+    real!(u_min, 6, Fixed, Some("V"), "lower command limit"),
+    real!(u_max, 7, Fixed, Some("V"), "upper command limit"),
+    variable("anti_windup", 8, Par, Fixed, None, None, "0 = off, 1 = back-calculation, 2 = clamping",
+        Access::Integer(|p: &ControllerParams| p.anti_windup.code(), |p, v| { p.anti_windup = AntiWindup::from_code(v)?; Ok(()) })),
+    real!(T_t, 9, Fixed, Some("s"), "back-calculation tracking time constant"),
+    real!(f_sine, 10, Fixed, Some("Hz"), "reference sine frequency (mode 2)"),
+    real!(amplitude_target, 11, Tun, None, "target amplitude of the measurement (mode 2, e.g. N)"),
+    variable("setpoint", 20, In, Cont, None, None, "setpoint (mode 1, measurement unit)", Access::Input(0)),
+    variable("measurement", 21, In, Cont, None, None, "measured signal (e.g. force, N)", Access::Input(1)),
+    variable("u", 30, Out, Disc, Some("V"), None, "command, held between samples", Access::Output(Kind::Real, ControllerOut::U)),
+    variable("amplitude_measured", 31, Out, Disc, None, None, "measured amplitude over the last reference period (mode 2)",
+        Access::Output(Kind::Real, ControllerOut::AmplitudeMeasured)),
+    variable("amplitude_command", 32, Out, Disc, Some("V"), None, "amplitude of the reference sine (mode 2)",
+        Access::Output(Kind::Real, ControllerOut::AmplitudeCommand)),
 ];
+
+/// Every unit of the controller's variables.
+pub const UNITS: &[Unit] = &[
+    Unit { name: "s", base: base(0, 0, 1, 0, 0), display: &[("ms", 1e3)] },
+    Unit { name: "V", base: base(1, 2, -3, -1, 0), display: &[] },
+    Unit { name: "Hz", base: base(0, 0, -1, 0, 0), display: &[] },
+];
+
+const DOCUMENTATION: &str = r#"<h2>Model</h2>
+<p>A discrete controller with a fixed sample time <code>Ts</code>: samples at t_k = t0 + k Ts (k counted from the start
+time, so time never drifts), the output held in between (zero-order hold). A sample reads the inputs as set at or
+before t_k, so no output depends directly on an input.</p>
+<p>PID law at each update with error e over dt (both modes):</p>
+<pre>P = k_p e
+D = (T_f D_prev + k_d (e &minus; e_prev)) / (T_f + dt)          filtered derivative, no kick at the first update
+v = P + I + D,  out = clamp(v, lo, hi)
+I += k_i dt e                                        anti_windup = 0
+I += k_i dt e + min(dt/T_t, 1) (out &minus; v)              anti_windup = 1 (back-calculation)
+I += k_i dt e unless saturated and e pushes further  anti_windup = 2 (clamping)</pre>
+<p><code>mode</code> = 1: e = setpoint &minus; measurement at every sample, out = u in [u_min, u_max].</p>
+<p><code>mode</code> = 2 (sine amplitude, for force-controlled sine tests): u_k = A sin(2&pi; f_sine (t_k &minus; t0)). Over each whole
+period of the reference the controller fits y &asymp; a sin + b cos + c to the measurement samples (the three-parameter
+sine fit of IEEE Std 1057); <code>amplitude_measured</code> = &radic;(a&sup2; + b&sup2;). At the first sample of the next period the
+PID law runs once with e = amplitude_target &minus; amplitude_measured, dt = the period, and out = A in
+[0, min(u_max, &minus;u_min)].</p>
+
+<h2>Co-simulation behaviour</h2>
+<ul>
+<li>A step may contain several samples or none; the result does not depend on how the run is cut into steps.</li>
+<li>Tunable during the run: <code>k_p</code>, <code>k_i</code>, <code>k_d</code>, <code>amplitude_target</code>.</li>
+<li>Output derivatives are not provided (the outputs are piecewise constant; maxOutputDerivativeOrder = 0).</li>
+<li>The FMU state can be saved, restored and serialized.</li>
+</ul>
+
+"#;
+
+impl FmuModel for Controller {
+    type Params = ControllerParams;
+    type Output = ControllerOut;
+
+    const INFO: ModelInfo = ModelInfo {
+        identifier: "Controller",
+        description: "Discrete PID controller with anti-windup and output limits, and a sine-amplitude mode for force-controlled sine tests",
+        summary: "Discrete PID controller with anti-windup, output limits and a sine-amplitude mode",
+        units: UNITS,
+        default_experiment: [0.0, 0.1, 1e-4],
+        max_output_derivative_order: 0,
+        warnings: "warnings (none are issued by this model)",
+        limits: &[],
+        documentation: DOCUMENTATION,
+    };
+    const N_INPUTS: usize = 2;
+
+    fn variables() -> &'static [ControllerVar] {
+        VARIABLES
+    }
+
+    fn validate(params: &ControllerParams) -> Result<(), ParamError> {
+        params.validate()
+    }
+
+    fn instantiate(params: &ControllerParams, t_start: f64) -> Result<Self, String> {
+        Controller::new(params.clone(), t_start).map_err(|e| e.to_string())
+    }
+
+    fn time(&self) -> f64 {
+        Controller::time(self)
+    }
+
+    fn set_input(&mut self, i: usize, value: f64) {
+        Controller::set_input(self, INPUTS[i], value)
+    }
+
+    fn set_input_rate(&mut self, i: usize, rate: f64) {
+        Controller::set_input_rate(self, INPUTS[i], rate)
+    }
+
+    fn do_step(&mut self, t_end: f64) -> Result<(), SolverError> {
+        self.advance(t_end)
+    }
+
+    fn output(&mut self, o: ControllerOut) -> Value {
+        Value::Real(self.output_value(o))
+    }
+
+    fn output_derivative(&mut self, _o: ControllerOut) -> Option<f64> {
+        None
+    }
+
+    fn set_tunables(&mut self, params: &ControllerParams) -> Result<(), ParamError> {
+        self.retune(params)
+    }
+
+    fn limit_exceeded(&mut self, _p: &ControllerParams, _k: usize) -> Option<String> {
+        None
+    }
+
+    fn write_run(&self, w: &mut Writer) {
+        let s = &self.snap;
+        w.f64(s.time);
+        w.f64(s.t0);
+        w.u64(s.next_sample);
+        w.f64(s.u);
+        w.f64(s.integral);
+        w.f64(s.derivative);
+        w.f64(s.e_prev);
+        w.flag(s.has_prev);
+        w.f64(s.amplitude_command);
+        w.f64(s.amplitude_measured);
+        w.u64(s.window_period);
+        w.u64(s.window_start);
+        w.f64s(&s.window.basis);
+        w.f64s(&s.window.data);
+        w.f64s(&s.inputs);
+        w.f64s(&s.input_rates);
+        w.f64s(&s.input_times);
+    }
+
+    fn read_run(params: &ControllerParams, r: &mut Reader) -> Result<Self, StateError> {
+        let snap = ControllerSnapshot {
+            time: r.finite("time")?,
+            t0: r.finite("start time of the sample grid")?,
+            next_sample: r.u64()?,
+            u: r.finite("command")?,
+            integral: r.finite("integral term")?,
+            derivative: r.finite("derivative term")?,
+            e_prev: r.finite("previous error")?,
+            has_prev: r.flag("previous error")?,
+            amplitude_command: r.finite("amplitude command")?,
+            amplitude_measured: r.finite("measured amplitude")?,
+            window_period: r.u64()?,
+            window_start: r.u64()?,
+            window: SineFitSums {
+                basis: r.finites("sine fit sums")?,
+                data: r.finites("sine fit sums")?,
+            },
+            inputs: r.finites("input")?,
+            input_rates: r.finites("input derivative")?,
+            input_times: r.finites("input time")?,
+        };
+        let mut c = Controller::new(params.clone(), snap.t0)
+            .map_err(|e| StateError::Content(e.to_string()))?;
+        c.restore(snap);
+        Ok(c)
+    }
+}

@@ -3,82 +3,16 @@
 //!
 //! Like the ball screw, each model is pure physics (no I/O, no `unsafe`) plus one variable table
 //! ([`shaker::VARIABLES`], [`controller::VARIABLES`]) that is the single source of truth for its
-//! FMI variables: names, value references, causality, variability, start values, units and
-//! descriptions. [`CompanionVar`] is plain data so that the FMI layer can map it to its own
-//! table type; every model also reads any variable by value reference (`value(vr)`) and sets
-//! parameters and inputs by value reference, so the dispatch needs no per-model code.
+//! FMI variables: names, value references, causality, variability, start values (from the
+//! parameters' `Default`), units and descriptions, in the FMI layer's own table type
+//! [`Variable`]. Each model implements [`crate::fmi::FmuModel`], so it is an FMU with no FMI
+//! code of its own; it also reads any variable by value reference (`value(vr)`) and sets
+//! parameters and inputs by value reference for use outside an FMU.
 
 pub mod controller;
 pub mod shaker;
 
-/// The FMI 2.0 base type of a variable.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum VarType {
-    /// `fmi2Real`.
-    Real,
-    /// `fmi2Integer` (the value is carried as an `f64` holding an integer).
-    Integer,
-    /// `fmi2Boolean` (carried as 0.0 / 1.0).
-    Boolean,
-}
-
-/// FMI 2.0 causality.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Causality {
-    /// Set by the user before (fixed) or between (tunable) steps.
-    Parameter,
-    /// Computed from parameters during initialisation.
-    CalculatedParameter,
-    /// Set by the master at communication points.
-    Input,
-    /// Read by the master at communication points.
-    Output,
-}
-
-/// FMI 2.0 variability.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Variability {
-    /// Set only before initialisation ends.
-    Fixed,
-    /// May change at communication points; the model takes the new value from then on.
-    Tunable,
-    /// Changes only at discrete instants (the controller's sample times).
-    Discrete,
-    /// Changes continuously in time.
-    Continuous,
-}
-
-/// FMI 2.0 `initial` attribute.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Initial {
-    /// The start value is the value.
-    Exact,
-    /// Computed by the model; no start value in the modelDescription.
-    Calculated,
-}
-
-/// One row of a companion model's variable table.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct CompanionVar {
-    /// FMI variable name (part of the external interface: never rename).
-    pub name: &'static str,
-    /// Value reference, unique per model and per type.
-    pub vr: u32,
-    /// Base type.
-    pub ty: VarType,
-    /// Causality.
-    pub causality: Causality,
-    /// Variability.
-    pub variability: Variability,
-    /// `initial`; `None` where FMI forbids the attribute (inputs).
-    pub initial: Option<Initial>,
-    /// Start value (SI; Integer and Boolean as f64); `None` for calculated variables.
-    pub start: Option<f64>,
-    /// SI unit as written in the modelDescription ("1" for dimensionless, "" for none).
-    pub unit: &'static str,
-    /// One-line description.
-    pub description: &'static str,
-}
+pub use crate::fmi::variables::{Causality, Initial, Kind, Variability, Variable};
 
 /// Why a variable could not be read or written by value reference.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -96,16 +30,48 @@ pub enum VarAccessError {
 }
 
 /// The row of `table` with value reference `vr`.
-pub fn find_var(table: &'static [CompanionVar], vr: u32) -> Option<&'static CompanionVar> {
-    table.iter().find(|v| v.vr == vr)
+pub fn find_var<P, O>(table: &'static [Variable<P, O>], vr: u32) -> Option<&'static Variable<P, O>> {
+    crate::fmi::variables::find(table, vr)
 }
 
 /// The row of `table` named `name`.
-pub fn find_var_by_name(
-    table: &'static [CompanionVar],
+pub fn find_var_by_name<P, O>(
+    table: &'static [Variable<P, O>],
     name: &str,
-) -> Option<&'static CompanionVar> {
-    table.iter().find(|v| v.name == name)
+) -> Option<&'static Variable<P, O>> {
+    crate::fmi::variables::find_by_name(table, name)
+}
+
+/// A parameter's value as f64 (Integer and Boolean as whole numbers), if `var` is one.
+pub(crate) fn param_get<P, O>(var: &Variable<P, O>, p: &P) -> Option<f64> {
+    use crate::fmi::variables::Access;
+    match var.access {
+        Access::Real(get, _) => Some(get(p)),
+        Access::Integer(get, _) => Some(get(p) as f64),
+        Access::Boolean(get, _) => Some(get(p) as i32 as f64),
+        _ => None,
+    }
+}
+
+/// Sets a parameter from an f64 (Integer ones must be whole numbers); only finiteness and
+/// codes are checked here, ranges by the model's `validate`.
+pub(crate) fn param_set<P, O>(
+    var: &'static Variable<P, O>,
+    p: &mut P,
+    value: f64,
+) -> Result<(), VarAccessError> {
+    use crate::fmi::variables::Access;
+    check(var.name, value, true, "finite")?;
+    match var.access {
+        Access::Real(_, set) => set(p, value),
+        Access::Integer(_, set) => {
+            check(var.name, value, value.fract() == 0.0, "a whole number")?;
+            set(p, value as i32)?
+        }
+        Access::Boolean(_, set) => set(p, value != 0.0),
+        _ => return Err(VarAccessError::NotSettable(var.name)),
+    }
+    Ok(())
 }
 
 /// Number of sample instants t0 + k·ts (k = 0, 1, …) strictly before `t`, treating instants

@@ -35,9 +35,10 @@
 //! is what makes the coupling weak enough for an explicit co-simulation at 1e-4 s: its
 //! stiffness is 1/500 of the screw's axial contact stiffness.
 
-use super::{
-    check, find_var, Causality, CompanionVar, Initial, VarAccessError, VarType, Variability,
-};
+use super::{check, find_var, param_get, param_set, VarAccessError};
+use crate::fmi::model::{FmuModel, ModelInfo};
+use crate::fmi::state::{Reader, StateError, Writer};
+use crate::fmi::variables::{base, variable, Access, Kind, Unit, Value, Variable};
 use crate::model::ParamError;
 use crate::solver::{OdeSystem, Rk4, SolverError};
 use std::f64::consts::TAU;
@@ -176,52 +177,13 @@ impl ShakerParams {
 
     /// The parameter with value reference `vr`, if it is one.
     pub fn get(&self, vr: u32) -> Option<f64> {
-        let v = find_var(VARIABLES, vr)?;
-        Some(match v.name {
-            "Bl" => self.Bl,
-            "R" => self.R,
-            "L" => self.L,
-            "m_a" => self.m_a,
-            "f_susp" => self.f_susp,
-            "zeta_susp" => self.zeta_susp,
-            "k_stinger" => self.k_stinger,
-            "c_stinger" => self.c_stinger,
-            "z_ref" => self.z_ref,
-            "i_max" => self.i_max,
-            "x_max" => self.x_max,
-            "step_size" => self.step_size,
-            "i_start" => self.i_start,
-            "x_a_start" => self.x_a_start,
-            "v_a_start" => self.v_a_start,
-            _ => return None,
-        })
+        param_get(find_var(VARIABLES, vr)?, self)
     }
 
     /// Sets the parameter with value reference `vr` (before initialisation). The value is
     /// checked as a whole by [`validate`](Self::validate) later, apart from finiteness now.
     pub fn set(&mut self, vr: u32, value: f64) -> Result<(), VarAccessError> {
-        let v = find_var(VARIABLES, vr).ok_or(VarAccessError::Unknown(vr))?;
-        check(v.name, value, true, "finite")?;
-        let field = match v.name {
-            "Bl" => &mut self.Bl,
-            "R" => &mut self.R,
-            "L" => &mut self.L,
-            "m_a" => &mut self.m_a,
-            "f_susp" => &mut self.f_susp,
-            "zeta_susp" => &mut self.zeta_susp,
-            "k_stinger" => &mut self.k_stinger,
-            "c_stinger" => &mut self.c_stinger,
-            "z_ref" => &mut self.z_ref,
-            "i_max" => &mut self.i_max,
-            "x_max" => &mut self.x_max,
-            "step_size" => &mut self.step_size,
-            "i_start" => &mut self.i_start,
-            "x_a_start" => &mut self.x_a_start,
-            "v_a_start" => &mut self.v_a_start,
-            name => return Err(VarAccessError::NotSettable(name)),
-        };
-        *field = value;
-        Ok(())
+        param_set(find_var(VARIABLES, vr).ok_or(VarAccessError::Unknown(vr))?, self, value)
     }
 }
 
@@ -447,23 +409,56 @@ impl Shaker {
 
     /// Any variable by value reference: parameters, calculated parameters, inputs, outputs.
     pub fn value(&self, vr: u32) -> Option<f64> {
-        if let Some(v) = self.params.get(vr) {
+        let var = find_var(VARIABLES, vr)?;
+        if let Some(v) = param_get(var, &self.params) {
             return Some(v);
         }
+        Some(match var.access {
+            Access::Input(j) => self.input_now(INPUTS[j]),
+            Access::Output(_, o) => self.output_value(o),
+            _ => return None,
+        })
+    }
+
+    /// An output or calculated parameter.
+    pub fn output_value(&self, o: ShakerOut) -> f64 {
         let d = &self.derived;
-        Some(match find_var(VARIABLES, vr)?.name {
-            "k_susp" => d.k_susp,
-            "c_susp" => d.c_susp,
-            "tau_e" => d.tau_e,
-            "f_loaded" => d.f_loaded,
-            "u" => self.input_now(ShakerInput::U),
-            "z_load" => self.input_now(ShakerInput::ZLoad),
-            "v_load" => self.input_now(ShakerInput::VLoad),
-            "i" => self.current(),
-            "x_a" => self.x_a(),
-            "v_a" => self.v_a(),
-            "F" => self.force(),
-            "P_el" => self.power_in(),
+        match o {
+            ShakerOut::KSusp => d.k_susp,
+            ShakerOut::CSusp => d.c_susp,
+            ShakerOut::TauE => d.tau_e,
+            ShakerOut::FLoaded => d.f_loaded,
+            ShakerOut::I => self.current(),
+            ShakerOut::XA => self.x_a(),
+            ShakerOut::VA => self.v_a(),
+            ShakerOut::F => self.force(),
+            ShakerOut::PEl => self.power_in(),
+        }
+    }
+
+    /// Time derivative of an output now (inputs extrapolated with their rates); `None` for
+    /// the calculated parameters.
+    pub fn output_derivative(&self, o: ShakerOut) -> Option<f64> {
+        let system = Driven {
+            p: &self.params,
+            d: &self.derived,
+            s: &self.snap,
+        };
+        let mut dy = [0.0; N_SHAKER];
+        system.rhs(self.snap.time, &self.snap.state, &mut dy);
+        let rate = |input: ShakerInput| self.snap.input_rates[input as usize];
+        let p = &self.params;
+        Some(match o {
+            ShakerOut::I => dy[0],
+            ShakerOut::XA => dy[1],
+            ShakerOut::VA => dy[2],
+            ShakerOut::F => {
+                p.k_stinger * (dy[1] - rate(ShakerInput::ZLoad))
+                    + p.c_stinger * (dy[2] - rate(ShakerInput::VLoad))
+            }
+            ShakerOut::PEl => {
+                rate(ShakerInput::U) * self.current() + self.input_now(ShakerInput::U) * dy[0]
+            }
             _ => return None,
         })
     }
@@ -472,212 +467,260 @@ impl Shaker {
     /// infinite values are refused, leaving the input unchanged.
     pub fn set(&mut self, vr: u32, value: f64) -> Result<(), VarAccessError> {
         let v = find_var(VARIABLES, vr).ok_or(VarAccessError::Unknown(vr))?;
-        let input = match v.name {
-            "u" => ShakerInput::U,
-            "z_load" => ShakerInput::ZLoad,
-            "v_load" => ShakerInput::VLoad,
-            name => return Err(VarAccessError::NotSettable(name)),
+        let Access::Input(j) = v.access else {
+            return Err(VarAccessError::NotSettable(v.name));
         };
         check(v.name, value, true, "finite")?;
-        self.set_input(input, value);
+        self.set_input(INPUTS[j], value);
         Ok(())
     }
 
-    /// The input index for `fmi2SetRealInputDerivatives` by value reference.
+    /// The input for `fmi2SetRealInputDerivatives` by value reference.
     pub fn input_of(vr: u32) -> Option<ShakerInput> {
-        match find_var(VARIABLES, vr)?.name {
-            "u" => Some(ShakerInput::U),
-            "z_load" => Some(ShakerInput::ZLoad),
-            "v_load" => Some(ShakerInput::VLoad),
+        match find_var(VARIABLES, vr)?.access {
+            Access::Input(j) => Some(INPUTS[j]),
             _ => None,
         }
     }
 }
 
-const fn param(
-    name: &'static str,
-    vr: u32,
-    start: f64,
-    unit: &'static str,
-    description: &'static str,
-) -> CompanionVar {
-    CompanionVar {
-        name,
-        vr,
-        ty: VarType::Real,
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        initial: Some(Initial::Exact),
-        start: Some(start),
-        unit,
-        description,
-    }
+/// The inputs in table order (`Access::Input(j)` is `INPUTS[j]`).
+const INPUTS: [ShakerInput; 3] = [ShakerInput::U, ShakerInput::ZLoad, ShakerInput::VLoad];
+
+/// An output or calculated parameter of the shaker.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ShakerOut {
+    /// Suspension stiffness (N/m).
+    KSusp,
+    /// Suspension damping (N·s/m).
+    CSusp,
+    /// Electrical time constant (s).
+    TauE,
+    /// Loaded armature resonance (Hz).
+    FLoaded,
+    /// Coil current (A).
+    I,
+    /// Armature displacement (m).
+    XA,
+    /// Armature velocity (m/s).
+    VA,
+    /// Stinger force on the screw (N).
+    F,
+    /// Electrical power (W).
+    PEl,
 }
 
-const fn calculated(
-    name: &'static str,
-    vr: u32,
-    unit: &'static str,
-    description: &'static str,
-) -> CompanionVar {
-    CompanionVar {
-        name,
-        vr,
-        ty: VarType::Real,
-        causality: Causality::CalculatedParameter,
-        variability: Variability::Fixed,
-        initial: Some(Initial::Calculated),
-        start: None,
-        unit,
-        description,
-    }
+/// A row of the shaker's table.
+pub type ShakerVar = Variable<ShakerParams, ShakerOut>;
+
+use crate::fmi::variables::Causality::{CalculatedParameter, Input, Output, Parameter};
+use crate::fmi::variables::Variability::{Continuous, Fixed};
+
+/// A fixed Real parameter stored in the `ShakerParams` field of the same name.
+macro_rules! param {
+    ($field:ident, $vr:expr, $unit:expr, $desc:expr) => {
+        variable(
+            stringify!($field),
+            $vr,
+            Parameter,
+            Fixed,
+            $unit,
+            None,
+            $desc,
+            Access::Real(|p: &ShakerParams| p.$field, |p: &mut ShakerParams, v| p.$field = v),
+        )
+    };
 }
 
-const fn input(
-    name: &'static str,
-    vr: u32,
-    unit: &'static str,
-    description: &'static str,
-) -> CompanionVar {
-    CompanionVar {
-        name,
-        vr,
-        ty: VarType::Real,
-        causality: Causality::Input,
-        variability: Variability::Continuous,
-        initial: None,
-        start: Some(0.0),
-        unit,
-        description,
-    }
+const fn calculated(name: &'static str, vr: u32, unit: &'static str, description: &'static str, o: ShakerOut) -> ShakerVar {
+    variable(name, vr, CalculatedParameter, Fixed, Some(unit), None, description, Access::Output(Kind::Real, o))
 }
 
-const fn output(
-    name: &'static str,
-    vr: u32,
-    unit: &'static str,
-    description: &'static str,
-) -> CompanionVar {
-    CompanionVar {
-        name,
-        vr,
-        ty: VarType::Real,
-        causality: Causality::Output,
-        variability: Variability::Continuous,
-        initial: Some(Initial::Calculated),
-        start: None,
-        unit,
-        description,
-    }
+const fn input(name: &'static str, vr: u32, unit: &'static str, description: &'static str, j: usize) -> ShakerVar {
+    variable(name, vr, Input, Continuous, Some(unit), None, description, Access::Input(j))
+}
+
+const fn output(name: &'static str, vr: u32, unit: &'static str, description: &'static str, o: ShakerOut) -> ShakerVar {
+    variable(name, vr, Output, Continuous, Some(unit), None, description, Access::Output(Kind::Real, o))
 }
 
 /// The shaker's FMI variables: the single source of truth for names, value references,
 /// causality, start values (= [`ShakerParams::default`]), units and descriptions.
-pub const VARIABLES: &[CompanionVar] = &[
-    param(
-        "Bl",
-        0,
-        13.0,
-        "N/A",
-        "force constant (also the back-EMF constant, V·s/m)",
-    ),
-    param("R", 1, 0.6, "Ohm", "coil resistance"),
-    param("L", 2, 3e-4, "H", "coil inductance"),
-    param(
-        "m_a",
-        3,
-        1.2,
-        "kg",
-        "moving mass: armature, table and force sensor",
-    ),
-    param(
-        "f_susp",
-        4,
-        20.0,
-        "Hz",
-        "suspension resonance of the free armature",
-    ),
-    param(
-        "zeta_susp",
-        5,
-        0.1,
-        "1",
-        "mechanical damping ratio of the suspension",
-    ),
-    param(
-        "k_stinger",
-        6,
-        1e6,
-        "N/m",
-        "axial stiffness of stinger and force sensor",
-    ),
-    param(
-        "c_stinger",
-        7,
-        10.0,
-        "N.s/m",
-        "damping of stinger and force sensor",
-    ),
-    param(
-        "z_ref",
-        8,
-        0.0,
-        "m",
-        "screw position at which the stinger is unstretched",
-    ),
-    param("i_max", 9, 30.0, "A", "rated coil current (warning limit)"),
-    param(
-        "x_max",
-        10,
-        7.5e-3,
-        "m",
-        "armature stroke limit (warning limit)",
-    ),
-    param(
-        "step_size",
-        11,
-        1e-5,
-        "s",
-        "RK4 step inside a communication step",
-    ),
-    param("i_start", 12, 0.0, "A", "initial coil current"),
-    param("x_a_start", 13, 0.0, "m", "initial armature displacement"),
-    param("v_a_start", 14, 0.0, "m/s", "initial armature velocity"),
-    calculated("k_susp", 20, "N/m", "suspension stiffness m_a·(2π·f_susp)²"),
-    calculated(
-        "c_susp",
-        21,
-        "N.s/m",
-        "suspension damping 2·zeta_susp·sqrt(k_susp·m_a)",
-    ),
-    calculated("tau_e", 22, "s", "electrical time constant L/R"),
-    calculated(
-        "f_loaded",
-        23,
-        "Hz",
-        "armature resonance on suspension and stinger, screw held",
-    ),
-    input("u", 30, "V", "coil voltage (amplifier output)"),
-    input(
-        "z_load",
-        31,
-        "m",
-        "axial position of the screw (ball screw output z)",
-    ),
-    input(
-        "v_load",
-        32,
-        "m/s",
-        "axial velocity of the screw (ball screw output v_z)",
-    ),
-    output("i", 40, "A", "coil current"),
-    output("x_a", 41, "m", "armature displacement"),
-    output("v_a", 42, "m/s", "armature velocity"),
-    output(
-        "F",
-        43,
-        "N",
-        "force on the screw along +z (force sensor reading)",
-    ),
-    output("P_el", 44, "W", "electrical power into the coil u·i"),
+#[rustfmt::skip]
+pub const VARIABLES: &[ShakerVar] = &[
+    param!(Bl, 0, Some("N/A"), "force constant (also the back-EMF constant, V·s/m)"),
+    param!(R, 1, Some("Ohm"), "coil resistance"),
+    param!(L, 2, Some("H"), "coil inductance"),
+    param!(m_a, 3, Some("kg"), "moving mass: armature, table and force sensor"),
+    param!(f_susp, 4, Some("Hz"), "suspension resonance of the free armature"),
+    param!(zeta_susp, 5, None, "mechanical damping ratio of the suspension"),
+    param!(k_stinger, 6, Some("N/m"), "axial stiffness of stinger and force sensor"),
+    param!(c_stinger, 7, Some("N.s/m"), "damping of stinger and force sensor"),
+    param!(z_ref, 8, Some("m"), "screw position at which the stinger is unstretched"),
+    param!(i_max, 9, Some("A"), "rated coil current (warning limit)"),
+    param!(x_max, 10, Some("m"), "armature stroke limit (warning limit)"),
+    param!(step_size, 11, Some("s"), "RK4 step inside a communication step"),
+    param!(i_start, 12, Some("A"), "initial coil current"),
+    param!(x_a_start, 13, Some("m"), "initial armature displacement"),
+    param!(v_a_start, 14, Some("m/s"), "initial armature velocity"),
+    calculated("k_susp", 20, "N/m", "suspension stiffness m_a·(2π·f_susp)²", ShakerOut::KSusp),
+    calculated("c_susp", 21, "N.s/m", "suspension damping 2·zeta_susp·sqrt(k_susp·m_a)", ShakerOut::CSusp),
+    calculated("tau_e", 22, "s", "electrical time constant L/R", ShakerOut::TauE),
+    calculated("f_loaded", 23, "Hz", "armature resonance on suspension and stinger, screw held", ShakerOut::FLoaded),
+    input("u", 30, "V", "coil voltage (amplifier output)", 0),
+    input("z_load", 31, "m", "axial position of the screw (ball screw output z)", 1),
+    input("v_load", 32, "m/s", "axial velocity of the screw (ball screw output v_z)", 2),
+    output("i", 40, "A", "coil current", ShakerOut::I),
+    output("x_a", 41, "m", "armature displacement", ShakerOut::XA),
+    output("v_a", 42, "m/s", "armature velocity", ShakerOut::VA),
+    output("F", 43, "N", "force on the screw along +z (force sensor reading)", ShakerOut::F),
+    output("P_el", 44, "W", "electrical power into the coil u·i", ShakerOut::PEl),
 ];
+
+/// Every unit of the shaker's variables.
+pub const UNITS: &[Unit] = &[
+    Unit { name: "N/A", base: base(1, 1, -2, -1, 0), display: &[] },
+    Unit { name: "Ohm", base: base(1, 2, -3, -2, 0), display: &[] },
+    Unit { name: "H", base: base(1, 2, -2, -2, 0), display: &[("mH", 1e3)] },
+    Unit { name: "kg", base: base(1, 0, 0, 0, 0), display: &[] },
+    Unit { name: "Hz", base: base(0, 0, -1, 0, 0), display: &[] },
+    Unit { name: "N/m", base: base(1, 0, -2, 0, 0), display: &[] },
+    Unit { name: "N.s/m", base: base(1, 0, -1, 0, 0), display: &[] },
+    Unit { name: "m", base: base(0, 1, 0, 0, 0), display: &[("mm", 1e3), ("um", 1e6)] },
+    Unit { name: "A", base: base(0, 0, 0, 1, 0), display: &[] },
+    Unit { name: "s", base: base(0, 0, 1, 0, 0), display: &[("ms", 1e3)] },
+    Unit { name: "m/s", base: base(0, 1, -1, 0, 0), display: &[] },
+    Unit { name: "V", base: base(1, 2, -3, -1, 0), display: &[] },
+    Unit { name: "N", base: base(1, 1, -2, 0, 0), display: &[] },
+    Unit { name: "W", base: base(1, 2, -3, 0, 0), display: &[] },
+];
+
+const DOCUMENTATION: &str = r#"<h2>Model</h2>
+<p>An electrodynamic exciter (modal shaker) of the 500 N class, as on the paper's rig (Section 4), pushing the
+ball screw along its axis through a stinger and a force sensor. The power amplifier is an ideal voltage source:
+<code>u</code> is the coil voltage.</p>
+<pre>L di/dt       = u &minus; R i &minus; Bl v_a                    (coil: RL circuit with back-EMF)
+m_a dv_a/dt   = Bl i &minus; k_susp x_a &minus; c_susp v_a &minus; F      (armature on its suspension)
+dx_a/dt       = v_a
+F             = k_stinger (x_a &minus; (z_load &minus; z_ref)) + c_stinger (v_a &minus; v_load)</pre>
+<p>k_susp = m_a (2&pi; f_susp)&sup2;, c_susp = 2 zeta_susp &radic;(k_susp m_a). <code>F</code> is the force on the screw
+along +z (the force sensor's reading). Coupling: <code>F</code> &rarr; ball screw <code>F_z</code>; ball screw
+<code>z</code>, <code>v_z</code> &rarr; <code>z_load</code>, <code>v_load</code>.</p>
+
+<h2>Co-simulation behaviour</h2>
+<ul>
+<li>Each fmi2DoStep integrates with RK4 (the largest step &le; <code>step_size</code> that divides the communication step);
+inputs set with fmi2SetRealInputDerivatives are extrapolated linearly.</li>
+<li><code>F</code> depends directly on the inputs <code>z_load</code>, <code>v_load</code>, and <code>P_el</code> on <code>u</code>
+(declared in the ModelStructure): read them after setting the inputs.</li>
+<li>Output derivatives (order 1) from the equations.</li>
+<li>The FMU state can be saved, restored and serialized.</li>
+</ul>
+
+<h2>Limits</h2>
+<ul>
+<li>The model is linear; a warning is logged once per run when |i| first exceeds <code>i_max</code> (rated current),
+and once when |x_a| first exceeds <code>x_max</code> (stroke).</li>
+</ul>
+
+"#;
+
+impl FmuModel for Shaker {
+    type Params = ShakerParams;
+    type Output = ShakerOut;
+
+    const INFO: ModelInfo = ModelInfo {
+        identifier: "Shaker",
+        description: "Electrodynamic shaker (RL coil with back-EMF, armature on a suspension, stinger to the load)",
+        summary: "Electrodynamic shaker: voltage in; coil current, armature motion and the force on the load out",
+        units: UNITS,
+        default_experiment: [0.0, 0.1, 1e-4],
+        max_output_derivative_order: 1,
+        warnings: "warnings: coil current above i_max, armature stroke above x_max",
+        limits: &["|i| > i_max", "|x_a| > x_max"],
+        documentation: DOCUMENTATION,
+    };
+    const N_INPUTS: usize = 3;
+
+    fn variables() -> &'static [ShakerVar] {
+        VARIABLES
+    }
+
+    fn validate(params: &ShakerParams) -> Result<(), ParamError> {
+        params.validate()
+    }
+
+    fn instantiate(params: &ShakerParams, t_start: f64) -> Result<Self, String> {
+        Shaker::new(params.clone(), t_start).map_err(|e| e.to_string())
+    }
+
+    fn time(&self) -> f64 {
+        Shaker::time(self)
+    }
+
+    fn set_input(&mut self, i: usize, value: f64) {
+        Shaker::set_input(self, INPUTS[i], value)
+    }
+
+    fn set_input_rate(&mut self, i: usize, rate: f64) {
+        Shaker::set_input_rate(self, INPUTS[i], rate)
+    }
+
+    fn do_step(&mut self, t_end: f64) -> Result<(), SolverError> {
+        self.advance(t_end)
+    }
+
+    fn output(&mut self, o: ShakerOut) -> Value {
+        Value::Real(self.output_value(o))
+    }
+
+    fn output_derivative(&mut self, o: ShakerOut) -> Option<f64> {
+        Shaker::output_derivative(self, o)
+    }
+
+    fn set_tunables(&mut self, _params: &ShakerParams) -> Result<(), ParamError> {
+        Ok(()) // no tunable parameters
+    }
+
+    fn limit_exceeded(&mut self, p: &ShakerParams, k: usize) -> Option<String> {
+        match k {
+            0 => (self.current().abs() > p.i_max).then(|| {
+                format!("coil current i = {:.4} A exceeds i_max = {} A", self.current(), p.i_max)
+            }),
+            _ => (self.x_a().abs() > p.x_max).then(|| {
+                format!("armature stroke x_a = {:.4e} m exceeds x_max = {:.4e} m", self.x_a(), p.x_max)
+            }),
+        }
+    }
+
+    fn output_dependencies(vr: u32) -> &'static [u32] {
+        match vr {
+            43 => &[31, 32], // F: z_load, v_load
+            44 => &[30],     // P_el: u
+            _ => &[],
+        }
+    }
+
+    fn write_run(&self, w: &mut Writer) {
+        let s = &self.snap;
+        w.f64(s.time);
+        w.f64s(&s.state);
+        w.f64s(&s.inputs);
+        w.f64s(&s.input_rates);
+        w.f64s(&s.input_times);
+    }
+
+    fn read_run(params: &ShakerParams, r: &mut Reader) -> Result<Self, StateError> {
+        let snap = ShakerSnapshot {
+            time: r.finite("time")?,
+            state: r.finites("state")?,
+            inputs: r.finites("input")?,
+            input_rates: r.finites("input derivative")?,
+            input_times: r.finites("input time")?,
+        };
+        let mut shaker =
+            Shaker::new(params.clone(), snap.time).map_err(|e| StateError::Content(e.to_string()))?;
+        shaker.restore(snap);
+        Ok(shaker)
+    }
+}

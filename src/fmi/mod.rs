@@ -72,8 +72,8 @@ impl Entry {
 /// Every model of the shared library; `cargo xtask fmu --all` packages one FMU for each.
 pub const MODELS: &[Entry] = &[
     Entry::of::<ball_screw::BallScrewFmu>(),
-    // COMPANIONS-SHAKER
-    // COMPANIONS-CONTROLLER
+    Entry::of::<crate::companions::shaker::Shaker>(),
+    Entry::of::<crate::companions::controller::Controller>(),
 ];
 
 /// The model with this modelIdentifier.
