@@ -216,11 +216,150 @@ def sine_amplitude(t: np.ndarray, y: np.ndarray, f: float) -> float:
     return float(np.hypot(a, b))
 
 
+def period_amplitudes(t: np.ndarray, y: np.ndarray, f: float) -> tuple[np.ndarray, np.ndarray]:
+    """Sine-fit amplitude of y over each whole period 1/f: (period end times, amplitudes)."""
+    n = int(np.floor((t[-1] - t[0]) * f + 1e-9))
+    ends, amps = [], []
+    for k in range(n):
+        sel = (t >= t[0] + k / f - 1e-12) & (t < t[0] + (k + 1) / f - 1e-12)
+        if sel.sum() >= 4:
+            ends.append(t[0] + (k + 1) / f)
+            amps.append(sine_amplitude(t[sel], y[sel], f))
+    return np.array(ends), np.array(amps)
+
+
+def run_libcosim(ssd_path: str, signals: list[str]) -> dict[str, np.ndarray]:
+    """The same system in libcosim (CosimExecution.from_ssp_file), with a last-value observer
+    read after every step; keyed like run()."""
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimObserver import CosimObserver
+
+    sysd = read_ssd(ssd_path)
+    execution = CosimExecution.from_ssp_file(ssd_path)
+    index = {name: execution.slave_index_from_instance_name(name) for name in sysd.components}
+    refs = {}
+    for name, idx in index.items():
+        for v in execution.slave_variables(idx):
+            refs[(name, v.name.decode())] = v.reference
+    observer = CosimObserver.create_last_value()
+    execution.add_observer(observer=observer)
+    targets = [tuple(s.split(".", 1)) for s in signals]
+    n_steps = int(round((sysd.stop_time - sysd.start_time) / sysd.step))
+    rows = []
+    for _ in range(n_steps):
+        if not execution.step():
+            raise RuntimeError("libcosim step failed")
+        rows.append([observer.last_real_values(slave_index=index[c], variable_references=[refs[(c, v)]])[0] for c, v in targets])
+    rows = np.array(rows)
+    out = {"time": sysd.start_time + sysd.step * np.arange(1, n_steps + 1)}
+    for j, key in enumerate(signals):
+        out[key] = rows[:, j]
+    return out
+
+
+def _polyline(xs, ys, x0, x1, y0, y1, box, color):
+    """SVG polyline of (xs, ys) mapped from [x0, x1] x [y0, y1] into box = (left, top, w, h)."""
+    left, top, w, h = box
+    pts = " ".join(
+        f"{left + (x - x0) / (x1 - x0) * w:.2f},{top + h - (y - y0) / (y1 - y0) * h:.2f}" for x, y in zip(xs, ys)
+    )
+    return f'<polyline fill="none" stroke="{color}" stroke-width="1.2" points="{pts}"/>'
+
+
+def write_svg(path: str, panels: list[dict], title: str) -> None:
+    """A small hand-written SVG: one panel per dict(x, series=[(y, color, label)], ylabel,
+    hline=(value, label) or None), stacked, with a shared time axis."""
+    width, panel_h, left, right, top = 900, 260, 90, 30, 40
+    height = top + len(panels) * (panel_h + 50) + 20
+    parts = [
+        f'<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" font-family="sans-serif" font-size="12">',
+        '<rect width="100%" height="100%" fill="white"/>',
+        f'<text x="{width / 2}" y="22" text-anchor="middle" font-size="15">{title}</text>',
+    ]
+    for k, p in enumerate(panels):
+        box = (left, top + k * (panel_h + 50), width - left - right, panel_h)
+        x = p["x"]
+        ys = [s[0] for s in p["series"]] + ([np.array([p["hline"][0]])] if p.get("hline") else [])
+        y0 = min(float(np.min(y)) for y in ys)
+        y1 = max(float(np.max(y)) for y in ys)
+        pad = 0.05 * (y1 - y0 or 1.0)
+        y0, y1 = y0 - pad, y1 + pad
+        x0, x1 = float(x[0]), float(x[-1])
+        l, t, w, h = box
+        parts.append(f'<rect x="{l}" y="{t}" width="{w}" height="{h}" fill="none" stroke="#444"/>')
+        for i in range(6):
+            yv = y0 + (y1 - y0) * i / 5
+            yy = t + h - h * i / 5
+            parts.append(f'<line x1="{l - 4}" y1="{yy:.1f}" x2="{l}" y2="{yy:.1f}" stroke="#444"/>')
+            parts.append(f'<text x="{l - 6}" y="{yy + 4:.1f}" text-anchor="end">{yv:.3g}</text>')
+            xv = x0 + (x1 - x0) * i / 5
+            xx = l + w * i / 5
+            parts.append(f'<line x1="{xx:.1f}" y1="{t + h}" x2="{xx:.1f}" y2="{t + h + 4}" stroke="#444"/>')
+            parts.append(f'<text x="{xx:.1f}" y="{t + h + 17}" text-anchor="middle">{xv:.3g}</text>')
+        parts.append(f'<text x="{l + w / 2}" y="{t + h + 34}" text-anchor="middle">time (s)</text>')
+        parts.append(f'<text x="18" y="{t + h / 2}" transform="rotate(-90 18 {t + h / 2})" text-anchor="middle">{p["ylabel"]}</text>')
+        if p.get("hline"):
+            v, label = p["hline"]
+            parts.append(_polyline([x0, x1], [v, v], x0, x1, y0, y1, box, "#999"))
+            parts.append(f'<text x="{l + w - 4}" y="{t + h - (v - y0) / (y1 - y0) * h - 4:.1f}" text-anchor="end" fill="#666">{label}</text>')
+        for j, (y, color, label) in enumerate(p["series"]):
+            parts.append(_polyline(x, y, x0, x1, y0, y1, box, color))
+            parts.append(f'<text x="{l + 8}" y="{t + 16 + 15 * j}" fill="{color}">{label}</text>')
+    parts.append("</svg>")
+    with open(path, "w") as fh:
+        fh.write("\n".join(parts) + "\n")
+
+
+SIGNALS = ["Shaker.F", "BallScrew.z", "BallScrew.v_z", "Controller.u", "Controller.amplitude_measured", "Shaker.i"]
+
+
+def main(argv: list[str]) -> int:
+    import argparse
+
+    here = os.path.dirname(os.path.abspath(__file__))
+    ap = argparse.ArgumentParser(description="Run the shaker rig from its .ssd and write a CSV and an SVG plot.")
+    ap.add_argument("ssd", nargs="?", default=os.path.join(here, "..", "..", "systems", "shaker_rig.ssd"))
+    ap.add_argument("--out", default=None, help="folder for rig.csv and rig.svg (default: only print)")
+    ap.add_argument("--libcosim", action="store_true", help="also run libcosim and compare")
+    args = ap.parse_args(argv)
+    sysd = read_ssd(args.ssd)
+    res = run(args.ssd, record=SIGNALS)
+    t = res["time"]
+    ctrl = sysd.components["Controller"].parameters
+    f = ctrl["f_sine"][1]
+    target = ctrl["amplitude_target"][1]
+    ends, amps = period_amplitudes(t, res["Shaker.F"], f)
+    _, z_amps = period_amplitudes(t, res["BallScrew.z"], f)
+    print(f"fmpy master: {len(t) - 1} steps of {sysd.step} s to {t[-1]} s")
+    print(f"force amplitude over the last period {amps[-1]:.4f} N (target {target} N, {100 * (amps[-1] / target - 1):+.3f} %)")
+    print(f"screw axial amplitude over the last period {z_amps[-1]:.4e} m")
+    if args.libcosim:
+        cos = run_libcosim(args.ssd, SIGNALS)
+        for key in SIGNALS:
+            d = np.max(np.abs(cos[key] - res[key][1:]))
+            print(f"libcosim vs fmpy  {key:32s} max |diff| = {d:.3e}  (span {np.ptp(res[key]):.3e})")
+    if args.out:
+        os.makedirs(args.out, exist_ok=True)
+        csv = os.path.join(args.out, "rig.csv")
+        amp_at = np.interp(t, ends, amps, left=np.nan, right=amps[-1]) if len(ends) else np.full_like(t, np.nan)
+        cols = ["time"] + SIGNALS + ["force_amplitude"]
+        data = np.column_stack([t] + [res[k] for k in SIGNALS] + [amp_at])
+        np.savetxt(csv, data, delimiter=",", header=",".join(cols), comments="", fmt="%.10g")
+        svg = os.path.join(args.out, "rig.svg")
+        write_svg(
+            svg,
+            [
+                dict(x=ends, series=[(amps, "#c0392b", "force amplitude per period (N)")], ylabel="force amplitude (N)",
+                     hline=(target, f"target {target} N")),
+                dict(x=t, series=[(1e6 * res["BallScrew.z"], "#2c3e50", "ball screw z (um)")], ylabel="axial displacement z (um)"),
+            ],
+            f"Shaker rig ({os.path.basename(args.ssd)}): sine-amplitude control at {f} Hz",
+        )
+        print(f"wrote {csv} and {svg}")
+    return 0
+
+
 if __name__ == "__main__":
     import sys
 
-    here = os.path.dirname(os.path.abspath(__file__))
-    ssd = sys.argv[1] if len(sys.argv) > 1 else os.path.join(here, "..", "..", "systems", "shaker_rig.ssd")
-    res = run(ssd)
-    for k, v in res.items():
-        print(f"{k:32s} last = {v[-1]: .6e}")
+    sys.exit(main(sys.argv[1:]))

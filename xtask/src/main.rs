@@ -1,8 +1,10 @@
 //! Build, packaging and test automation for the `ballscrew` workspace.
 //!
 //! ```text
-//! cargo xtask fmu   [--release-binaries DIR]   build the cdylib and package target/fmu/BallScrew.fmu
+//! cargo xtask fmu   [--all] [--release-binaries DIR]   build the cdylib and package target/fmu/BallScrew.fmu
+//!                                                    (--all: also Shaker.fmu and Controller.fmu)
 //! cargo xtask test  [--rust-only|--python-only] [-- PYTEST_ARGS...]
+//! cargo xtask system                              run the shaker rig, write target/system/rig.{csv,svg}
 //! cargo xtask bench [-- CARGO_BENCH_ARGS...]
 //! ```
 //!
@@ -22,8 +24,13 @@ use std::time::Instant;
 const MODEL_IDENTIFIER: &str = "BallScrew";
 /// Cargo package and library (cdylib) name of the model crate.
 const CRATE: &str = "ballscrew";
-/// Committed copy of the shipped model description, relative to the workspace root.
-const MODEL_DESCRIPTION_XML: &str = "modelDescription/BallScrew.xml";
+/// Folder of the committed copies of the shipped model descriptions (<Identifier>.xml),
+/// relative to the workspace root.
+const MODEL_DESCRIPTION_DIR: &str = "modelDescription";
+/// The shaker rig's SSP system structure, relative to the workspace root.
+const RIG_SSD: &str = "systems/shaker_rig.ssd";
+/// The Python co-simulation master, relative to the workspace root.
+const SYSTEM_MASTER_PY: &str = "tests/python/system_master.py";
 /// Python test requirements, relative to the workspace root.
 const REQUIREMENTS: &str = "tests/python/requirements.txt";
 /// Python test directory, relative to the workspace root.
@@ -39,14 +46,20 @@ const USAGE: &str = "\
 usage: cargo xtask <command> [options]
 
 commands:
-  fmu   [--release-binaries DIR]
+  fmu   [--all] [--release-binaries DIR]
         Build the ballscrew cdylib (release), write modelDescription/BallScrew.xml and
         package target/fmu/BallScrew.fmu, then print a default simulation summary.
+        With --all, also package Shaker.fmu and Controller.fmu (the same shared library,
+        which picks the model by GUID) and write their modelDescription/<Identifier>.xml.
         With DIR, also ship DIR/win64/BallScrew.dll and DIR/darwin64/BallScrew.dylib
         (and DIR/linux64/BallScrew.so when not building on Linux) if present.
   test  [--rust-only | --python-only] [-- PYTEST_ARGS...]
-        Set up .venv from tests/python/requirements.txt, build and package the FMU,
+        Set up .venv from tests/python/requirements.txt, build and package all FMUs,
         run `cargo test --workspace --release`, then pytest on tests/python.
+  system
+        Package all FMUs and run the shaker rig (systems/shaker_rig.ssd) in libcosim and in
+        the fmpy master; write target/system/rig.csv and target/system/rig.svg (force
+        amplitude and the screw's axial response over time).
   bench [-- CARGO_BENCH_ARGS...]
         Run `cargo bench -p ballscrew`, then tests/python/bench_fmu.py if it exists.
   help  Show this message.
@@ -113,12 +126,28 @@ fn dispatch(args: &[String]) -> Result<()> {
         "fmu" => {
             let opts = FmuOpts::parse(rest)?;
             ws.build_lib()?;
-            let fmu = ws.package_fmu(opts.release_binaries.as_deref())?;
+            let ids: Vec<&str> = if opts.all {
+                ballscrew::fmi::MODELS.iter().map(|e| e.identifier).collect()
+            } else {
+                vec![MODEL_IDENTIFIER]
+            };
+            let mut fmus = Vec::new();
+            for id in ids {
+                fmus.push(ws.package_fmu(id, opts.release_binaries.as_deref())?);
+            }
             ws.print_summary();
-            println!("\nFMU ready: {}", fmu.display());
+            for fmu in fmus {
+                println!("\nFMU ready: {}", fmu.display());
+            }
             Ok(())
         }
         "test" => ws.test(&TestOpts::parse(rest)?),
+        "system" => {
+            if let Some(a) = rest.first() {
+                return err(format!("system: unexpected argument `{a}`"));
+            }
+            ws.system()
+        }
         "bench" => ws.bench(rest),
         "help" | "-h" | "--help" => {
             print!("{USAGE}");
@@ -137,6 +166,7 @@ fn dispatch(args: &[String]) -> Result<()> {
 #[derive(Debug, Default, PartialEq)]
 struct FmuOpts {
     release_binaries: Option<PathBuf>,
+    all: bool,
 }
 
 impl FmuOpts {
@@ -144,7 +174,9 @@ impl FmuOpts {
         let mut opts = FmuOpts::default();
         let mut it = args.iter();
         while let Some(a) = it.next() {
-            if a == "--release-binaries" {
+            if a == "--all" {
+                opts.all = true;
+            } else if a == "--release-binaries" {
                 match it.next() {
                     Some(dir) => opts.release_binaries = Some(PathBuf::from(dir)),
                     None => return err("--release-binaries needs a directory argument"),
@@ -258,13 +290,13 @@ impl Platform {
     }
 
     /// File name inside the FMU, e.g. `BallScrew.so`.
-    fn fmu_lib_name(&self) -> String {
-        format!("{MODEL_IDENTIFIER}.{}", self.ext)
+    fn fmu_lib_name(&self, identifier: &str) -> String {
+        format!("{identifier}.{}", self.ext)
     }
 
     /// Path inside the FMU archive, e.g. `binaries/linux64/BallScrew.so`.
-    fn archive_path(&self) -> String {
-        format!("binaries/{}/{}", self.fmi_dir, self.fmu_lib_name())
+    fn archive_path(&self, identifier: &str) -> String {
+        format!("binaries/{}/{}", self.fmi_dir, self.fmu_lib_name(identifier))
     }
 }
 
@@ -322,10 +354,8 @@ impl Workspace {
         self.target.join("release")
     }
 
-    fn fmu_path(&self) -> PathBuf {
-        self.target
-            .join("fmu")
-            .join(format!("{MODEL_IDENTIFIER}.fmu"))
+    fn fmu_path(&self, identifier: &str) -> PathBuf {
+        self.target.join("fmu").join(format!("{identifier}.fmu"))
     }
 
     fn bin_path(&self) -> PathBuf {
@@ -356,16 +386,17 @@ impl Workspace {
         run(self.cargo().args(["build", "--release", "-p", CRATE]))
     }
 
-    /// Write the model description, then zip target/fmu/BallScrew.fmu. Assumes the
+    /// Write the model description, then zip target/fmu/<identifier>.fmu. Assumes the
     /// release cdylib has been built. Returns the FMU path.
-    fn package_fmu(&self, release_binaries: Option<&Path>) -> Result<PathBuf> {
-        step("packaging the FMU");
+    fn package_fmu(&self, identifier: &str, release_binaries: Option<&Path>) -> Result<PathBuf> {
+        step(&format!("packaging the {identifier} FMU"));
         let host = Platform::host()?;
 
-        let xml = ballscrew::fmi::model_description_xml();
-        let html = ballscrew::fmi::documentation_html();
-        check_model_description(&xml);
-        self.sync_model_description(&xml)?;
+        let xml = ballscrew::fmi::model_description_xml_for(identifier)
+            .ok_or_else(|| Error(format!("no model `{identifier}` in ballscrew::fmi::MODELS")))?;
+        let html = ballscrew::fmi::documentation_html_for(identifier).expect("the model exists");
+        check_model_description(&xml, identifier);
+        self.sync_model_description(identifier, &xml)?;
 
         let lib = self.release_dir().join(host.cargo_lib_name());
         if !lib.is_file() {
@@ -374,12 +405,12 @@ impl Workspace {
                 lib.display()
             ));
         }
-        let mut binaries = vec![(host.archive_path(), lib)];
+        let mut binaries = vec![(host.archive_path(identifier), lib)];
         if let Some(dir) = release_binaries {
-            binaries.extend(collect_release_binaries(dir, host)?);
+            binaries.extend(collect_release_binaries(dir, host, identifier)?);
         }
 
-        let fmu = self.fmu_path();
+        let fmu = self.fmu_path(identifier);
         write_fmu(&fmu, &xml, &html, &binaries)?;
         println!("wrote {}", fmu.display());
         for (inside, from) in &binaries {
@@ -388,21 +419,49 @@ impl Workspace {
         Ok(fmu)
     }
 
-    /// Keep the committed modelDescription/BallScrew.xml in step with the code.
-    fn sync_model_description(&self, xml: &str) -> Result<()> {
-        let path = self.root.join(MODEL_DESCRIPTION_XML);
+    /// Every model's FMU into target/fmu/.
+    fn package_all(&self) -> Result<Vec<PathBuf>> {
+        ballscrew::fmi::MODELS
+            .iter()
+            .map(|e| self.package_fmu(e.identifier, None))
+            .collect()
+    }
+
+    /// Keep the committed modelDescription/<identifier>.xml in step with the code.
+    fn sync_model_description(&self, identifier: &str, xml: &str) -> Result<()> {
+        let rel = format!("{MODEL_DESCRIPTION_DIR}/{identifier}.xml");
+        let path = self.root.join(&rel);
         match fs::read_to_string(&path) {
             Ok(old) if old == xml => return Ok(()),
             Ok(_) => println!(
-                "note: {MODEL_DESCRIPTION_XML} differed from ballscrew::fmi::model_description_xml(); \
+                "note: {rel} differed from the generated model description; \
                  overwritten (review and commit the change)"
             ),
-            Err(_) => println!("note: writing new {MODEL_DESCRIPTION_XML}"),
+            Err(_) => println!("note: writing new {rel}"),
         }
         if let Some(dir) = path.parent() {
             fs::create_dir_all(dir).context(|| format!("creating {}", dir.display()))?;
         }
         fs::write(&path, xml).context(|| format!("writing {}", path.display()))
+    }
+
+    /// `cargo xtask system`: all FMUs, then the rig through system_master.py (libcosim and
+    /// fmpy), writing target/system/rig.csv and rig.svg.
+    fn system(&self) -> Result<()> {
+        self.ensure_venv()?;
+        self.build_lib()?;
+        self.package_all()?;
+        let out = self.target.join("system");
+        step(&format!("running {RIG_SSD} ({SYSTEM_MASTER_PY})"));
+        run(Command::new(self.venv_python())
+            .current_dir(&self.root)
+            .arg(SYSTEM_MASTER_PY)
+            .arg(RIG_SSD)
+            .arg("--out")
+            .arg(&out)
+            .arg("--libcosim"))?;
+        println!("\nwrote {0}/rig.csv and {0}/rig.svg", out.display());
+        Ok(())
     }
 
     /// Run the CLI's default simulation summary. Never fails the caller.
@@ -438,7 +497,8 @@ impl Workspace {
             self.ensure_venv()?;
         }
         self.build_lib_and_bin()?;
-        let fmu = self.package_fmu(None)?;
+        // All three: the system tests run the ball screw next to the companions.
+        let fmu = self.package_all()?.remove(0);
 
         if opts.rust {
             step("cargo test --workspace --release");
@@ -495,7 +555,7 @@ impl Workspace {
         if script.is_file() {
             self.ensure_venv()?;
             self.build_lib_and_bin()?;
-            let fmu = self.package_fmu(None)?;
+            let fmu = self.package_fmu(MODEL_IDENTIFIER, None)?;
             step(BENCH_FMU_PY);
             run(Command::new(self.venv_python())
                 .current_dir(&self.root)
@@ -604,14 +664,15 @@ fn python_version(python: &Path) -> Option<String> {
     Some(String::from_utf8_lossy(&out.stdout).trim().to_string())
 }
 
-/// Warn (without failing) when the XML does not look like a BallScrew FMI 2.0 CS description.
-fn check_model_description(xml: &str) {
-    let id = format!("modelIdentifier=\"{MODEL_IDENTIFIER}\"");
-    let id_sq = format!("modelIdentifier='{MODEL_IDENTIFIER}'");
+/// Warn (without failing) when the XML does not look like an FMI 2.0 CS description of
+/// `identifier`.
+fn check_model_description(xml: &str, identifier: &str) {
+    let id = format!("modelIdentifier=\"{identifier}\"");
+    let id_sq = format!("modelIdentifier='{identifier}'");
     if !xml.contains(&id) && !xml.contains(&id_sq) {
         eprintln!(
             "warning: model description does not contain {id}: importers will not find \
-             binaries/<platform>/{MODEL_IDENTIFIER}.<ext>"
+             binaries/<platform>/{identifier}.<ext>"
         );
     }
     if !xml.contains("<CoSimulation") {
@@ -620,7 +681,11 @@ fn check_model_description(xml: &str) {
 }
 
 /// Binaries for the other platforms from `--release-binaries DIR`.
-fn collect_release_binaries(dir: &Path, host: Platform) -> Result<Vec<(String, PathBuf)>> {
+fn collect_release_binaries(
+    dir: &Path,
+    host: Platform,
+    identifier: &str,
+) -> Result<Vec<(String, PathBuf)>> {
     if !dir.is_dir() {
         return err(format!(
             "--release-binaries: {} is not a directory",
@@ -629,7 +694,7 @@ fn collect_release_binaries(dir: &Path, host: Platform) -> Result<Vec<(String, P
     }
     let mut found = Vec::new();
     for p in Platform::ALL {
-        let candidate = dir.join(p.fmi_dir).join(p.fmu_lib_name());
+        let candidate = dir.join(p.fmi_dir).join(p.fmu_lib_name(identifier));
         if !candidate.is_file() {
             continue;
         }
@@ -640,12 +705,12 @@ fn collect_release_binaries(dir: &Path, host: Platform) -> Result<Vec<(String, P
             );
             continue;
         }
-        found.push((p.archive_path(), candidate));
+        found.push((p.archive_path(identifier), candidate));
     }
     if found.is_empty() {
         eprintln!(
-            "warning: --release-binaries {}: no win64/{MODEL_IDENTIFIER}.dll, darwin64/{MODEL_IDENTIFIER}.dylib \
-             or linux64/{MODEL_IDENTIFIER}.so for another platform found",
+            "warning: --release-binaries {}: no win64/{identifier}.dll, darwin64/{identifier}.dylib \
+             or linux64/{identifier}.so for another platform found",
             dir.display()
         );
     }
@@ -765,6 +830,7 @@ mod tests {
         assert_eq!(o.release_binaries, Some(PathBuf::from("dist")));
         assert!(FmuOpts::parse(&s(&["--release-binaries"])).is_err());
         assert!(FmuOpts::parse(&s(&["--bogus"])).is_err());
+        assert!(FmuOpts::parse(&s(&["--all"])).unwrap().all);
     }
 
     #[test]
@@ -786,15 +852,15 @@ mod tests {
         assert_eq!(Platform::DARWIN64.cargo_lib_name(), "libballscrew.dylib");
         assert_eq!(Platform::WIN64.cargo_lib_name(), "ballscrew.dll");
         assert_eq!(
-            Platform::LINUX64.archive_path(),
+            Platform::LINUX64.archive_path("BallScrew"),
             "binaries/linux64/BallScrew.so"
         );
         assert_eq!(
-            Platform::DARWIN64.archive_path(),
+            Platform::DARWIN64.archive_path("BallScrew"),
             "binaries/darwin64/BallScrew.dylib"
         );
         assert_eq!(
-            Platform::WIN64.archive_path(),
+            Platform::WIN64.archive_path("BallScrew"),
             "binaries/win64/BallScrew.dll"
         );
         let host = Platform::host().unwrap();
@@ -821,13 +887,13 @@ mod tests {
         let host = Platform::host().unwrap();
         for p in Platform::ALL {
             fs::create_dir_all(dir.join(p.fmi_dir)).unwrap();
-            fs::write(dir.join(p.fmi_dir).join(p.fmu_lib_name()), p.fmi_dir).unwrap();
+            fs::write(dir.join(p.fmi_dir).join(p.fmu_lib_name("BallScrew")), p.fmi_dir).unwrap();
         }
-        let extra = collect_release_binaries(&dir, host).unwrap();
+        let extra = collect_release_binaries(&dir, host, "BallScrew").unwrap();
         assert_eq!(extra.len(), 2);
         assert!(extra
             .iter()
-            .all(|(inside, _)| *inside != host.archive_path()));
+            .all(|(inside, _)| *inside != host.archive_path("BallScrew")));
 
         let fmu = dir.join("out").join("BallScrew.fmu");
         write_fmu(&fmu, "<fmiModelDescription/>", "<html></html>", &extra).unwrap();
@@ -854,6 +920,8 @@ mod tests {
     #[test]
     fn missing_release_binaries_dir_is_an_error() {
         let host = Platform::host().unwrap();
-        assert!(collect_release_binaries(Path::new("/definitely/not/here"), host).is_err());
+        assert!(
+            collect_release_binaries(Path::new("/definitely/not/here"), host, "BallScrew").is_err()
+        );
     }
 }
