@@ -21,8 +21,13 @@ fn start_f64<P: Default, O: Copy>(v: &Variable<P, O>) -> Option<f64> {
 fn companion_var(component: &str, name: &str) -> Option<Option<(Causality, Option<f64>)>> {
     let row = |c, s| Some((c, s));
     match component {
-        "Shaker" => Some(find_var_by_name(shaker::VARIABLES, name).and_then(|v| row(v.causality, start_f64(v)))),
-        "Controller" => Some(find_var_by_name(controller::VARIABLES, name).and_then(|v| row(v.causality, start_f64(v)))),
+        "Shaker" => Some(
+            find_var_by_name(shaker::VARIABLES, name).and_then(|v| row(v.causality, start_f64(v))),
+        ),
+        "Controller" => Some(
+            find_var_by_name(controller::VARIABLES, name)
+                .and_then(|v| row(v.causality, start_f64(v))),
+        ),
         _ => None,
     }
 }

@@ -31,11 +31,20 @@ impl Companion {
         let guid = (model(identifier).unwrap().guid)();
         let (c, log) = instantiate(guid, fmi2CoSimulation);
         assert!(!c.is_null(), "{:?}", log.0.lock().unwrap());
-        let vr = if identifier == "Shaker" { shaker_vr } else { controller_vr };
+        let vr = if identifier == "Shaker" {
+            shaker_vr
+        } else {
+            controller_vr
+        };
         Companion { c, log, vr }
     }
     fn logged(&self, fragment: &str) -> bool {
-        self.log.0.lock().unwrap().iter().any(|m| m.2.contains(fragment))
+        self.log
+            .0
+            .lock()
+            .unwrap()
+            .iter()
+            .any(|m| m.2.contains(fragment))
     }
     fn init(&self) {
         unsafe {
@@ -49,7 +58,10 @@ impl Companion {
     }
     fn get(&self, name: &str) -> f64 {
         let mut v = f64::NAN;
-        assert_eq!(unsafe { fmi2GetReal(self.c, &(self.vr)(name), 1, &mut v) }, OK);
+        assert_eq!(
+            unsafe { fmi2GetReal(self.c, &(self.vr)(name), 1, &mut v) },
+            OK
+        );
         v
     }
     fn step(&self, t: f64, h: f64) -> fmi2Status {
@@ -60,7 +72,13 @@ impl Companion {
         let mut rec = Vec::new();
         for k in 0..n {
             let t = t0 + k as f64 * h;
-            assert_eq!(self.set(drive, 2.0 * (300.0 * t).sin() + 10.0 * (1.0 - (-50.0 * t).exp())), OK);
+            assert_eq!(
+                self.set(
+                    drive,
+                    2.0 * (300.0 * t).sin() + 10.0 * (1.0 - (-50.0 * t).exp())
+                ),
+                OK
+            );
             assert_eq!(self.step(t, h), OK, "{:?}", self.log.0.lock().unwrap());
             rec.extend(outputs.iter().map(|o| self.get(o)));
         }
@@ -70,15 +88,28 @@ impl Companion {
         let mut s: fmi2FMUstate = ptr::null_mut();
         assert_eq!(unsafe { fmi2GetFMUstate(self.c, &mut s) }, OK);
         let mut size = 0;
-        assert_eq!(unsafe { fmi2SerializedFMUstateSize(self.c, s, &mut size) }, OK);
+        assert_eq!(
+            unsafe { fmi2SerializedFMUstateSize(self.c, s, &mut size) },
+            OK
+        );
         let mut bytes = vec![0u8; size];
-        assert_eq!(unsafe { fmi2SerializeFMUstate(self.c, s, bytes.as_mut_ptr() as *mut fmi2Byte, size) }, OK);
+        assert_eq!(
+            unsafe { fmi2SerializeFMUstate(self.c, s, bytes.as_mut_ptr() as *mut fmi2Byte, size) },
+            OK
+        );
         assert_eq!(unsafe { fmi2FreeFMUstate(self.c, &mut s) }, OK);
         bytes
     }
     fn restore(&self, bytes: &[u8]) -> fmi2Status {
         let mut s: fmi2FMUstate = ptr::null_mut();
-        let st = unsafe { fmi2DeSerializeFMUstate(self.c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut s) };
+        let st = unsafe {
+            fmi2DeSerializeFMUstate(
+                self.c,
+                bytes.as_ptr() as *const fmi2Byte,
+                bytes.len(),
+                &mut s,
+            )
+        };
         if st != OK {
             return st;
         }
@@ -96,14 +127,23 @@ impl Drop for Companion {
 
 const CASES: [(&str, &str, &[&str]); 2] = [
     ("Shaker", "u", &["i", "x_a", "v_a", "F", "P_el"]),
-    ("Controller", "measurement", &["u", "amplitude_measured", "amplitude_command"]),
+    (
+        "Controller",
+        "measurement",
+        &["u", "amplitude_measured", "amplitude_command"],
+    ),
 ];
 
 #[test]
 fn committed_model_descriptions_are_the_generated_ones() {
     for e in MODELS {
-        let path = format!("{}/modelDescription/{}.xml", env!("CARGO_MANIFEST_DIR"), e.identifier);
-        let committed = std::fs::read_to_string(&path).unwrap_or_else(|_| panic!("{path} is committed"));
+        let path = format!(
+            "{}/modelDescription/{}.xml",
+            env!("CARGO_MANIFEST_DIR"),
+            e.identifier
+        );
+        let committed =
+            std::fs::read_to_string(&path).unwrap_or_else(|_| panic!("{path} is committed"));
         assert!(
             committed == (e.model_description)(),
             "{path} differs from the generated one: run `cargo xtask fmu --all` and commit it"
@@ -125,10 +165,25 @@ fn every_model_has_its_own_guid_and_identifier() {
 #[test]
 fn shaker_force_declares_its_direct_feedthrough() {
     let xml = model_description_xml_for("Shaker").unwrap();
-    let index = |name: &str| shaker::VARIABLES.iter().position(|v| v.name == name).unwrap() + 1;
-    let expected = format!("<Unknown index=\"{}\" dependencies=\"{} {}\"/>", index("F"), index("z_load"), index("v_load"));
+    let index = |name: &str| {
+        shaker::VARIABLES
+            .iter()
+            .position(|v| v.name == name)
+            .unwrap()
+            + 1
+    };
+    let expected = format!(
+        "<Unknown index=\"{}\" dependencies=\"{} {}\"/>",
+        index("F"),
+        index("z_load"),
+        index("v_load")
+    );
     assert!(xml.contains(&expected), "{expected} not in\n{xml}");
-    let p_el = format!("<Unknown index=\"{}\" dependencies=\"{}\"/>", index("P_el"), index("u"));
+    let p_el = format!(
+        "<Unknown index=\"{}\" dependencies=\"{}\"/>",
+        index("P_el"),
+        index("u")
+    );
     assert!(xml.contains(&p_el));
     let ctrl = model_description_xml_for("Controller").unwrap();
     assert!(ctrl.contains("maxOutputDerivativeOrder=\"0\""));
@@ -141,7 +196,12 @@ fn a_wrong_guid_is_refused_and_names_every_model() {
     assert!(c.is_null());
     let messages: Vec<String> = log.0.lock().unwrap().iter().map(|m| m.2.clone()).collect();
     for e in MODELS {
-        assert!(messages.iter().any(|m| m.contains("does not match") && m.contains((e.guid)())), "{messages:?}");
+        assert!(
+            messages
+                .iter()
+                .any(|m| m.contains("does not match") && m.contains((e.guid)())),
+            "{messages:?}"
+        );
     }
 }
 
@@ -153,7 +213,10 @@ fn call_order_is_enforced() {
         assert!(f.logged("Illegal call sequence: fmi2DoStep called in state Instantiated"));
         assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, ERROR);
         f.init();
-        assert_eq!(unsafe { fmi2SetupExperiment(f.c, 0, 0.0, 0.0, 0, 0.0) }, ERROR);
+        assert_eq!(
+            unsafe { fmi2SetupExperiment(f.c, 0, 0.0, 0.0, 0, 0.0) },
+            ERROR
+        );
         assert_eq!(f.step(0.0, 1e-4), OK);
         assert_eq!(f.step(0.0, 1e-4), ERROR, "{id}: wrong communication point");
         assert!(f.logged("is not the FMU's time"));
@@ -172,7 +235,11 @@ fn null_pointers_and_nan_inputs_are_refused() {
         let f = Companion::new(id);
         f.init();
         let vr = (f.vr)(outs[0]);
-        assert_eq!(unsafe { fmi2GetReal(f.c, ptr::null(), 1, &mut 0.0) }, ERROR, "{id}");
+        assert_eq!(
+            unsafe { fmi2GetReal(f.c, ptr::null(), 1, &mut 0.0) },
+            ERROR,
+            "{id}"
+        );
         assert!(f.logged("`vr` must not be NULL"));
         assert_eq!(unsafe { fmi2GetReal(f.c, &vr, 1, ptr::null_mut()) }, ERROR);
         assert_eq!(unsafe { fmi2SetReal(f.c, &vr, 1, ptr::null()) }, ERROR);
@@ -183,7 +250,11 @@ fn null_pointers_and_nan_inputs_are_refused() {
         assert_eq!(f.set(drive, f64::NAN), ERROR);
         assert!(f.logged("is not finite"));
         assert_eq!(f.set(drive, f64::INFINITY), ERROR);
-        assert_eq!(f.get(drive), before, "{id}: a refused value changes nothing");
+        assert_eq!(
+            f.get(drive),
+            before,
+            "{id}: a refused value changes nothing"
+        );
         assert_eq!(f.set(outs[0], 1.0), ERROR, "{id}: outputs cannot be set");
         assert_eq!(f.step(0.0, 1e-4), OK);
     }
@@ -200,7 +271,11 @@ fn fixed_parameters_are_refused_during_the_run_and_tunables_taken() {
     assert_eq!(c.set("Ts", 1e-3), ERROR);
     assert_eq!(c.set("amplitude_target", 20.0), OK);
     assert_eq!(c.get("amplitude_target"), 20.0);
-    assert_eq!(c.set("k_i", f64::NEG_INFINITY), ERROR, "infinite gain refused");
+    assert_eq!(
+        c.set("k_i", f64::NEG_INFINITY),
+        ERROR,
+        "infinite gain refused"
+    );
 }
 
 #[test]
@@ -217,14 +292,21 @@ fn serialized_state_continues_bit_for_bit_in_another_instance() {
         assert_eq!(b.restore(&bytes), OK, "{id}: {:?}", b.log.0.lock().unwrap());
         let got = b.run(137.0 * h, h, 250, drive, outs);
         assert_eq!(got, expected, "{id}: restored run differs");
-        assert!(expected.iter().any(|&x| x != 0.0), "{id}: the run did nothing");
+        assert!(
+            expected.iter().any(|&x| x != 0.0),
+            "{id}: the run did nothing"
+        );
         // Damaged and foreign buffers are refused, the instance runs on.
         let mut bad = bytes.clone();
         let n = bad.len();
         bad[n / 2] ^= 0x20;
         assert_eq!(b.restore(&bad), ERROR);
         assert!(b.logged("corrupted"));
-        let other = Companion::new(if id == "Shaker" { "Controller" } else { "Shaker" });
+        let other = Companion::new(if id == "Shaker" {
+            "Controller"
+        } else {
+            "Shaker"
+        });
         other.init();
         assert_eq!(b.restore(&other.serialize()), ERROR);
         assert!(b.logged("GUID"));
@@ -244,19 +326,37 @@ fn shaker_output_derivatives_match_finite_differences() {
     let vrs: Vec<u32> = names.iter().map(|n| shaker_vr(n)).collect();
     let mut d = vec![0.0; names.len()];
     let orders = vec![1; names.len()];
-    assert_eq!(unsafe { fmi2GetRealOutputDerivatives(f.c, vrs.as_ptr(), vrs.len(), orders.as_ptr(), d.as_mut_ptr()) }, OK);
+    assert_eq!(
+        unsafe {
+            fmi2GetRealOutputDerivatives(
+                f.c,
+                vrs.as_ptr(),
+                vrs.len(),
+                orders.as_ptr(),
+                d.as_mut_ptr(),
+            )
+        },
+        OK
+    );
     let before: Vec<f64> = names.iter().map(|n| f.get(n)).collect();
     let dt = 1e-8;
     assert_eq!(f.step(300.0 * h, dt), OK);
     for (j, n) in names.iter().enumerate() {
         let fd = (f.get(n) - before[j]) / dt;
-        assert!((fd - d[j]).abs() <= 1e-4 * d[j].abs().max(1e-6), "{n}: {fd} vs {}", d[j]);
+        assert!(
+            (fd - d[j]).abs() <= 1e-4 * d[j].abs().max(1e-6),
+            "{n}: {fd} vs {}",
+            d[j]
+        );
     }
     let c = Companion::new("Controller");
     c.init();
     assert_eq!(c.step(0.0, 1e-4), OK);
     let mut v = 0.0;
-    assert_eq!(unsafe { fmi2GetRealOutputDerivatives(c.c, &controller_vr("u"), 1, &1, &mut v) }, ERROR);
+    assert_eq!(
+        unsafe { fmi2GetRealOutputDerivatives(c.c, &controller_vr("u"), 1, &1, &mut v) },
+        ERROR
+    );
     assert!(c.logged("not provided"));
 }
 
@@ -269,8 +369,17 @@ fn shaker_current_limit_is_warned_once() {
     for k in 0..50 {
         statuses.push(f.step(k as f64 * 1e-4, 1e-4));
     }
-    assert!(statuses.iter().all(|&s| s == OK || s == fmi2Status::fmi2Warning));
+    assert!(statuses
+        .iter()
+        .all(|&s| s == OK || s == fmi2Status::fmi2Warning));
     assert_eq!(statuses[0], fmi2Status::fmi2Warning, "{statuses:?}");
-    let current_warnings = f.log.0.lock().unwrap().iter().filter(|m| m.2.contains("exceeds i_max = 30 A")).count();
+    let current_warnings = f
+        .log
+        .0
+        .lock()
+        .unwrap()
+        .iter()
+        .filter(|m| m.2.contains("exceeds i_max = 30 A"))
+        .count();
     assert_eq!(current_warnings, 1, "warned once per run");
 }

@@ -212,7 +212,11 @@ impl ControllerParams {
     /// parameters as f64 holding a whole number). Codes are checked now, ranges by
     /// [`validate`](Self::validate).
     pub fn set(&mut self, vr: u32, value: f64) -> Result<(), VarAccessError> {
-        param_set(find_var(VARIABLES, vr).ok_or(VarAccessError::Unknown(vr))?, self, value)
+        param_set(
+            find_var(VARIABLES, vr).ok_or(VarAccessError::Unknown(vr))?,
+            self,
+            value,
+        )
     }
 }
 
@@ -579,7 +583,9 @@ pub enum ControllerOut {
 pub type ControllerVar = Variable<ControllerParams, ControllerOut>;
 
 use crate::fmi::variables::Causality::{Input as In, Output as Out, Parameter as Par};
-use crate::fmi::variables::Variability::{Continuous as Cont, Discrete as Disc, Fixed, Tunable as Tun};
+use crate::fmi::variables::Variability::{
+    Continuous as Cont, Discrete as Disc, Fixed, Tunable as Tun,
+};
 
 /// A Real parameter stored in the `ControllerParams` field of the same name.
 macro_rules! real {
@@ -592,7 +598,10 @@ macro_rules! real {
             $unit,
             None,
             $desc,
-            Access::Real(|p: &ControllerParams| p.$field, |p: &mut ControllerParams, v| p.$field = v),
+            Access::Real(
+                |p: &ControllerParams| p.$field,
+                |p: &mut ControllerParams, v| p.$field = v,
+            ),
         )
     };
 }
@@ -626,9 +635,21 @@ pub const VARIABLES: &[ControllerVar] = &[
 
 /// Every unit of the controller's variables.
 pub const UNITS: &[Unit] = &[
-    Unit { name: "s", base: base(0, 0, 1, 0, 0), display: &[("ms", 1e3)] },
-    Unit { name: "V", base: base(1, 2, -3, -1, 0), display: &[] },
-    Unit { name: "Hz", base: base(0, 0, -1, 0, 0), display: &[] },
+    Unit {
+        name: "s",
+        base: base(0, 0, 1, 0, 0),
+        display: &[("ms", 1e3)],
+    },
+    Unit {
+        name: "V",
+        base: base(1, 2, -3, -1, 0),
+        display: &[],
+    },
+    Unit {
+        name: "Hz",
+        base: base(0, 0, -1, 0, 0),
+        display: &[],
+    },
 ];
 
 const DOCUMENTATION: &str = r#"<h2>Model</h2>

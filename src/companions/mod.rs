@@ -30,7 +30,10 @@ pub enum VarAccessError {
 }
 
 /// The row of `table` with value reference `vr`.
-pub fn find_var<P, O>(table: &'static [Variable<P, O>], vr: u32) -> Option<&'static Variable<P, O>> {
+pub fn find_var<P, O>(
+    table: &'static [Variable<P, O>],
+    vr: u32,
+) -> Option<&'static Variable<P, O>> {
     crate::fmi::variables::find(table, vr)
 }
 

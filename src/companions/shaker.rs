@@ -183,7 +183,11 @@ impl ShakerParams {
     /// Sets the parameter with value reference `vr` (before initialisation). The value is
     /// checked as a whole by [`validate`](Self::validate) later, apart from finiteness now.
     pub fn set(&mut self, vr: u32, value: f64) -> Result<(), VarAccessError> {
-        param_set(find_var(VARIABLES, vr).ok_or(VarAccessError::Unknown(vr))?, self, value)
+        param_set(
+            find_var(VARIABLES, vr).ok_or(VarAccessError::Unknown(vr))?,
+            self,
+            value,
+        )
     }
 }
 
@@ -527,21 +531,69 @@ macro_rules! param {
             $unit,
             None,
             $desc,
-            Access::Real(|p: &ShakerParams| p.$field, |p: &mut ShakerParams, v| p.$field = v),
+            Access::Real(
+                |p: &ShakerParams| p.$field,
+                |p: &mut ShakerParams, v| p.$field = v,
+            ),
         )
     };
 }
 
-const fn calculated(name: &'static str, vr: u32, unit: &'static str, description: &'static str, o: ShakerOut) -> ShakerVar {
-    variable(name, vr, CalculatedParameter, Fixed, Some(unit), None, description, Access::Output(Kind::Real, o))
+const fn calculated(
+    name: &'static str,
+    vr: u32,
+    unit: &'static str,
+    description: &'static str,
+    o: ShakerOut,
+) -> ShakerVar {
+    variable(
+        name,
+        vr,
+        CalculatedParameter,
+        Fixed,
+        Some(unit),
+        None,
+        description,
+        Access::Output(Kind::Real, o),
+    )
 }
 
-const fn input(name: &'static str, vr: u32, unit: &'static str, description: &'static str, j: usize) -> ShakerVar {
-    variable(name, vr, Input, Continuous, Some(unit), None, description, Access::Input(j))
+const fn input(
+    name: &'static str,
+    vr: u32,
+    unit: &'static str,
+    description: &'static str,
+    j: usize,
+) -> ShakerVar {
+    variable(
+        name,
+        vr,
+        Input,
+        Continuous,
+        Some(unit),
+        None,
+        description,
+        Access::Input(j),
+    )
 }
 
-const fn output(name: &'static str, vr: u32, unit: &'static str, description: &'static str, o: ShakerOut) -> ShakerVar {
-    variable(name, vr, Output, Continuous, Some(unit), None, description, Access::Output(Kind::Real, o))
+const fn output(
+    name: &'static str,
+    vr: u32,
+    unit: &'static str,
+    description: &'static str,
+    o: ShakerOut,
+) -> ShakerVar {
+    variable(
+        name,
+        vr,
+        Output,
+        Continuous,
+        Some(unit),
+        None,
+        description,
+        Access::Output(Kind::Real, o),
+    )
 }
 
 /// The shaker's FMI variables: the single source of truth for names, value references,
@@ -579,20 +631,76 @@ pub const VARIABLES: &[ShakerVar] = &[
 
 /// Every unit of the shaker's variables.
 pub const UNITS: &[Unit] = &[
-    Unit { name: "N/A", base: base(1, 1, -2, -1, 0), display: &[] },
-    Unit { name: "Ohm", base: base(1, 2, -3, -2, 0), display: &[] },
-    Unit { name: "H", base: base(1, 2, -2, -2, 0), display: &[("mH", 1e3)] },
-    Unit { name: "kg", base: base(1, 0, 0, 0, 0), display: &[] },
-    Unit { name: "Hz", base: base(0, 0, -1, 0, 0), display: &[] },
-    Unit { name: "N/m", base: base(1, 0, -2, 0, 0), display: &[] },
-    Unit { name: "N.s/m", base: base(1, 0, -1, 0, 0), display: &[] },
-    Unit { name: "m", base: base(0, 1, 0, 0, 0), display: &[("mm", 1e3), ("um", 1e6)] },
-    Unit { name: "A", base: base(0, 0, 0, 1, 0), display: &[] },
-    Unit { name: "s", base: base(0, 0, 1, 0, 0), display: &[("ms", 1e3)] },
-    Unit { name: "m/s", base: base(0, 1, -1, 0, 0), display: &[] },
-    Unit { name: "V", base: base(1, 2, -3, -1, 0), display: &[] },
-    Unit { name: "N", base: base(1, 1, -2, 0, 0), display: &[] },
-    Unit { name: "W", base: base(1, 2, -3, 0, 0), display: &[] },
+    Unit {
+        name: "N/A",
+        base: base(1, 1, -2, -1, 0),
+        display: &[],
+    },
+    Unit {
+        name: "Ohm",
+        base: base(1, 2, -3, -2, 0),
+        display: &[],
+    },
+    Unit {
+        name: "H",
+        base: base(1, 2, -2, -2, 0),
+        display: &[("mH", 1e3)],
+    },
+    Unit {
+        name: "kg",
+        base: base(1, 0, 0, 0, 0),
+        display: &[],
+    },
+    Unit {
+        name: "Hz",
+        base: base(0, 0, -1, 0, 0),
+        display: &[],
+    },
+    Unit {
+        name: "N/m",
+        base: base(1, 0, -2, 0, 0),
+        display: &[],
+    },
+    Unit {
+        name: "N.s/m",
+        base: base(1, 0, -1, 0, 0),
+        display: &[],
+    },
+    Unit {
+        name: "m",
+        base: base(0, 1, 0, 0, 0),
+        display: &[("mm", 1e3), ("um", 1e6)],
+    },
+    Unit {
+        name: "A",
+        base: base(0, 0, 0, 1, 0),
+        display: &[],
+    },
+    Unit {
+        name: "s",
+        base: base(0, 0, 1, 0, 0),
+        display: &[("ms", 1e3)],
+    },
+    Unit {
+        name: "m/s",
+        base: base(0, 1, -1, 0, 0),
+        display: &[],
+    },
+    Unit {
+        name: "V",
+        base: base(1, 2, -3, -1, 0),
+        display: &[],
+    },
+    Unit {
+        name: "N",
+        base: base(1, 1, -2, 0, 0),
+        display: &[],
+    },
+    Unit {
+        name: "W",
+        base: base(1, 2, -3, 0, 0),
+        display: &[],
+    },
 ];
 
 const DOCUMENTATION: &str = r#"<h2>Model</h2>
@@ -685,10 +793,18 @@ impl FmuModel for Shaker {
     fn limit_exceeded(&mut self, p: &ShakerParams, k: usize) -> Option<String> {
         match k {
             0 => (self.current().abs() > p.i_max).then(|| {
-                format!("coil current i = {:.4} A exceeds i_max = {} A", self.current(), p.i_max)
+                format!(
+                    "coil current i = {:.4} A exceeds i_max = {} A",
+                    self.current(),
+                    p.i_max
+                )
             }),
             _ => (self.x_a().abs() > p.x_max).then(|| {
-                format!("armature stroke x_a = {:.4e} m exceeds x_max = {:.4e} m", self.x_a(), p.x_max)
+                format!(
+                    "armature stroke x_a = {:.4e} m exceeds x_max = {:.4e} m",
+                    self.x_a(),
+                    p.x_max
+                )
             }),
         }
     }
@@ -718,8 +834,8 @@ impl FmuModel for Shaker {
             input_rates: r.finites("input derivative")?,
             input_times: r.finites("input time")?,
         };
-        let mut shaker =
-            Shaker::new(params.clone(), snap.time).map_err(|e| StateError::Content(e.to_string()))?;
+        let mut shaker = Shaker::new(params.clone(), snap.time)
+            .map_err(|e| StateError::Content(e.to_string()))?;
         shaker.restore(snap);
         Ok(shaker)
     }

@@ -291,7 +291,6 @@ pub const UNITS: &[Unit] = &[
     },
 ];
 
-
 /// The ball screw's documentation sections (equations, co-simulation behaviour, limits,
 /// deviations from the paper).
 const DOCUMENTATION: &str = r#"<h2>Model</h2>

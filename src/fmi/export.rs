@@ -728,13 +728,12 @@ mod tests {
     fn a_panic_becomes_fatal_and_is_logged_not_printed() {
         install_panic_hook();
         let messages = Rc::new(RefCell::new(Vec::new()));
-        let instance: Box<dyn Component> = Box::new(
-            crate::fmi::instance::Instance::<crate::fmi::ball_screw::BallScrewFmu>::new(
-                "p",
-                Box::new(Recorder(messages.clone())),
-                false,
-            ),
-        );
+        let instance: Box<dyn Component> =
+            Box::new(crate::fmi::instance::Instance::<
+                crate::fmi::ball_screw::BallScrewFmu,
+            >::new(
+                "p", Box::new(Recorder(messages.clone())), false
+            ));
         let c = Box::into_raw(Box::new(Handle {
             tag: INSTANCE_TAG,
             instance,

@@ -485,10 +485,7 @@ impl<M: FmuModel> Instance<M> {
 
     /// Current time (s): the run's, or the start time before there is one.
     pub fn time(&self) -> f64 {
-        self.core
-            .sim
-            .as_ref()
-            .map_or(self.core.start_time, M::time)
+        self.core.sim.as_ref().map_or(self.core.start_time, M::time)
     }
 
     fn variable(vr: u32, kind: Kind) -> Result<&'static Variable<M::Params, M::Output>, FmiError> {
@@ -639,8 +636,11 @@ pub trait Component {
     fn set_fatal(&mut self, api: Api, why: &str);
     /// fmi2SetDebugLogging: switches the listed categories (all if none listed) on or off.
     /// Errors and fatal messages are always logged.
-    fn set_debug_logging(&mut self, logging_on: bool, categories: &[&str])
-        -> Result<Status, FmiError>;
+    fn set_debug_logging(
+        &mut self,
+        logging_on: bool,
+        categories: &[&str],
+    ) -> Result<Status, FmiError>;
     /// fmi2SetupExperiment: start and stop time. The tolerance is not used: the model's own
     /// parameters set its steps and tolerances.
     fn setup_experiment(

@@ -154,7 +154,12 @@ fn model_structure<M: FmuModel>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     // ModelVariables indices are 1-based positions in the table.
     let table = M::variables();
     let index = |v: &Variable<M::Params, M::Output>| {
-        (table.iter().position(|u| u.vr == v.vr).expect("in the table") + 1).to_string()
+        (table
+            .iter()
+            .position(|u| u.vr == v.vr)
+            .expect("in the table")
+            + 1)
+        .to_string()
     };
     w.create_element("ModelStructure")
         .write_inner_content(|w| {

@@ -2,9 +2,9 @@
 //! with a logger that records every message.
 #![allow(dead_code)]
 
+use ballscrew::fmi::ball_screw::{by_name, VARIABLES};
 use ballscrew::fmi::export::*;
 use ballscrew::fmi::types::*;
-use ballscrew::fmi::ball_screw::{by_name, VARIABLES};
 use ballscrew::fmi::variables::{Causality, Kind};
 use std::ffi::{c_void, CStr, CString};
 use std::ptr;

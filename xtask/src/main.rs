@@ -127,7 +127,10 @@ fn dispatch(args: &[String]) -> Result<()> {
             let opts = FmuOpts::parse(rest)?;
             ws.build_lib()?;
             let ids: Vec<&str> = if opts.all {
-                ballscrew::fmi::MODELS.iter().map(|e| e.identifier).collect()
+                ballscrew::fmi::MODELS
+                    .iter()
+                    .map(|e| e.identifier)
+                    .collect()
             } else {
                 vec![MODEL_IDENTIFIER]
             };
@@ -296,7 +299,11 @@ impl Platform {
 
     /// Path inside the FMU archive, e.g. `binaries/linux64/BallScrew.so`.
     fn archive_path(&self, identifier: &str) -> String {
-        format!("binaries/{}/{}", self.fmi_dir, self.fmu_lib_name(identifier))
+        format!(
+            "binaries/{}/{}",
+            self.fmi_dir,
+            self.fmu_lib_name(identifier)
+        )
     }
 }
 
@@ -887,7 +894,11 @@ mod tests {
         let host = Platform::host().unwrap();
         for p in Platform::ALL {
             fs::create_dir_all(dir.join(p.fmi_dir)).unwrap();
-            fs::write(dir.join(p.fmi_dir).join(p.fmu_lib_name("BallScrew")), p.fmi_dir).unwrap();
+            fs::write(
+                dir.join(p.fmi_dir).join(p.fmu_lib_name("BallScrew")),
+                p.fmi_dir,
+            )
+            .unwrap();
         }
         let extra = collect_release_binaries(&dir, host, "BallScrew").unwrap();
         assert_eq!(extra.len(), 2);
