@@ -6,12 +6,14 @@
 //! - [`simulation`]: a running model with inputs and excitation, as the FMU and the tools use it;
 //! - [`fmi`]: the FMI 2.0 co-simulation layer (the only `unsafe` code, in `fmi::export`);
 //! - [`analysis`]: Poincaré sections, sweeps, spectra, RMS curves, motion classification;
+//! - [`companions`]: the Shaker and Controller models that run beside the ball screw;
 //! - [`identify`]: damping identification from FRFs, simulated impact tests, calibration.
 //!
 //! The README explains the model, its units and where it deliberately differs from the paper.
 #![warn(missing_docs)]
 
 pub mod analysis;
+pub mod companions;
 pub mod fmi;
 pub mod identify;
 pub mod model;
