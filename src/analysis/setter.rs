@@ -1,7 +1,10 @@
 //! Sets any MODEL.md parameter of [`Params`] by its contract name from text (`--set NAME=VALUE`)
-//! or from a number (a sweep).
+//! or from a number (a sweep), through the FMU's variable table, so the command and the FMU
+//! accept exactly the same names.
 
-use crate::model::{BallLayout, Params, SolverKind, START_NAMES};
+use crate::fmi::ball_screw::{self, Out};
+use crate::fmi::variables::{Access, Causality};
+use crate::model::Params;
 use thiserror::Error;
 
 /// Why a parameter could not be set.
@@ -43,85 +46,22 @@ pub enum Kind {
     Boolean,
 }
 
-/// Names of the real parameters, in MODEL.md order (the `*_start` values follow separately).
-pub const REAL_NAMES: [&str; 29] = [
-    "d_m",
-    "lead",
-    "D_ball",
-    "alpha_0",
-    "L_nut",
-    "N_c",
-    "m",
-    "I_x",
-    "I_y",
-    "F_preload",
-    "f_s",
-    "f_n",
-    "E",
-    "nu",
-    "stiffness_factor",
-    "p_limit",
-    "zeta_r",
-    "f_r",
-    "zeta_a",
-    "f_a",
-    "g",
-    "deflection_angle",
-    "exc_F0",
-    "exc_omega",
-    "exc_arm",
-    "step_size",
-    "max_step",
-    "rel_tol",
-    "abs_tol",
-];
+/// The FMU's variable table is the one list of parameter names; only parameters are settable
+/// here (not inputs, outputs or calculated parameters).
+fn parameter(name: &str) -> Option<&'static Access<Params, Out>> {
+    ball_screw::by_name(name)
+        .filter(|v| v.causality == Causality::Parameter)
+        .map(|v| &v.access)
+}
 
 /// The kind of parameter `name`, or `None` if there is none by that name.
 pub fn kind(name: &str) -> Option<Kind> {
-    match name {
-        "N_balls" | "ball_layout" | "solver" => Some(Kind::Integer),
-        "start_at_equilibrium" => Some(Kind::Boolean),
-        _ if REAL_NAMES.contains(&name) || START_NAMES.contains(&name) => Some(Kind::Real),
+    match parameter(name)? {
+        Access::Real(..) => Some(Kind::Real),
+        Access::Integer(..) => Some(Kind::Integer),
+        Access::Boolean(..) => Some(Kind::Boolean),
         _ => None,
     }
-}
-
-fn real_field<'a>(p: &'a mut Params, name: &str) -> Option<&'a mut f64> {
-    if let Some(i) = START_NAMES.iter().position(|n| *n == name) {
-        return Some(&mut p.start[i]);
-    }
-    Some(match name {
-        "d_m" => &mut p.d_m,
-        "lead" => &mut p.lead,
-        "D_ball" => &mut p.D_ball,
-        "alpha_0" => &mut p.alpha_0,
-        "L_nut" => &mut p.L_nut,
-        "N_c" => &mut p.N_c,
-        "m" => &mut p.m,
-        "I_x" => &mut p.I_x,
-        "I_y" => &mut p.I_y,
-        "F_preload" => &mut p.F_preload,
-        "f_s" => &mut p.f_s,
-        "f_n" => &mut p.f_n,
-        "E" => &mut p.E,
-        "nu" => &mut p.nu,
-        "stiffness_factor" => &mut p.stiffness_factor,
-        "p_limit" => &mut p.p_limit,
-        "zeta_r" => &mut p.zeta_r,
-        "f_r" => &mut p.f_r,
-        "zeta_a" => &mut p.zeta_a,
-        "f_a" => &mut p.f_a,
-        "g" => &mut p.g,
-        "deflection_angle" => &mut p.deflection_angle,
-        "exc_F0" => &mut p.exc_F0,
-        "exc_omega" => &mut p.exc_omega,
-        "exc_arm" => &mut p.exc_arm,
-        "step_size" => &mut p.step_size,
-        "max_step" => &mut p.max_step,
-        "rel_tol" => &mut p.rel_tol,
-        "abs_tol" => &mut p.abs_tol,
-        _ => return None,
-    })
 }
 
 /// Sets parameter `name` to the number `value`. Integer parameters need an integral value,
@@ -132,37 +72,26 @@ pub fn set_value(p: &mut Params, name: &str, value: f64) -> Result<(), SetError>
         value,
         expected,
     };
-    match kind(name) {
-        None => Err(SetError::Unknown(name.to_string())),
-        Some(Kind::Real) => {
-            *real_field(p, name).expect("kind() and real_field() list the same names") = value;
+    match parameter(name) {
+        Some(Access::Real(_, set)) => {
+            set(p, value);
             Ok(())
         }
-        Some(Kind::Integer) => {
+        Some(Access::Integer(_, set)) => {
             if value.fract() != 0.0 || !value.is_finite() || value.abs() > i32::MAX as f64 {
                 return Err(not("an integer"));
             }
-            let code = value as i32;
-            let param_err = |e: crate::model::ParamError| SetError::NotAllowed {
-                name: name.to_string(),
-                value,
-                expected: e.allowed,
-            };
-            match name {
-                "N_balls" => p.N_balls = code,
-                "ball_layout" => p.ball_layout = BallLayout::from_code(code).map_err(param_err)?,
-                _ => p.solver = SolverKind::from_code(code).map_err(param_err)?,
-            }
-            Ok(())
+            set(p, value as i32).map_err(|e| not(e.allowed))
         }
-        Some(Kind::Boolean) => {
+        Some(Access::Boolean(_, set)) => {
             if value == 0.0 || value == 1.0 {
-                p.start_at_equilibrium = value == 1.0;
+                set(p, value == 1.0);
                 Ok(())
             } else {
                 Err(not("0 or 1 (a boolean)"))
             }
         }
+        _ => Err(SetError::Unknown(name.to_string())),
     }
 }
 
@@ -209,23 +138,18 @@ pub fn apply_assignment(p: &mut Params, assignment: &str) -> Result<(), SetError
 
 /// The current value of parameter `name` as a number (integers and booleans as 0/1…).
 pub fn get_value(p: &Params, name: &str) -> Option<f64> {
-    match kind(name)? {
-        Kind::Real => {
-            let mut copy = p.clone();
-            real_field(&mut copy, name).map(|v| *v)
-        }
-        Kind::Integer => Some(match name {
-            "N_balls" => p.N_balls as f64,
-            "ball_layout" => p.ball_layout as i32 as f64,
-            _ => p.solver as i32 as f64,
-        }),
-        Kind::Boolean => Some(if p.start_at_equilibrium { 1.0 } else { 0.0 }),
+    match parameter(name)? {
+        Access::Real(get, _) => Some(get(p)),
+        Access::Integer(get, _) => Some(get(p) as f64),
+        Access::Boolean(get, _) => Some(if get(p) { 1.0 } else { 0.0 }),
+        _ => None,
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::BallLayout;
 
     #[test]
     fn sets_every_kind_and_rejects_bad_input() {
