@@ -1,8 +1,8 @@
 //! The variable table against the contract (MODEL.md), the FMI 2.0 rules, and the committed
 //! modelDescription/BallScrew.xml.
 
-use ballscrew::fmi::ball_screw::{by_name, UNITS, VARIABLES};
 use ballscrew::fmi::variables::{Causality, Initial, Kind, Variability};
+use ballscrew::model::fmu::{by_name, UNITS, VARIABLES};
 
 use ballscrew::fmi::{documentation_html, fnv1a_128, guid, model_description_xml};
 use ballscrew::model::{Params, START_NAMES};

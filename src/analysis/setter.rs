@@ -2,8 +2,8 @@
 //! or from a number (a sweep), through the FMU's variable table, so the command and the FMU
 //! accept exactly the same names.
 
-use crate::fmi::ball_screw::{self, Out};
 use crate::fmi::variables::{Access, Causality};
+use crate::model::fmu::{self, Out};
 use crate::model::Params;
 use thiserror::Error;
 
@@ -49,7 +49,7 @@ pub enum Kind {
 /// The FMU's variable table is the one list of parameter names; only parameters are settable
 /// here (not inputs, outputs or calculated parameters).
 fn parameter(name: &str) -> Option<&'static Access<Params, Out>> {
-    ball_screw::by_name(name)
+    fmu::by_name(name)
         .filter(|v| v.causality == Causality::Parameter)
         .map(|v| &v.access)
 }

@@ -730,7 +730,7 @@ mod tests {
         let messages = Rc::new(RefCell::new(Vec::new()));
         let instance: Box<dyn Component> =
             Box::new(crate::fmi::instance::Instance::<
-                crate::fmi::ball_screw::BallScrewFmu,
+                crate::model::fmu::BallScrewFmu,
             >::new(
                 "p", Box::new(Recorder(messages.clone())), false
             ));

@@ -10,12 +10,12 @@
 //! - [`state`]: the portable serialized FMU state;
 //! - [`xml`]: the modelDescription.xml from a model's table;
 //! - [`types`] and [`export`]: the C types and the `extern "C"` shims; the only `unsafe` code;
-//! - [`ball_screw`]: the ball screw's table and equations (the companions' live in
-//!   [`crate::companions`]).
+//!
+//! The models live with their physics: the ball screw in [`crate::model::fmu`], the shaker and
+//! the controller in [`crate::companions`]. This layer names them only in [`MODELS`].
 //!
 //! Adding a model means implementing [`FmuModel`] for it and adding one line to [`MODELS`].
 
-pub mod ball_screw;
 pub mod export;
 pub mod instance;
 pub mod model;
@@ -26,6 +26,7 @@ pub mod xml;
 
 pub use model::{FmuModel, ModelInfo};
 
+use crate::model::fmu::BallScrewFmu;
 use instance::{Component, Instance, Logger};
 use std::any::TypeId;
 use std::fmt::Write as _;
@@ -71,7 +72,7 @@ impl Entry {
 
 /// Every model of the shared library; `cargo xtask fmu --all` packages one FMU for each.
 pub const MODELS: &[Entry] = &[
-    Entry::of::<ball_screw::BallScrewFmu>(),
+    Entry::of::<BallScrewFmu>(),
     Entry::of::<crate::companions::shaker::Shaker>(),
     Entry::of::<crate::companions::controller::Controller>(),
 ];
@@ -157,22 +158,22 @@ pub fn documentation_html_for(identifier: &str) -> Option<String> {
 
 /// The ball screw's GUID (the crate's primary FMU, `BallScrew`).
 pub fn guid() -> &'static str {
-    guid_of::<ball_screw::BallScrewFmu>()
+    guid_of::<BallScrewFmu>()
 }
 
 /// The text the ball screw's GUID is computed from.
 pub fn canonical_table() -> String {
-    canonical_table_of::<ball_screw::BallScrewFmu>()
+    canonical_table_of::<BallScrewFmu>()
 }
 
 /// The ball screw's modelDescription.xml.
 pub fn model_description_xml() -> String {
-    xml::model_description::<ball_screw::BallScrewFmu>()
+    xml::model_description::<BallScrewFmu>()
 }
 
 /// The ball screw's documentation/index.html.
 pub fn documentation_html() -> String {
-    documentation_html_of::<ball_screw::BallScrewFmu>()
+    documentation_html_of::<BallScrewFmu>()
 }
 
 fn escape_html(s: &str) -> String {

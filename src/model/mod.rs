@@ -2,6 +2,7 @@
 //! equations of motion, statics and linear modes. Pure: no I/O, no `unsafe`, no C types.
 
 pub mod contact;
+pub mod fmu;
 pub mod hertz;
 pub mod params;
 mod statics;

@@ -2,10 +2,10 @@
 //! with a logger that records every message.
 #![allow(dead_code)]
 
-use ballscrew::fmi::ball_screw::{by_name, VARIABLES};
 use ballscrew::fmi::export::*;
 use ballscrew::fmi::types::*;
 use ballscrew::fmi::variables::{Causality, Kind};
+use ballscrew::model::fmu::{by_name, VARIABLES};
 use std::ffi::{c_void, CStr, CString};
 use std::ptr;
 use std::sync::Mutex;

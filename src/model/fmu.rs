@@ -1,9 +1,9 @@
 //! The ball screw as an FMU model: its variable table (the names of MODEL.md), its units and
 //! documentation, and the [`FmuModel`] implementation around a [`Simulation`].
 
-use super::model::{FmuModel, ModelInfo};
-use super::state::{Reader, StateError, Writer};
-use super::variables::{self as v, base, variable, Access, Kind, Unit, Value, Variable};
+use crate::fmi::model::{FmuModel, ModelInfo};
+use crate::fmi::state::{Reader, StateError, Writer};
+use crate::fmi::variables::{self as v, base, variable, Access, Kind, Unit, Value, Variable};
 use crate::model::{BallLayout, Derived, Model, ParamError, Params, SolverKind, N_STATE};
 use crate::simulation::{Outputs, Simulation, Snapshot};
 use crate::solver::SolverError;
@@ -38,8 +38,8 @@ pub fn by_name(name: &str) -> Option<&'static Var> {
     v::find_by_name(&VARIABLES, name)
 }
 
-use super::variables::Causality::*;
-use super::variables::Variability::*;
+use crate::fmi::variables::Causality::*;
+use crate::fmi::variables::Variability::*;
 
 /// A Real parameter stored in the `Params` field of the same name.
 macro_rules! real_param {
