@@ -1,6 +1,8 @@
 //! `ballscrew`: the analysis tool. Each of the paper's Section 3 studies is one subcommand on
 //! the same model core as the FMU. Parameter errors: one line on stderr, exit status 2.
 
+#[path = "ballscrew/figures.rs"]
+mod figures;
 #[path = "ballscrew/plot.rs"]
 mod plot;
 
@@ -48,6 +50,8 @@ enum Command {
     Merge(MergeArgs),
     /// A short summary of the default model and a 0.05 s run.
     Summary,
+    /// The paper's Section 3 studies: figures and the claim-by-claim comparison report.
+    Figures(figures::FiguresArgs),
     /// Natural frequencies and damping ratios from a measured FRF (half-power and SDOF fit).
     Identify(identify_cli::IdentifyArgs),
     /// Simulated impact test on the model: FRF as CSV and SVG, identified against the model.
@@ -265,6 +269,7 @@ fn main() -> ExitCode {
         Command::Classify(a) => classify_cmd(a),
         Command::Merge(a) => merge(a),
         Command::Summary => summary(),
+        Command::Figures(a) => figures::run(a),
         Command::Identify(a) => identify_cli::run_identify(&a).or_else(identify_error),
         Command::Impact(a) => identify_cli::run_impact(&a).or_else(identify_error),
         Command::Calibrate(a) => identify_cli::run_calibrate(&a).or_else(identify_error),
@@ -574,97 +579,111 @@ fn simulate(a: SimulateArgs) -> CliResult {
         write_file(path, &s)?;
     }
     if let Some(path) = &a.plot {
-        let x: Vec<f64> = traj.dense.iter().map(|y| y[coord]).collect();
-        let dt = TAU / traj.omega / a.samples_per_period as f64;
-        let spec_ = amplitude_spectrum(&x, dt, Window::Rectangular);
-        let wave: Vec<(f64, f64)> = traj
-            .dense_times
-            .iter()
-            .zip(&x)
-            .map(|(t, v)| (*t, *v))
-            .collect();
-        let wave_short: Vec<(f64, f64)> = wave
-            .iter()
-            .copied()
-            .take((20 * a.samples_per_period) as usize)
-            .collect();
-        let fmax = 3.0 * model.derived().f_nat[4].max(traj.omega / TAU);
-        let spectrum_pts: Vec<(f64, f64)> = spec_
-            .freq_hz
-            .iter()
-            .zip(&spec_.amplitude)
-            .skip(1)
-            .filter(|(f, _)| **f <= fmax)
-            .map(|(f, a)| (*f, *a))
-            .collect();
-        let phase: Vec<(f64, f64)> = traj
-            .dense
-            .iter()
-            .map(|y| (y[coord], y[coord + 5]))
-            .collect();
-        let pc: Vec<(f64, f64)> = traj
-            .poincare
-            .iter()
-            .map(|y| (y[coord], y[coord + 5]))
-            .collect();
-        let vname = STATE_NAMES[coord + 5];
-        let panels = [
-            (
-                "Waveform (first 20 sampled periods)",
-                "t (s)",
-                a.coord.as_str(),
-                vec![Series {
-                    label: String::new(),
-                    points: wave_short,
-                    dots: false,
-                    color: 0,
-                }],
-            ),
-            (
-                "Amplitude spectrum",
-                "f (Hz)",
-                a.coord.as_str(),
-                vec![Series {
-                    label: String::new(),
-                    points: spectrum_pts,
-                    dots: false,
-                    color: 0,
-                }],
-            ),
-            (
-                "Phase diagram with Poincaré points",
-                a.coord.as_str(),
-                vname,
-                vec![
-                    Series {
-                        label: String::new(),
-                        points: phase,
-                        dots: false,
-                        color: 0,
-                    },
-                    Series {
-                        label: "Poincaré".into(),
-                        points: pc.clone(),
-                        dots: true,
-                        color: 1,
-                    },
-                ],
-            ),
-            (
-                "Poincaré section",
-                a.coord.as_str(),
-                vname,
-                vec![Series {
-                    label: String::new(),
-                    points: pc,
-                    dots: true,
-                    color: 1,
-                }],
-            ),
-        ];
-        plot_result(plot::four_panels(path, panels), path)?;
+        response_plot(path, (1400, 1000), &model, &traj, coord, &a.coord, a.samples_per_period)?;
     }
     Ok(())
+}
+
+/// The four panels of the paper's single-point figures (waveform, spectrum, phase diagram with
+/// the Poincaré points, Poincaré section) of coordinate `coord` from a run with dense samples.
+fn response_plot(
+    path: &str,
+    size: (u32, u32),
+    model: &Model,
+    traj: &poincare::Trajectory,
+    coord: usize,
+    coord_name: &str,
+    samples_per_period: u32,
+) -> CliResult {
+    let x: Vec<f64> = traj.dense.iter().map(|y| y[coord]).collect();
+    let dt = TAU / traj.omega / samples_per_period as f64;
+    let spec_ = amplitude_spectrum(&x, dt, Window::Rectangular);
+    let wave: Vec<(f64, f64)> = traj
+        .dense_times
+        .iter()
+        .zip(&x)
+        .map(|(t, v)| (*t, *v))
+        .collect();
+    let wave_short: Vec<(f64, f64)> = wave
+        .iter()
+        .copied()
+        .take((20 * samples_per_period) as usize)
+        .collect();
+    let fmax = 3.0 * model.derived().f_nat[4].max(traj.omega / TAU);
+    let spectrum_pts: Vec<(f64, f64)> = spec_
+        .freq_hz
+        .iter()
+        .zip(&spec_.amplitude)
+        .skip(1)
+        .filter(|(f, _)| **f <= fmax)
+        .map(|(f, a)| (*f, *a))
+        .collect();
+    let phase: Vec<(f64, f64)> = traj
+        .dense
+        .iter()
+        .map(|y| (y[coord], y[coord + 5]))
+        .collect();
+    let pc: Vec<(f64, f64)> = traj
+        .poincare
+        .iter()
+        .map(|y| (y[coord], y[coord + 5]))
+        .collect();
+    let vname = STATE_NAMES[coord + 5];
+    let panels = [
+        (
+            "Waveform (first 20 sampled periods)",
+            "t (s)",
+            coord_name,
+            vec![Series {
+                label: String::new(),
+                points: wave_short,
+                dots: false,
+                color: 0,
+            }],
+        ),
+        (
+            "Amplitude spectrum",
+            "f (Hz)",
+            coord_name,
+            vec![Series {
+                label: String::new(),
+                points: spectrum_pts,
+                dots: false,
+                color: 0,
+            }],
+        ),
+        (
+            "Phase diagram with Poincaré points",
+            coord_name,
+            vname,
+            vec![
+                Series {
+                    label: String::new(),
+                    points: phase,
+                    dots: false,
+                    color: 0,
+                },
+                Series {
+                    label: "Poincaré".into(),
+                    points: pc.clone(),
+                    dots: true,
+                    color: 1,
+                },
+            ],
+        ),
+        (
+            "Poincaré section",
+            coord_name,
+            vname,
+            vec![Series {
+                label: String::new(),
+                points: pc,
+                dots: true,
+                color: 1,
+            }],
+        ),
+    ];
+    plot_result(plot::four_panels(path, size, panels), path)
 }
 
 fn spectrum3d(a: Spectrum3dArgs) -> CliResult {

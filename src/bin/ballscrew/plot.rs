@@ -26,13 +26,58 @@ macro_rules! render {
             $body?;
             $root.present()?;
         } else {
-            let $root = BitMapBackend::new(path, $size).into_drawing_area();
-            $root.fill(&WHITE)?;
-            $body?;
-            $root.present()?;
+            let size: (u32, u32) = $size;
+            let mut rgb = vec![0u8; 3 * size.0 as usize * size.1 as usize];
+            {
+                let $root = BitMapBackend::with_buffer(&mut rgb, size).into_drawing_area();
+                $root.fill(&WHITE)?;
+                $body?;
+                $root.present()?;
+            }
+            write_indexed_png(path, size, &rgb)?;
         }
         Ok(())
     }};
+}
+
+/// Writes RGB pixels as an 8-bit indexed PNG: a 6×6×6 colour cube plus a 40-step grey ramp
+/// for near-grey pixels (text, axes, antialiasing on white). Plots hold few colours, so this
+/// looks the same and is several times smaller than the 24-bit PNG plotters writes.
+fn write_indexed_png(path: &str, size: (u32, u32), rgb: &[u8]) -> PlotResult {
+    let mut palette = Vec::with_capacity(3 * 256);
+    for r in 0..6u8 {
+        for g in 0..6u8 {
+            for b in 0..6u8 {
+                palette.extend([r * 51, g * 51, b * 51]);
+            }
+        }
+    }
+    for i in 0..40u32 {
+        let v = (i * 255 / 39) as u8;
+        palette.extend([v, v, v]);
+    }
+    let index: Vec<u8> = rgb
+        .chunks_exact(3)
+        .map(|p| {
+            let (lo, hi) = (p.iter().min().unwrap_or(&0), p.iter().max().unwrap_or(&0));
+            if hi - lo < 12 {
+                let mean = (p[0] as u32 + p[1] as u32 + p[2] as u32) / 3;
+                216 + ((mean * 39 + 127) / 255) as u8
+            } else {
+                let q = |c: u8| ((c as u32 + 25) / 51) as u8;
+                q(p[0]) * 36 + q(p[1]) * 6 + q(p[2])
+            }
+        })
+        .collect();
+    let file = std::io::BufWriter::new(std::fs::File::create(path)?);
+    let mut enc = png::Encoder::new(file, size.0, size.1);
+    enc.set_color(png::ColorType::Indexed);
+    enc.set_depth(png::BitDepth::Eight);
+    enc.set_palette(palette);
+    enc.set_compression(png::Compression::Best);
+    let mut w = enc.write_header()?;
+    w.write_image_data(&index)?;
+    Ok(())
 }
 
 fn range_of(values: impl Iterator<Item = f64>) -> (f64, f64) {
@@ -143,13 +188,38 @@ pub fn chart(path: &str, title: &str, xlabel: &str, ylabel: &str, series: &[Seri
     ))
 }
 
-/// The four panels of the paper's single-point figures, 2×2.
-pub fn four_panels(path: &str, panels: [(&str, &str, &str, Vec<Series>); 4]) -> PlotResult {
-    render!(path, (1400, 1000), |root| {
+/// The four panels of the paper's single-point figures, 2×2, `size` pixels (width, height).
+pub fn four_panels(
+    path: &str,
+    size: (u32, u32),
+    panels: [(&str, &str, &str, Vec<Series>); 4],
+) -> PlotResult {
+    render!(path, size, |root| {
         let areas = root.split_evenly((2, 2));
         let mut r: PlotResult = Ok(());
         for (area, (title, xl, yl, series)) in areas.iter().zip(panels.iter()) {
             r = r.and(panel(area, title, xl, yl, series));
+        }
+        r
+    })
+}
+
+/// One panel of a grid: title, x label, y label, series.
+pub type Panel = (String, String, String, Vec<Series>);
+
+/// A grid of `cols` columns, row after row, each panel `cell` pixels (width, height); empty
+/// panels are skipped.
+pub fn grid(path: &str, cols: usize, cell: (u32, u32), panels: &[Panel]) -> PlotResult {
+    let cols = cols.max(1);
+    let rows = panels.len().div_ceil(cols).max(1);
+    let size = (cell.0 * cols as u32, cell.1 * rows as u32);
+    render!(path, size, |root| {
+        let areas = root.split_evenly((rows, cols));
+        let mut r: PlotResult = Ok(());
+        for (area, (title, xl, yl, series)) in areas.iter().zip(panels.iter()) {
+            if series.iter().any(|s| !s.points.is_empty()) {
+                r = r.and(panel(area, title, xl, yl, series));
+            }
         }
         r
     })
