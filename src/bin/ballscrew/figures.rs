@@ -232,7 +232,7 @@ impl Class {
         match self {
             Class::P1 => "period-1".into(),
             Class::Pn(n) => format!("period-{n}"),
-            Class::Settling => "periodic, settling".into(),
+            Class::Settling => "period-1 (settling)".into(),
             Class::Quasi => "quasi-periodic".into(),
             Class::Chaotic => "chaotic".into(),
         }
@@ -1074,14 +1074,15 @@ fn report(
         r,
         "- Full resolution: `cargo run --release --bin ballscrew -- figures --full` (500 / 341-point sweeps, 2 s \
          transients, 100 sampled periods, rtol 1e-8, period tolerance 1e-4, Lyapunov over ≥ 200 periods): \
-         about 100× this run's cost, hours on a 2-core machine; split it with the `bifurcation`/`classify` \
+         roughly 50–100× this run's cost (11× the points, about twice the simulated time per point, a tighter \
+         tolerance), hours on a 2-core machine; split it with the `bifurcation`/`classify` \
          commands and `--shard` if needed."
     );
     let _ = writeln!(
         r,
         "- Motion type at each point: **period-n** when the Poincaré points repeat every n ≤ 16 periods to \
          {:e} of the response amplitude; otherwise the largest Lyapunov exponent λ (Benettin, over max({} \
-         periods, {} s)) decides: **chaotic** when λ > 0.01 nepers per forcing period, **periodic, settling** \
+         periods, {} s)) decides: **chaotic** when λ > 0.01 nepers per forcing period, **period-1 (settling)** \
          when λ < {} 1/s (a periodic orbit still converging at about the linear decay rate, counted with \
          period-1), else **quasi-periodic**. \"Balls lose contact\": fewer than 2N balls loaded at some \
          sampled instant. \"Harmonic share\": the part of the response energy (all five coordinates, \
@@ -1105,7 +1106,16 @@ fn report(
          therefore run twice: on the paper's range (figures `*_paper.png`, against ω) and on [{}, {}] rad/s \
          (figures `*_own.png`, against ω/ω_axial of each configuration). We did not tune stiffness_factor to \
          move our resonances onto the paper's (the paper's 102 Hz includes the shaft and supports, which this \
-         5-DOF model does not have).\n",
+         5-DOF model does not have).\n\n\
+         A second scale matters as much: two Hertz sections preloaded against each other carry a quasi-static \
+         axial force of about 2^1.5·F_preload ≈ {:.0} N before one section unloads completely. Every F0 of \
+         the paper's studies except 3000 N exceeds it, so wherever the response is quasi-static (below our \
+         axial resonance, which includes the paper's whole ω range) balls lose contact in every forcing period, \
+         far from any resonance too, and the motion is an impacting one; the \"balls lose contact\" columns \
+         below show where this happens. The excitation moment l·F0 acts too: at F0 = 3000 N it is {:.0} N·m, \
+         and with the rocking stiffness I_y·(2π·f_1)² it tilts the shaft quasi-statically by ≈ {:.3}°, more \
+         than the 0.02° held tilt that already unloads balls (see the natural frequencies below). So at every \
+         F0 studied balls lose contact somewhere in each period below the resonances.\n",
         f0[0],
         f0[1],
         TAU * f0[0],
@@ -1115,7 +1125,10 @@ fn report(
         f0[4],
         TAU * f0[4],
         OWN.0,
-        OWN.1
+        OWN.1,
+        2f64.powf(1.5) * FP,
+        d0.params().exc_arm * 3000.0,
+        (d0.params().exc_arm * 3000.0 / (d0.params().I_y * (TAU * f0[0]).powi(2))).to_degrees()
     );
 
     // Natural frequencies of every configuration.
@@ -1234,14 +1247,17 @@ fn report(
              peak (up sweep) lies at ω = {} rad/s on our range and the RMS-φ_y peak at ω = {} rad/s on the \
              paper's range. The paper also says the peak value rises with N (Fig. 15): our RMS-z peak values \
              are {} µm ({}). (Fig. 15, `fig15_rms_balls.png`.) The rule: reproduced when the linear frequencies \
-             and both peak locations rise with N.\n",
+             and both peak locations rise with N. A peak at the end of a range ({} or {} rad/s) only says the \
+             resonance branch, bent to higher ω, continues beyond it.\n",
             verdict(tf == 1 && tr_ == 1 && tp == 1 && tq == 1, tf == 1),
             list(&fr, &|x| format!("{x:.0}")),
             list(&fa, &|x| format!("{x:.0}")),
             list(&pk_own, &|x| format!("{x:.0}")),
             list(&pk_phi, &|x| format!("{x:.0}")),
             list(&amp_own, &|x| format!("{x:.2}")),
-            if ta == 1 { "rising with N, as the paper says" } else { "not rising monotonically with N" }
+            if ta == 1 { "rising with N, as the paper says" } else { "not rising monotonically with N" },
+            OWN.1,
+            PAPER.1
         );
     }
     // 2. Preload.
@@ -1307,10 +1323,10 @@ fn report(
             let hm = harm(&v);
             let (t1, e1) = trend(&np);
             let (t2, e2) = trend(&hm);
-            let (_, e3) = trend(&cl);
+            let above = |v: &[f64]| v.iter().skip(1).any(|x| *x > v[0]);
             if (t1 == 1 || t2 == 1) && e1 && e2 {
                 ok += 1;
-            } else if e1 || e2 || e3 {
+            } else if above(&np) || above(&hm) {
                 part += 1;
             }
             let _ = writeln!(
@@ -1338,8 +1354,8 @@ fn report(
         let _ = writeln!(
             r,
             "### {claim}\n\n{} (rule: reproduced on a range when the share of non-period-1 points or the harmonic \
-             share rises monotonically and both are higher at the end; partly when any of non-period-1 share, \
-             harmonic share or contact loss is higher at the end).\n\n{}",
+             share rises monotonically and both are higher at the end; partly when some larger setting has a \
+             higher non-period-1 or harmonic share than the smallest).\n\n{}",
             verdict(ok == 2, ok + part > 0),
             lines
         );
@@ -1379,6 +1395,32 @@ fn report(
             },
             if lines.is_empty() { "| — | — | — | none | — |\n".to_string() } else { lines }
         );
+        let _ = writeln!(
+            r,
+            "Which way the resonances bend (RMS-z maximum of the up and of the down sweep, amplitude study; an up \
+             maximum above the down maximum means the peak leans to higher ω, hardening; a maximum at the end \
+             of a range means the branch continues beyond it):\n\n\
+             | F0 | range | up maximum: ω (rad/s), ω/ω_axial, µm | down maximum: ω, ω/ω_axial, µm | bends |\n|---|---|---|---|---|"
+        );
+        for (label, c) in &studies[0].configs {
+            for range in [Range::Paper, Range::Own] {
+                let sw = find(sweeps, c, range);
+                let w_a = TAU * sw.f_axial;
+                let (wu, au) = peak(&sw.up, 2);
+                let (wd, ad) = peak(&sw.down, 2);
+                let _ = writeln!(
+                    r,
+                    "| {label} | {} | {wu:.0}, {:.3}, {:.1} | {wd:.0}, {:.3}, {:.1} | {} |",
+                    range.name(),
+                    wu / w_a,
+                    1e6 * au,
+                    wd / w_a,
+                    1e6 * ad,
+                    if wu > wd { "to higher ω (hardening)" } else if wu < wd { "to lower ω (softening)" } else { "—" }
+                );
+            }
+        }
+        let _ = writeln!(r);
     }
     // 5. Chaos.
     {
@@ -1446,14 +1488,16 @@ fn report(
                 let _ = writeln!(lines, "| {what} | {} | {c:.0} % |", range.name());
             }
         }
-        let wide = shares[0] >= shares[2] && shares[0] >= shares[3];
+        // shares (our range): F0, tilt, N, preload.
+        let limited = [shares[2], shares[3]].iter().filter(|x| **x < 50.0).count();
+        let wide = shares[0] >= 80.0;
         let _ = writeln!(
             r,
             "### \"Excitation amplitude affects the whole frequency range; preload and N only a limited range\" (conclusion 2)\n\n\
-             {} (rule: reproduced when on our range the F0 change alters at least as large a share of the ω points \
-             as the N and preload changes). Share of ω points (up sweeps) where the two extreme settings differ in \
+             {} (rule: reproduced when on our range the F0 change alters ≥ 80 % of the ω points and the N and \
+             preload changes each < 50 %; partly when only one of N and preload stays below 50 %). Share of ω points (up sweeps) where the two extreme settings differ in \
              motion type or by more than 20 % in RMS magnitude per newton of F0:\n\n| change | range | ω points changed |\n|---|---|---|\n{}",
-            verdict(wide, false),
+            verdict(wide && limited == 2, wide && limited == 1),
             lines
         );
     }
