@@ -4,6 +4,7 @@
 //! cargo xtask fmu   [--release-binaries DIR]   build the cdylib and package target/fmu/BallScrew.fmu
 //! cargo xtask test  [--rust-only|--python-only] [-- PYTEST_ARGS...]
 //! cargo xtask bench [-- CARGO_BENCH_ARGS...]
+//! cargo xtask figures [-- FIGURES_ARGS...]   regenerate docs/figures/ and docs/paper-comparison.md
 //! ```
 //!
 //! `cargo xtask` is an alias (see `.cargo/config.toml`) for
@@ -49,6 +50,9 @@ commands:
         run `cargo test --workspace --release`, then pytest on tests/python.
   bench [-- CARGO_BENCH_ARGS...]
         Run `cargo bench -p ballscrew`, then tests/python/bench_fmu.py if it exists.
+  figures [-- FIGURES_ARGS...]
+        Regenerate docs/figures/ and docs/paper-comparison.md (`ballscrew figures`;
+        about 10-15 min at the default resolution, `-- --full` for full resolution).
   help  Show this message.
 ";
 
@@ -120,6 +124,14 @@ fn dispatch(args: &[String]) -> Result<()> {
         }
         "test" => ws.test(&TestOpts::parse(rest)?),
         "bench" => ws.bench(rest),
+        "figures" => {
+            let extra = rest.strip_prefix(&["--".to_string()][..]).unwrap_or(rest);
+            run(ws
+                .cargo()
+                .args(["run", "--release", "--bin", CRATE, "--", "figures"])
+                .args(["--out", "docs/figures", "--report", "docs/paper-comparison.md"])
+                .args(extra))
+        }
         "help" | "-h" | "--help" => {
             print!("{USAGE}");
             Ok(())
