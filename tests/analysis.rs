@@ -362,3 +362,72 @@ fn continuation_up_and_down_jump_at_different_frequencies() {
         );
     }
 }
+
+/// `ballscrew figures --quick` writes every figure, the per-point CSV and the report, and the
+/// report's natural-frequency table is the model's own (resolution-independent) numbers.
+#[test]
+fn figures_quick_writes_the_figures_and_a_report_with_the_models_frequencies() {
+    let dir = tmp("figures");
+    let report = tmp("figures/paper-comparison.md");
+    let out = ballscrew(
+        &["figures", "--quick", "--out", &dir, "--report", &report],
+        None,
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let mut pngs = vec![
+        "fig11_tilt_sweeps",
+        "fig15_rms_balls",
+        "fig20_preload_sweeps",
+        "fig07_w1000_F3000",
+        "fig21_w1680_F15000_Fp",
+    ]
+    .into_iter()
+    .map(String::from)
+    .collect::<Vec<_>>();
+    for study in ["amplitude", "tilt", "balls", "preload"] {
+        for range in ["paper", "own"] {
+            pngs.push(format!("{study}_{range}"));
+        }
+    }
+    for name in &pngs {
+        let bytes = std::fs::read(format!("{dir}/{name}.png")).unwrap();
+        assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n", "{name}");
+        // IHDR colour type 3: the indexed encoding that keeps docs/figures small.
+        assert_eq!(bytes[25], 3, "{name} is not an indexed PNG");
+    }
+    // 13 distinct configurations × 2 ω ranges × up and down × 3 points (quick), plus header.
+    let csv = std::fs::read_to_string(format!("{dir}/sweeps.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 1 + 13 * 2 * 2 * 3);
+    assert!(csv.lines().any(|l| l.contains(",paper,down,1800,")));
+    let text = std::fs::read_to_string(&report).unwrap();
+    for n in [10, 36] {
+        let m = Model::new(Params {
+            N_balls: n,
+            exc_F0: 6000.0,
+            rel_tol: 1e-5,
+            ..Params::default()
+        })
+        .unwrap();
+        let f = m.derived().f_nat;
+        let row = format!(
+            "| F0 = 6000 N, N = {n} | {:.1} | {:.1} | {:.1} | {:.1} | {:.1} | {:.1} |",
+            f[0], f[1], f[2], f[3], f[4], f[4]
+        );
+        assert!(text.contains(&row), "missing row {row}");
+    }
+    // The verdict sections are all there.
+    for claim in [
+        "number of balls",
+        "preload can improve",
+        "Excitation amplitude enhances",
+        "deflection angle enhances",
+        "Jump discontinuity",
+        "chaotic motion",
+    ] {
+        assert!(text.contains(claim), "report lacks the claim `{claim}`");
+    }
+}
