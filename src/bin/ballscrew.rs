@@ -579,7 +579,15 @@ fn simulate(a: SimulateArgs) -> CliResult {
         write_file(path, &s)?;
     }
     if let Some(path) = &a.plot {
-        response_plot(path, (1400, 1000), &model, &traj, coord, &a.coord, a.samples_per_period)?;
+        response_plot(
+            path,
+            (1400, 1000),
+            &model,
+            &traj,
+            coord,
+            &a.coord,
+            a.samples_per_period,
+        )?;
     }
     Ok(())
 }

@@ -129,7 +129,12 @@ fn dispatch(args: &[String]) -> Result<()> {
             run(ws
                 .cargo()
                 .args(["run", "--release", "--bin", CRATE, "--", "figures"])
-                .args(["--out", "docs/figures", "--report", "docs/paper-comparison.md"])
+                .args([
+                    "--out",
+                    "docs/figures",
+                    "--report",
+                    "docs/paper-comparison.md",
+                ])
                 .args(extra))
         }
         "help" | "-h" | "--help" => {

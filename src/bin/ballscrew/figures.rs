@@ -338,7 +338,11 @@ fn summarize(r: &PointResult, res: &Resolution) -> Result<Point, String> {
         rms_all,
         min_contact,
         n_total: 2 * m.params().N_balls,
-        harmonic: if e_all > 0.0 { 1.0 - e_fund / e_all } else { 0.0 },
+        harmonic: if e_all > 0.0 {
+            1.0 - e_fund / e_all
+        } else {
+            0.0
+        },
         spectrum_z,
     })
 }
@@ -581,8 +585,16 @@ pub fn run(a: FiguresArgs) -> CliResult {
             };
             let traj = poincare::run(&mut sim, &spec).map_err(|e| e.to_string())?;
             let path = format!("{}/{name}.png", a.out);
-            response_plot(&path, (960, 680), &model, &traj, 2, "z", spec.samples_per_period)
-                .map_err(|_| format!("plotting {path}"))?;
+            response_plot(
+                &path,
+                (960, 680),
+                &model,
+                &traj,
+                2,
+                "z",
+                spec.samples_per_period,
+            )
+            .map_err(|_| format!("plotting {path}"))?;
             let pr = PointResult {
                 index: 0,
                 value: *omega,
@@ -605,8 +617,16 @@ pub fn run(a: FiguresArgs) -> CliResult {
     // Plots.
     for s in &studies {
         for range in [Range::Paper, Range::Own] {
-            let rows: Vec<&OmegaSweep> = s.configs.iter().map(|(_, c)| find(&sweeps, c, range)).collect();
-            overview_plot(&format!("{}/{}_{}.png", a.out, s.key, range.name()), s, &rows)?;
+            let rows: Vec<&OmegaSweep> = s
+                .configs
+                .iter()
+                .map(|(_, c)| find(&sweeps, c, range))
+                .collect();
+            overview_plot(
+                &format!("{}/{}_{}.png", a.out, s.key, range.name()),
+                s,
+                &rows,
+            )?;
         }
     }
     let balls_rows = |range: Range| -> Vec<(&str, &OmegaSweep)> {
@@ -933,7 +953,11 @@ fn both(sw: &OmegaSweep) -> Stats {
 }
 
 /// Runs of consecutive flagged points as "a–b" intervals of their values.
-fn intervals(points: &[Point], flag: impl Fn(&Point) -> bool, fmt: impl Fn(f64) -> String) -> String {
+fn intervals(
+    points: &[Point],
+    flag: impl Fn(&Point) -> bool,
+    fmt: impl Fn(f64) -> String,
+) -> String {
     let mut out: Vec<String> = Vec::new();
     let mut i = 0;
     while i < points.len() {
@@ -990,8 +1014,8 @@ fn jumps(sw: &OmegaSweep, x: &dyn Fn(f64) -> String) -> (String, usize, String) 
         .zip(&sw.down)
         .map(|(u, d)| {
             let mut p = u.clone();
-            p.harmonic = ((u.rms_all - d.rms_all).abs() / u.rms_all.max(d.rms_all).max(1e-300))
-                .min(1.0);
+            p.harmonic =
+                ((u.rms_all - d.rms_all).abs() / u.rms_all.max(d.rms_all).max(1e-300)).min(1.0);
             p
         })
         .collect();
@@ -1002,7 +1026,8 @@ fn jumps(sw: &OmegaSweep, x: &dyn Fn(f64) -> String) -> (String, usize, String) 
         let best = pts
             .windows(2)
             .map(|w| {
-                let r = (w[1].rms_all / w[0].rms_all.max(1e-300)).max(w[0].rms_all / w[1].rms_all.max(1e-300));
+                let r = (w[1].rms_all / w[0].rms_all.max(1e-300))
+                    .max(w[0].rms_all / w[1].rms_all.max(1e-300));
                 (r, w[0].value, w[1].value)
             })
             .fold((1.0, 0.0, 0.0), |a, b| if b.0 > a.0 { b } else { a });
@@ -1094,7 +1119,10 @@ fn report(
         "- Coarse grids can miss narrow windows of chaos or period-n motion, and a jump is only located \
          to within one grid step. The per-point data are in `sweeps.csv` next to the figures.\n"
     );
-    let _ = writeln!(r, "## The frequency scale: why our figures are not the paper's\n");
+    let _ = writeln!(
+        r,
+        "## The frequency scale: why our figures are not the paper's\n"
+    );
     let _ = writeln!(
         r,
         "With Hertz stiffness from the geometry (stiffness_factor = 1) the default model's natural frequencies \
@@ -1132,8 +1160,14 @@ fn report(
     );
 
     // Natural frequencies of every configuration.
-    let _ = writeln!(r, "### Natural frequencies of the studied configurations (Hz)\n");
-    let _ = writeln!(r, "| configuration | f1 | f2 | f3 | f4 | f5 | axial |\n|---|---|---|---|---|---|---|");
+    let _ = writeln!(
+        r,
+        "### Natural frequencies of the studied configurations (Hz)\n"
+    );
+    let _ = writeln!(
+        r,
+        "| configuration | f1 | f2 | f3 | f4 | f5 | axial |\n|---|---|---|---|---|---|---|"
+    );
     let mut seen: Vec<Config> = Vec::new();
     for s in studies {
         for (_, c) in &s.configs {
@@ -1208,22 +1242,40 @@ fn report(
     // Claim by claim.
     let _ = writeln!(r, "## The paper's claims, one by one\n");
     let get = |si: usize, range: Range| -> Vec<&OmegaSweep> {
-        studies[si].configs.iter().map(|(_, c)| find(&sweeps, c, range)).collect()
+        studies[si]
+            .configs
+            .iter()
+            .map(|(_, c)| find(&sweeps, c, range))
+            .collect()
     };
     let nonp1 = |v: &[&OmegaSweep]| -> Vec<f64> { v.iter().map(|s| both(s).non_p1()).collect() };
     let loss = |v: &[&OmegaSweep]| -> Vec<f64> {
-        v.iter().map(|s| { let st = both(s); st.pct(st.contact_loss) }).collect()
+        v.iter()
+            .map(|s| {
+                let st = both(s);
+                st.pct(st.contact_loss)
+            })
+            .collect()
     };
-    let harm = |v: &[&OmegaSweep]| -> Vec<f64> { v.iter().map(|s| both(s).harmonic_mean).collect() };
+    let harm =
+        |v: &[&OmegaSweep]| -> Vec<f64> { v.iter().map(|s| both(s).harmonic_mean).collect() };
     let lmax = |v: &[&OmegaSweep]| -> Vec<f64> {
-        v.iter().map(|s| both(s).lyapunov_max.map_or(f64::NEG_INFINITY, |l| l.0)).collect()
+        v.iter()
+            .map(|s| both(s).lyapunov_max.map_or(f64::NEG_INFINITY, |l| l.0))
+            .collect()
     };
     let list = |v: &[f64], f: &dyn Fn(f64) -> String| -> String {
         v.iter().map(|x| f(*x)).collect::<Vec<_>>().join(" → ")
     };
     let pct0 = |x: f64| format!("{x:.0} %");
     let f3 = |x: f64| format!("{x:.3}");
-    let lam = |x: f64| if x.is_finite() { format!("{x:.1}") } else { "—".into() };
+    let lam = |x: f64| {
+        if x.is_finite() {
+            format!("{x:.1}")
+        } else {
+            "—".into()
+        }
+    };
 
     // 1. N.
     {
@@ -1272,7 +1324,8 @@ fn report(
             let cl = loss(&v);
             let hm = harm(&v);
             let (t, down) = trend(&np);
-            let better_end = np.last() < np.first() || (np.last() == np.first() && hm.last() < hm.first());
+            let better_end =
+                np.last() < np.first() || (np.last() == np.first() && hm.last() < hm.first());
             if t == -1 && better_end {
                 ok += 1;
             } else if better_end {
@@ -1416,7 +1469,13 @@ fn report(
                     1e6 * au,
                     wd / w_a,
                     1e6 * ad,
-                    if wu > wd { "to higher ω (hardening)" } else if wu < wd { "to lower ω (softening)" } else { "—" }
+                    if wu > wd {
+                        "to higher ω (hardening)"
+                    } else if wu < wd {
+                        "to lower ω (softening)"
+                    } else {
+                        "—"
+                    }
                 );
             }
         }
@@ -1464,21 +1523,24 @@ fn report(
     {
         let changed = |a: &OmegaSweep, b: &OmegaSweep| -> f64 {
             let n = a.up.len().min(b.up.len());
-            let k = a
-                .up
-                .iter()
-                .zip(&b.up)
-                .filter(|(p, q)| {
-                    let (ra, rb) = (p.rms_all / a.config.f0, q.rms_all / b.config.f0);
-                    p.class.group().0 != q.class.group().0
-                        || (ra - rb).abs() > 0.2 * ra.max(rb)
-                })
-                .count();
+            let k =
+                a.up.iter()
+                    .zip(&b.up)
+                    .filter(|(p, q)| {
+                        let (ra, rb) = (p.rms_all / a.config.f0, q.rms_all / b.config.f0);
+                        p.class.group().0 != q.class.group().0 || (ra - rb).abs() > 0.2 * ra.max(rb)
+                    })
+                    .count();
             100.0 * k as f64 / n.max(1) as f64
         };
         let mut lines = String::new();
         let mut shares = Vec::new();
-        for (si, what) in [(0usize, "F0 3000 vs 15000 N"), (1, "tilt 0 vs 0.5°"), (2, "N 10 vs 36"), (3, "preload 1.0 vs 1.8 F_p")] {
+        for (si, what) in [
+            (0usize, "F0 3000 vs 15000 N"),
+            (1, "tilt 0 vs 0.5°"),
+            (2, "N 10 vs 36"),
+            (3, "preload 1.0 vs 1.8 F_p"),
+        ] {
             for range in [Range::Paper, Range::Own] {
                 let v = get(si, range);
                 let c = changed(v[0], v[v.len() - 1]);
