@@ -6,6 +6,7 @@
 //! cargo xtask test  [--rust-only|--python-only] [-- PYTEST_ARGS...]
 //! cargo xtask system                              run the shaker rig, write target/system/rig.{csv,svg}
 //! cargo xtask bench [-- CARGO_BENCH_ARGS...]
+//! cargo xtask figures [-- FIGURES_ARGS...]   regenerate docs/figures/ and docs/paper-comparison.md
 //! ```
 //!
 //! `cargo xtask` is an alias (see `.cargo/config.toml`) for
@@ -62,6 +63,9 @@ commands:
         amplitude and the screw's axial response over time).
   bench [-- CARGO_BENCH_ARGS...]
         Run `cargo bench -p ballscrew`, then tests/python/bench_fmu.py if it exists.
+  figures [-- FIGURES_ARGS...]
+        Regenerate docs/figures/ and docs/paper-comparison.md (`ballscrew figures`;
+        about 10-15 min at the default resolution, `-- --full` for full resolution).
   help  Show this message.
 ";
 
@@ -152,6 +156,19 @@ fn dispatch(args: &[String]) -> Result<()> {
             ws.system()
         }
         "bench" => ws.bench(rest),
+        "figures" => {
+            let extra = rest.strip_prefix(&["--".to_string()][..]).unwrap_or(rest);
+            run(ws
+                .cargo()
+                .args(["run", "--release", "--bin", CRATE, "--", "figures"])
+                .args([
+                    "--out",
+                    "docs/figures",
+                    "--report",
+                    "docs/paper-comparison.md",
+                ])
+                .args(extra))
+        }
         "help" | "-h" | "--help" => {
             print!("{USAGE}");
             Ok(())
