@@ -1403,6 +1403,30 @@ fn report(
                     intervals(pts, |q| matches!(q.class, Class::Pn(_)), |v| format!("{:.3}", v.to_degrees())),
                 );
             }
+            // How far a held tilt loads the contacts at rest, against the static rating.
+            for deg in [0.02_f64, 0.1, 0.5] {
+                let p = Params { deflection_angle: deg.to_radians(), ..Params::default() };
+                if let Ok(m) = Model::new(p) {
+                    let c = m.contact_state(&m.derived().q_eq);
+                    let p_max = m.max_pressure(c.q_max);
+                    let _ = writeln!(
+                        lines,
+                        "- At rest with {deg}° held: M_hold = {:.0} N·m, {} of 46 balls loaded, Q_max = {:.0} N, \
+                         p_max = {:.2} GPa ({} p_limit = {:.1} GPa{}).",
+                        m.derived().M_hold,
+                        c.n_contact,
+                        c.q_max,
+                        p_max / 1e9,
+                        if p_max > m.params().p_limit { "above" } else { "below" },
+                        m.params().p_limit / 1e9,
+                        if p_max > m.params().p_limit {
+                            ": the contacts would yield, so this tilt lies outside the elastic Hertz model's validity"
+                        } else {
+                            ""
+                        }
+                    );
+                }
+            }
         }
         let _ = writeln!(
             r,
