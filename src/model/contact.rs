@@ -157,27 +157,41 @@ impl BallSet {
             Lanes::splat(0.0),
         );
         let mut acc = [zero; 5];
-        for b in &self.blocks {
-            let w = phi_y * b.cos_t - phi_x * b.sin_t;
-            let r = b.r0 + x * b.cos_t + y * b.sin_t + b.ua * w;
-            let sa = b.s0 + z - h * w;
-            let rho = (r * r + sa * sa).sqrt();
-            let delta = (rho - a_dist).max(zero);
-            // Both balls of the block unloaded: their terms are exact zeros, so skipping the
-            // square root and division changes no result (at F0 = 6000 N a whole nut section
-            // unloads for part of every period).
-            if delta.cmp_gt(zero).none() {
-                continue;
+        // Two passes over chunks of blocks: first every block's ρ, then the rest. Each pass
+        // is a set of short independent chains, so the square roots of many blocks are in
+        // flight at once instead of one block's whole dependent chain at a time. The sums keep
+        // their block order, so the result is the same to the bit.
+        const CHUNK: usize = 8;
+        for chunk in self.blocks.chunks(CHUNK) {
+            let mut r = [zero; CHUNK];
+            let mut sa = [zero; CHUNK];
+            let mut rho = [zero; CHUNK];
+            for (i, b) in chunk.iter().enumerate() {
+                let w = phi_y * b.cos_t - phi_x * b.sin_t;
+                r[i] = b.r0 + x * b.cos_t + y * b.sin_t + b.ua * w;
+                sa[i] = b.s0 + z - h * w;
+                rho[i] = (r[i] * r[i] + sa[i] * sa[i]).sqrt();
             }
-            let q_over_rho = b.k * delta * delta.sqrt() / rho;
-            let fr = q_over_rho * r;
-            let fs = q_over_rho * sa;
-            let lever = b.ua * fr - h * fs;
-            acc[0] += fr * b.cos_t;
-            acc[1] += fr * b.sin_t;
-            acc[2] += fs;
-            acc[3] -= lever * b.sin_t;
-            acc[4] += lever * b.cos_t;
+            let mut q_over_rho = [zero; CHUNK];
+            for (i, b) in chunk.iter().enumerate() {
+                let delta = (rho[i] - a_dist).max(zero);
+                // Both balls of the block unloaded: their terms are exact zeros, so skipping
+                // the square root and division changes no result (at F0 = 6000 N a whole nut
+                // section unloads for part of every period).
+                if delta.cmp_gt(zero).any() {
+                    q_over_rho[i] = b.k * delta * delta.sqrt() / rho[i];
+                }
+            }
+            for (i, b) in chunk.iter().enumerate() {
+                let fr = q_over_rho[i] * r[i];
+                let fs = q_over_rho[i] * sa[i];
+                let lever = b.ua * fr - h * fs;
+                acc[0] += fr * b.cos_t;
+                acc[1] += fr * b.sin_t;
+                acc[2] += fs;
+                acc[3] -= lever * b.sin_t;
+                acc[4] += lever * b.cos_t;
+            }
         }
         acc.map(|a| {
             let a = a.to_array();
