@@ -35,7 +35,7 @@
 use super::{check, find_var, param_get, param_set, samples_before, VarAccessError};
 use crate::fmi::model::{FmuModel, ModelInfo};
 use crate::fmi::state::{Reader, StateError, Writer};
-use crate::fmi::variables::{base, variable, Access, Kind, Unit, Value, Variability, Variable};
+use crate::fmi::variables::{base, si, variable, Access, Kind, Unit, Value, Variability, Variable};
 use crate::model::ParamError;
 use crate::solver::SolverError;
 use std::f64::consts::TAU;
@@ -635,16 +635,8 @@ pub const VARIABLES: &[ControllerVar] = &[
 
 /// Every unit of the controller's variables.
 pub const UNITS: &[Unit] = &[
-    Unit {
-        name: "s",
-        base: base(0, 0, 1, 0, 0),
-        display: &[("ms", 1e3)],
-    },
-    Unit {
-        name: "V",
-        base: base(1, 2, -3, -1, 0),
-        display: &[],
-    },
+    si::S,
+    si::V,
     Unit {
         name: "Hz",
         base: base(0, 0, -1, 0, 0),

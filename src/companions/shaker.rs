@@ -38,7 +38,7 @@
 use super::{check, find_var, param_get, param_set, VarAccessError};
 use crate::fmi::model::{FmuModel, ModelInfo};
 use crate::fmi::state::{Reader, StateError, Writer};
-use crate::fmi::variables::{base, variable, Access, Kind, Unit, Value, Variable};
+use crate::fmi::variables::{base, si, variable, Access, Kind, Unit, Value, Variable};
 use crate::model::ParamError;
 use crate::solver::{OdeSystem, Rk4, SolverError};
 use std::f64::consts::TAU;
@@ -646,11 +646,7 @@ pub const UNITS: &[Unit] = &[
         base: base(1, 2, -2, -2, 0),
         display: &[("mH", 1e3)],
     },
-    Unit {
-        name: "kg",
-        base: base(1, 0, 0, 0, 0),
-        display: &[],
-    },
+    si::KG,
     Unit {
         name: "Hz",
         base: base(0, 0, -1, 0, 0),
@@ -661,41 +657,17 @@ pub const UNITS: &[Unit] = &[
         base: base(1, 0, -2, 0, 0),
         display: &[],
     },
-    Unit {
-        name: "N.s/m",
-        base: base(1, 0, -1, 0, 0),
-        display: &[],
-    },
-    Unit {
-        name: "m",
-        base: base(0, 1, 0, 0, 0),
-        display: &[("mm", 1e3), ("um", 1e6)],
-    },
+    si::N_S_PER_M,
+    si::M,
     Unit {
         name: "A",
         base: base(0, 0, 0, 1, 0),
         display: &[],
     },
-    Unit {
-        name: "s",
-        base: base(0, 0, 1, 0, 0),
-        display: &[("ms", 1e3)],
-    },
-    Unit {
-        name: "m/s",
-        base: base(0, 1, -1, 0, 0),
-        display: &[],
-    },
-    Unit {
-        name: "V",
-        base: base(1, 2, -3, -1, 0),
-        display: &[],
-    },
-    Unit {
-        name: "N",
-        base: base(1, 1, -2, 0, 0),
-        display: &[],
-    },
+    si::S,
+    si::M_PER_S,
+    si::V,
+    si::N,
     Unit {
         name: "W",
         base: base(1, 2, -3, 0, 0),

@@ -217,3 +217,51 @@ pub struct Unit {
 pub const fn base(kg: i32, m: i32, s: i32, a: i32, rad: i32) -> Option<[i32; 8]> {
     Some([kg, m, s, a, 0, 0, 0, rad])
 }
+
+/// Units that several models define the same way, to list in their unit tables.
+pub mod si {
+    use super::{base, Unit};
+
+    /// Metre, displayed in mm or µm.
+    pub const M: Unit = Unit {
+        name: "m",
+        base: base(0, 1, 0, 0, 0),
+        display: &[("mm", 1e3), ("um", 1e6)],
+    };
+    /// Second, displayed in ms.
+    pub const S: Unit = Unit {
+        name: "s",
+        base: base(0, 0, 1, 0, 0),
+        display: &[("ms", 1e3)],
+    };
+    /// Kilogram.
+    pub const KG: Unit = Unit {
+        name: "kg",
+        base: base(1, 0, 0, 0, 0),
+        display: &[],
+    };
+    /// Newton.
+    pub const N: Unit = Unit {
+        name: "N",
+        base: base(1, 1, -2, 0, 0),
+        display: &[],
+    };
+    /// Metre per second.
+    pub const M_PER_S: Unit = Unit {
+        name: "m/s",
+        base: base(0, 1, -1, 0, 0),
+        display: &[],
+    };
+    /// Newton second per metre (viscous damping).
+    pub const N_S_PER_M: Unit = Unit {
+        name: "N.s/m",
+        base: base(1, 0, -1, 0, 0),
+        display: &[],
+    };
+    /// Volt.
+    pub const V: Unit = Unit {
+        name: "V",
+        base: base(1, 2, -3, -1, 0),
+        display: &[],
+    };
+}

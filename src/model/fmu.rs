@@ -3,7 +3,7 @@
 
 use crate::fmi::model::{FmuModel, ModelInfo};
 use crate::fmi::state::{Reader, StateError, Writer};
-use crate::fmi::variables::{self as v, base, variable, Access, Kind, Unit, Value, Variable};
+use crate::fmi::variables::{self as v, base, si, variable, Access, Kind, Unit, Value, Variable};
 use crate::model::{BallLayout, Derived, Model, ParamError, Params, SolverKind, N_STATE};
 use crate::simulation::{Outputs, Simulation, Snapshot};
 use crate::solver::SolverError;
@@ -213,41 +213,25 @@ const _: () = {
 
 /// Every unit the variables use.
 pub const UNITS: &[Unit] = &[
-    Unit {
-        name: "m",
-        base: base(0, 1, 0, 0, 0),
-        display: &[("mm", 1e3), ("um", 1e6)],
-    },
+    si::M,
     Unit {
         name: "rad",
         base: base(0, 0, 0, 0, 1),
         display: &[("deg", 57.29577951308232)],
     },
-    Unit {
-        name: "N",
-        base: base(1, 1, -2, 0, 0),
-        display: &[],
-    },
+    si::N,
     Unit {
         name: "N.m",
         base: base(1, 2, -2, 0, 0),
         display: &[],
     },
-    Unit {
-        name: "kg",
-        base: base(1, 0, 0, 0, 0),
-        display: &[],
-    },
+    si::KG,
     Unit {
         name: "kg.m2",
         base: base(1, 2, 0, 0, 0),
         display: &[],
     },
-    Unit {
-        name: "s",
-        base: base(0, 0, 1, 0, 0),
-        display: &[("ms", 1e3)],
-    },
+    si::S,
     Unit {
         name: "Pa",
         base: base(1, -1, -2, 0, 0),
@@ -264,21 +248,13 @@ pub const UNITS: &[Unit] = &[
         base: None,
         display: &[],
     },
-    Unit {
-        name: "N.s/m",
-        base: base(1, 0, -1, 0, 0),
-        display: &[],
-    },
+    si::N_S_PER_M,
     Unit {
         name: "N.m.s/rad",
         base: base(1, 2, -1, 0, -1),
         display: &[],
     },
-    Unit {
-        name: "m/s",
-        base: base(0, 1, -1, 0, 0),
-        display: &[],
-    },
+    si::M_PER_S,
     Unit {
         name: "rad/s",
         base: base(0, 0, -1, 0, 1),
