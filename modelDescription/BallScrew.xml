@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BallScrew" guid="{0ca1797a-059c-5238-27fa-1469e29dc344}" description="Nonlinear 5-DOF dynamic model of a preloaded single-nut ball screw (exact Hertz contact of every ball, held deflection angle, harmonic excitation)" version="0.1.0" generationTool="ballscrew 0.1.0 (Rust, quick-xml)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BallScrew" guid="{37f06272-37bc-4c54-65d5-8e27d444669f}" description="Nonlinear 5-DOF dynamic model of a preloaded single-nut ball screw (exact Hertz contact of every ball, held deflection angle, harmonic excitation)" version="0.1.0" generationTool="ballscrew 0.1.0 (Rust, quick-xml)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="BallScrew" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -134,133 +134,133 @@
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="d_m" valueReference="23" description="pitch circle diameter" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.042"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="1" start="0.042"/>
     </ScalarVariable>
     <ScalarVariable name="lead" valueReference="24" description="lead P" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.016"/>
+      <Real unit="m" displayUnit="mm" min="0" max="1" start="0.016"/>
     </ScalarVariable>
     <ScalarVariable name="D_ball" valueReference="25" description="ball diameter" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.007144"/>
+      <Real unit="m" displayUnit="mm" min="0" max="0.1" start="0.007144"/>
     </ScalarVariable>
     <ScalarVariable name="alpha_0" valueReference="26" description="initial contact angle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.7853981633974483"/>
+      <Real unit="rad" displayUnit="deg" min="0" max="1.5707963267948966" start="0.7853981633974483"/>
     </ScalarVariable>
     <ScalarVariable name="L_nut" valueReference="27" description="nut length" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.144"/>
+      <Real unit="m" displayUnit="mm" min="0" max="10" start="0.144"/>
     </ScalarVariable>
     <ScalarVariable name="N_c" valueReference="28" description="number of loaded circles" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2.5"/>
+      <Real min="0" max="1000" start="2.5"/>
     </ScalarVariable>
     <ScalarVariable name="N_balls" valueReference="29" description="balls per section (the paper&apos;s N), at least 3" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="23"/>
+      <Integer min="3" max="10000" start="23"/>
     </ScalarVariable>
     <ScalarVariable name="m" valueReference="30" description="shaft mass" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="5.84"/>
+      <Real unit="kg" min="0" max="1000000" start="5.84"/>
     </ScalarVariable>
     <ScalarVariable name="I_x" valueReference="31" description="rocking inertia about x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="0.296"/>
+      <Real unit="kg.m2" min="0" max="1000000" start="0.296"/>
     </ScalarVariable>
     <ScalarVariable name="I_y" valueReference="32" description="rocking inertia about y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="0.296"/>
+      <Real unit="kg.m2" min="0" max="1000000" start="0.296"/>
     </ScalarVariable>
     <ScalarVariable name="F_preload" valueReference="33" description="preload of each nut section" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" start="1690"/>
+      <Real unit="N" min="0" max="100000000" start="1690"/>
     </ScalarVariable>
     <ScalarVariable name="f_s" valueReference="34" description="screw groove conformity ratio (groove radius / ball diameter)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.55"/>
+      <Real min="0.5" max="1" start="0.55"/>
     </ScalarVariable>
     <ScalarVariable name="f_n" valueReference="35" description="nut groove conformity ratio (groove radius / ball diameter)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.55"/>
+      <Real min="0.5" max="1" start="0.55"/>
     </ScalarVariable>
     <ScalarVariable name="E" valueReference="36" description="Young&apos;s modulus of balls and races" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="GPa" start="207000000000"/>
+      <Real unit="Pa" displayUnit="GPa" min="1000000" max="10000000000000" start="207000000000"/>
     </ScalarVariable>
     <ScalarVariable name="nu" valueReference="37" description="Poisson&apos;s ratio of balls and races" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.3"/>
+      <Real min="0" max="0.5" start="0.3"/>
     </ScalarVariable>
     <ScalarVariable name="stiffness_factor" valueReference="38" description="factor on the Hertz constant K; 1 = pure Hertz theory" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1"/>
+      <Real min="0" max="1000" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="ball_layout" valueReference="39" description="ball placement: 1 = the paper&apos;s eqs. 1-4 (one turn per section), 2 = helical over N_c turns" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="p_limit" valueReference="40" description="contact pressure above which a warning is logged" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="MPa" start="4200000000"/>
+      <Real unit="Pa" displayUnit="MPa" min="0" max="1000000000000" start="4200000000"/>
     </ScalarVariable>
     <ScalarVariable name="zeta_r" valueReference="41" description="radial damping ratio" causality="parameter" variability="tunable" initial="exact">
-      <Real start="0.0124"/>
+      <Real min="0" max="10" start="0.0124"/>
     </ScalarVariable>
     <ScalarVariable name="f_r" valueReference="42" description="frequency the radial damping ratio was measured at" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" start="65.9"/>
+      <Real unit="Hz" min="0" max="1000000" start="65.9"/>
     </ScalarVariable>
     <ScalarVariable name="zeta_a" valueReference="43" description="axial damping ratio" causality="parameter" variability="tunable" initial="exact">
-      <Real start="0.0213"/>
+      <Real min="0" max="10" start="0.0213"/>
     </ScalarVariable>
     <ScalarVariable name="f_a" valueReference="44" description="frequency the axial damping ratio was measured at" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" start="102"/>
+      <Real unit="Hz" min="0" max="1000000" start="102"/>
     </ScalarVariable>
     <ScalarVariable name="g" valueReference="45" description="gravity along +x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" start="9.81"/>
+      <Real unit="m/s2" min="-1000" max="1000" start="9.81"/>
     </ScalarVariable>
     <ScalarVariable name="deflection_angle" valueReference="46" description="static tilt of the shaft about y, held by the moment M_hold" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0"/>
+      <Real unit="rad" displayUnit="deg" min="-0.1" max="0.1" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="exc_F0" valueReference="47" description="amplitude F0 of the built-in harmonic excitation" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N" start="0"/>
+      <Real unit="N" min="-100000000" max="100000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="exc_omega" valueReference="48" description="angular frequency of the excitation (phase stays continuous when changed)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="rad/s" displayUnit="rpm" start="0"/>
+      <Real unit="rad/s" displayUnit="rpm" min="-10000000" max="10000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="exc_arm" valueReference="49" description="lever arm l of the excitation moment" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.072"/>
+      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0.072"/>
     </ScalarVariable>
     <ScalarVariable name="start_at_equilibrium" valueReference="50" description="start from the static equilibrium at rest; else from the *_start values" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="x_start" valueReference="51" description="start value of x (if start_at_equilibrium is false)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="um" start="0"/>
+      <Real unit="m" displayUnit="um" min="-0.1" max="0.1" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="y_start" valueReference="52" description="start value of y (if start_at_equilibrium is false)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="um" start="0"/>
+      <Real unit="m" displayUnit="um" min="-0.1" max="0.1" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="z_start" valueReference="53" description="start value of z (if start_at_equilibrium is false)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="um" start="0"/>
+      <Real unit="m" displayUnit="um" min="-0.1" max="0.1" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="phi_x_start" valueReference="54" description="start value of phi_x (if start_at_equilibrium is false)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0"/>
+      <Real unit="rad" displayUnit="deg" min="-0.1" max="0.1" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="phi_y_start" valueReference="55" description="start value of phi_y (if start_at_equilibrium is false)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0"/>
+      <Real unit="rad" displayUnit="deg" min="-0.1" max="0.1" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="v_x_start" valueReference="56" description="start value of v_x (if start_at_equilibrium is false)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0"/>
+      <Real unit="m/s" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="v_y_start" valueReference="57" description="start value of v_y (if start_at_equilibrium is false)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0"/>
+      <Real unit="m/s" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="v_z_start" valueReference="58" description="start value of v_z (if start_at_equilibrium is false)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0"/>
+      <Real unit="m/s" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="w_x_start" valueReference="59" description="start value of w_x (if start_at_equilibrium is false)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="0"/>
+      <Real unit="rad/s" min="-100000" max="100000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="w_y_start" valueReference="60" description="start value of w_y (if start_at_equilibrium is false)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="0"/>
+      <Real unit="rad/s" min="-100000" max="100000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="solver" valueReference="61" description="integrator: 1 = fixed-step classical RK4, 2 = adaptive Dormand-Prince 5(4)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="2"/>
+      <Integer min="1" max="2" start="2"/>
     </ScalarVariable>
     <ScalarVariable name="step_size" valueReference="62" description="RK4 step (the largest step that divides the communication step is used)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="5e-6"/>
+      <Real unit="s" min="1e-9" max="1" start="5e-6"/>
     </ScalarVariable>
     <ScalarVariable name="max_step" valueReference="63" description="largest step of the adaptive solver" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.001"/>
+      <Real unit="s" min="0" max="10" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="rel_tol" valueReference="64" description="relative tolerance of the adaptive solver" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1e-8"/>
+      <Real min="0" max="1" start="1e-8"/>
     </ScalarVariable>
     <ScalarVariable name="abs_tol" valueReference="65" description="absolute tolerance of the adaptive solver (rotations scaled by d_m/2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1e-12"/>
+      <Real unit="m" min="0" max="1" start="1e-12"/>
     </ScalarVariable>
     <ScalarVariable name="A" valueReference="66" description="distance between the raceway curvature centres, (f_s + f_n - 1) D_ball" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm"/>

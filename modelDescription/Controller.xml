@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Controller" guid="{91e5bd90-306b-2e08-3059-0ca3598cde95}" description="Discrete PID controller with anti-windup and output limits, and a sine-amplitude mode for force-controlled sine tests" version="0.1.0" generationTool="ballscrew 0.1.0 (Rust, quick-xml)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Controller" guid="{ab16d67f-f628-6826-1d89-713f6262dfd4}" description="Discrete PID controller with anti-windup and output limits, and a sine-amplitude mode for force-controlled sine tests" version="0.1.0" generationTool="ballscrew 0.1.0 (Rust, quick-xml)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -24,40 +24,40 @@
   <DefaultExperiment startTime="0" stopTime="0.1" stepSize="0.0001"/>
   <ModelVariables>
     <ScalarVariable name="mode" valueReference="0" description="1 = PID on setpoint, 2 = sine amplitude" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="2"/>
+      <Integer min="1" max="2" start="2"/>
     </ScalarVariable>
     <ScalarVariable name="k_p" valueReference="1" description="proportional gain (e.g. V/N)" causality="parameter" variability="tunable" initial="exact">
-      <Real start="0.005"/>
+      <Real min="-1000000000000" max="1000000000000" start="0.005"/>
     </ScalarVariable>
     <ScalarVariable name="k_i" valueReference="2" description="integral gain (e.g. V/(N.s))" causality="parameter" variability="tunable" initial="exact">
-      <Real start="1.5"/>
+      <Real min="-1000000000000" max="1000000000000" start="1.5"/>
     </ScalarVariable>
     <ScalarVariable name="k_d" valueReference="3" description="derivative gain (e.g. V.s/N)" causality="parameter" variability="tunable" initial="exact">
-      <Real start="0"/>
+      <Real min="-1000000000000" max="1000000000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="T_f" valueReference="4" description="derivative filter time constant" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.001"/>
+      <Real unit="s" min="0" max="1000000" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="Ts" valueReference="5" description="sample time" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.0001"/>
+      <Real unit="s" min="1e-9" max="1000000" start="0.0001"/>
     </ScalarVariable>
     <ScalarVariable name="u_min" valueReference="6" description="lower command limit" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="V" start="-10"/>
+      <Real unit="V" min="-1000000000" max="1000000000" start="-10"/>
     </ScalarVariable>
     <ScalarVariable name="u_max" valueReference="7" description="upper command limit" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="V" start="10"/>
+      <Real unit="V" min="-1000000000" max="1000000000" start="10"/>
     </ScalarVariable>
     <ScalarVariable name="anti_windup" valueReference="8" description="0 = off, 1 = back-calculation, 2 = clamping" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+      <Integer min="0" max="2" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="T_t" valueReference="9" description="back-calculation tracking time constant" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.001"/>
+      <Real unit="s" min="0" max="1000000" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="f_sine" valueReference="10" description="reference sine frequency (mode 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" start="100"/>
+      <Real unit="Hz" min="0" max="1000000000" start="100"/>
     </ScalarVariable>
     <ScalarVariable name="amplitude_target" valueReference="11" description="target amplitude of the measurement (mode 2, e.g. N)" causality="parameter" variability="tunable" initial="exact">
-      <Real start="50"/>
+      <Real min="-1000000000000" max="1000000000000" start="50"/>
     </ScalarVariable>
     <ScalarVariable name="setpoint" valueReference="20" description="setpoint (mode 1, measurement unit)" causality="input" variability="continuous">
       <Real start="0"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Shaker" guid="{95e10593-df3d-4895-2d45-0f3bb4194a24}" description="Electrodynamic shaker (RL coil with back-EMF, armature on a suspension, stinger to the load)" version="0.1.0" generationTool="ballscrew 0.1.0 (Rust, quick-xml)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Shaker" guid="{f8e692b7-dcfd-8017-8d93-44fc9a2e7587}" description="Electrodynamic shaker (RL coil with back-EMF, armature on a suspension, stinger to the load)" version="0.1.0" generationTool="ballscrew 0.1.0 (Rust, quick-xml)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Shaker" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N/A">
@@ -60,49 +60,49 @@
   <DefaultExperiment startTime="0" stopTime="0.1" stepSize="0.0001"/>
   <ModelVariables>
     <ScalarVariable name="Bl" valueReference="0" description="force constant (also the back-EMF constant, V·s/m)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/A" start="13"/>
+      <Real unit="N/A" min="0" max="10000" start="13"/>
     </ScalarVariable>
     <ScalarVariable name="R" valueReference="1" description="coil resistance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Ohm" start="0.6"/>
+      <Real unit="Ohm" min="0" max="10000" start="0.6"/>
     </ScalarVariable>
     <ScalarVariable name="L" valueReference="2" description="coil inductance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="H" start="0.0003"/>
+      <Real unit="H" min="0" max="10" start="0.0003"/>
     </ScalarVariable>
     <ScalarVariable name="m_a" valueReference="3" description="moving mass: armature, table and force sensor" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="1.2"/>
+      <Real unit="kg" min="0" max="10000" start="1.2"/>
     </ScalarVariable>
     <ScalarVariable name="f_susp" valueReference="4" description="suspension resonance of the free armature" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" start="20"/>
+      <Real unit="Hz" min="0" max="100000" start="20"/>
     </ScalarVariable>
     <ScalarVariable name="zeta_susp" valueReference="5" description="mechanical damping ratio of the suspension" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.1"/>
+      <Real min="0" max="100" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="k_stinger" valueReference="6" description="axial stiffness of stinger and force sensor" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="1000000"/>
+      <Real unit="N/m" min="0" max="1000000000000" start="1000000"/>
     </ScalarVariable>
     <ScalarVariable name="c_stinger" valueReference="7" description="damping of stinger and force sensor" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="10"/>
+      <Real unit="N.s/m" min="0" max="1000000000" start="10"/>
     </ScalarVariable>
     <ScalarVariable name="z_ref" valueReference="8" description="screw position at which the stinger is unstretched" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="i_max" valueReference="9" description="rated coil current (warning limit)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="A" start="30"/>
+      <Real unit="A" min="0" max="100000" start="30"/>
     </ScalarVariable>
     <ScalarVariable name="x_max" valueReference="10" description="armature stroke limit (warning limit)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0075"/>
+      <Real unit="m" min="0" max="10" start="0.0075"/>
     </ScalarVariable>
     <ScalarVariable name="step_size" valueReference="11" description="RK4 step inside a communication step" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="1e-5"/>
+      <Real unit="s" min="1e-9" max="1" start="1e-5"/>
     </ScalarVariable>
     <ScalarVariable name="i_start" valueReference="12" description="initial coil current" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="A" start="0"/>
+      <Real unit="A" min="-100000" max="100000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="x_a_start" valueReference="13" description="initial armature displacement" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="v_a_start" valueReference="14" description="initial armature velocity" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0"/>
+      <Real unit="m/s" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="k_susp" valueReference="20" description="suspension stiffness m_a·(2π·f_susp)²" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m"/>

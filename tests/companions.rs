@@ -5,8 +5,9 @@ use ballscrew::companions::controller::{
     self, AntiWindup, Controller, ControllerInput, ControllerMode, ControllerParams,
 };
 use ballscrew::companions::shaker::{self, Shaker, ShakerInput, ShakerParams};
-use ballscrew::companions::{find_var_by_name, Causality, Initial, Variable};
 use ballscrew::fmi::variables::Value;
+use ballscrew::fmi::variables::{find_by_name as find_var_by_name, Causality, Initial, Variable};
+use ballscrew::fmus::{controller as controller_fmu, shaker as shaker_fmu};
 
 /// A start value as f64 (Integer and Boolean as whole numbers).
 fn start_f64<P: Default, O: Copy>(v: &Variable<P, O>) -> Option<f64> {
@@ -22,10 +23,11 @@ fn companion_var(component: &str, name: &str) -> Option<Option<(Causality, Optio
     let row = |c, s| Some((c, s));
     match component {
         "Shaker" => Some(
-            find_var_by_name(shaker::VARIABLES, name).and_then(|v| row(v.causality, start_f64(v))),
+            find_var_by_name(&shaker_fmu::VARIABLES, name)
+                .and_then(|v| row(v.causality, start_f64(v))),
         ),
         "Controller" => Some(
-            find_var_by_name(controller::VARIABLES, name)
+            find_var_by_name(&controller_fmu::VARIABLES, name)
                 .and_then(|v| row(v.causality, start_f64(v))),
         ),
         _ => None,
@@ -77,12 +79,14 @@ fn check_table<P: Default, O: Copy>(
 #[test]
 fn variable_tables_match_the_models() {
     let s = Shaker::new(ShakerParams::default(), 0.0).unwrap();
-    check_table(shaker::VARIABLES, |vr| s.value(vr));
+    check_table(&shaker_fmu::VARIABLES, |vr| shaker_fmu::value(&s, vr));
     let c = Controller::new(ControllerParams::default(), 0.0).unwrap();
-    check_table(controller::VARIABLES, |vr| c.value(vr));
+    check_table(&controller_fmu::VARIABLES, |vr| {
+        controller_fmu::value(&c, vr)
+    });
     // The names the rig's connections use.
     for n in ["u", "z_load", "v_load", "F", "i", "x_a", "v_a"] {
-        assert!(find_var_by_name(shaker::VARIABLES, n).is_some(), "{n}");
+        assert!(find_var_by_name(&shaker_fmu::VARIABLES, n).is_some(), "{n}");
     }
     for n in [
         "measurement",
@@ -91,49 +95,47 @@ fn variable_tables_match_the_models() {
         "amplitude_measured",
         "amplitude_command",
     ] {
-        assert!(find_var_by_name(controller::VARIABLES, n).is_some(), "{n}");
+        assert!(
+            find_var_by_name(&controller_fmu::VARIABLES, n).is_some(),
+            "{n}"
+        );
     }
 }
 
 #[test]
-fn setting_by_value_reference_reaches_the_model() {
+fn setting_by_name_and_value_reference_reaches_the_model() {
     fn vr<P, O>(t: &'static [Variable<P, O>], n: &str) -> u32 {
         find_var_by_name(t, n).unwrap().vr
     }
     let mut p = ShakerParams::default();
-    p.set(vr(shaker::VARIABLES, "R"), 2.5).unwrap();
+    p.set("R", 2.5).unwrap();
     assert_eq!(p.R, 2.5);
-    assert!(
-        p.set(vr(shaker::VARIABLES, "F"), 1.0).is_err(),
-        "an output is not a parameter"
-    );
-    assert!(p.set(vr(shaker::VARIABLES, "L"), f64::NAN).is_err());
+    assert!(p.set("F", 1.0).is_err(), "an output is not a parameter");
+    assert!(p.set("L", f64::NAN).is_err());
     let mut s = Shaker::new(p, 0.0).unwrap();
-    s.set(vr(shaker::VARIABLES, "u"), 3.0).unwrap();
+    shaker_fmu::set(&mut s, vr(&shaker_fmu::VARIABLES, "u"), 3.0).unwrap();
     assert_eq!(s.input_now(ShakerInput::U), 3.0);
-    assert!(s.set(vr(shaker::VARIABLES, "u"), f64::INFINITY).is_err());
+    assert!(shaker_fmu::set(&mut s, vr(&shaker_fmu::VARIABLES, "u"), f64::INFINITY).is_err());
     assert_eq!(
         s.input_now(ShakerInput::U),
         3.0,
         "a refused value leaves the input unchanged"
     );
     assert!(
-        s.set(vr(shaker::VARIABLES, "Bl"), 1.0).is_err(),
+        shaker_fmu::set(&mut s, vr(&shaker_fmu::VARIABLES, "Bl"), 1.0).is_err(),
         "fixed after initialisation"
     );
 
     let mut cp = ControllerParams::default();
-    cp.set(vr(controller::VARIABLES, "mode"), 1.0).unwrap();
+    cp.set("mode", 1.0).unwrap();
     assert_eq!(cp.mode, ControllerMode::Pid);
-    assert!(cp.set(vr(controller::VARIABLES, "mode"), 3.0).is_err());
-    assert!(cp
-        .set(vr(controller::VARIABLES, "anti_windup"), 1.5)
-        .is_err());
+    assert!(cp.set("mode", 3.0).is_err());
+    assert!(cp.set("anti_windup", 1.5).is_err());
     let mut c = Controller::new(cp, 0.0).unwrap();
-    c.set(vr(controller::VARIABLES, "k_p"), 7.0).unwrap();
+    controller_fmu::set(&mut c, vr(&controller_fmu::VARIABLES, "k_p"), 7.0).unwrap();
     assert_eq!(c.params().k_p, 7.0);
     assert!(
-        c.set(vr(controller::VARIABLES, "Ts"), 1e-3).is_err(),
+        controller_fmu::set(&mut c, vr(&controller_fmu::VARIABLES, "Ts"), 1e-3).is_err(),
         "Ts is fixed"
     );
 }

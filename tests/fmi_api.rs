@@ -141,7 +141,7 @@ fn null_pointers_are_errors() {
         assert_eq!(fmi2GetReal(null, &0, 1, &mut x), ERROR);
         fmi2FreeInstance(null);
         let name = c"n";
-        let guid = std::ffi::CString::new(ballscrew::fmi::guid()).unwrap();
+        let guid = std::ffi::CString::new(ballscrew::fmus::guid()).unwrap();
         assert!(fmi2Instantiate(
             name.as_ptr(),
             1,
@@ -221,10 +221,10 @@ fn wrong_guid_and_model_exchange_are_refused() {
     assert!(
         messages
             .iter()
-            .any(|m| m.contains("does not match") && m.contains(ballscrew::fmi::guid())),
+            .any(|m| m.contains("does not match") && m.contains(ballscrew::fmus::guid())),
         "{messages:?}"
     );
-    let (c, log) = instantiate(ballscrew::fmi::guid(), fmi2ModelExchange);
+    let (c, log) = instantiate(ballscrew::fmus::guid(), fmi2ModelExchange);
     assert!(c.is_null());
     assert!(log
         .0
@@ -594,7 +594,8 @@ fn initialization_mode_reads_follow_the_parameters() {
         "softer contact, lower frequency: {f1} -> {f2}"
     );
     // A model that cannot be built is reported with its one-line reason, and can be fixed.
-    assert_eq!(fmu.set_real("F_preload", 1e12), OK);
+    // Zero preload under gravity has no stable equilibrium.
+    assert_eq!(fmu.set_real("F_preload", 0.0), OK);
     assert_eq!(fmu.exit(), ERROR);
     assert!(
         fmu.logged(&["fmi2ExitInitializationMode: cannot build the model"]),
@@ -604,6 +605,9 @@ fn initialization_mode_reads_follow_the_parameters() {
     assert_eq!(fmu.set_real("F_preload", 1690.0), OK);
     assert_eq!(fmu.exit(), OK);
     assert_eq!(fmu.real("f_nat_5"), f2);
+    // Outside the declared range: refused at set time, naming the range, nothing changed.
+    assert_eq!(fmu.set_real("F_preload", 1e12), ERROR);
+    assert_eq!(fmu.real("F_preload"), 1690.0);
 }
 
 #[test]

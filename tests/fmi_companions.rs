@@ -4,11 +4,11 @@
 
 mod common;
 
-use ballscrew::companions::{controller, shaker};
 use ballscrew::fmi::export::*;
 use ballscrew::fmi::types::*;
 use ballscrew::fmi::variables::find_by_name;
-use ballscrew::fmi::{model, model_description_xml_for, MODELS};
+use ballscrew::fmus::{controller, shaker};
+use ballscrew::fmus::{model, model_description_xml_for, MODELS};
 use common::{instantiate, Log, ERROR, OK};
 use std::ptr;
 
@@ -19,11 +19,11 @@ struct Companion {
 }
 
 fn shaker_vr(name: &str) -> u32 {
-    find_by_name(shaker::VARIABLES, name).unwrap().vr
+    find_by_name(&shaker::VARIABLES, name).unwrap().vr
 }
 
 fn controller_vr(name: &str) -> u32 {
-    find_by_name(controller::VARIABLES, name).unwrap().vr
+    find_by_name(&controller::VARIABLES, name).unwrap().vr
 }
 
 impl Companion {
@@ -145,8 +145,8 @@ fn committed_model_descriptions_are_the_generated_ones() {
         let committed =
             std::fs::read_to_string(&path).unwrap_or_else(|_| panic!("{path} is committed"));
         assert!(
-            committed == (e.model_description)(),
-            "{path} differs from the generated one: run `cargo xtask fmu --all` and commit it"
+            committed == ballscrew::fmi::xml::without_commit(&(e.model_description)()),
+            "{path} differs from the generated one: run `cargo xtask fmu --update-descriptions` and commit it"
         );
     }
 }

@@ -2,9 +2,10 @@
 //! modelDescription/BallScrew.xml.
 
 use ballscrew::fmi::variables::{Causality, Initial, Kind, Variability};
-use ballscrew::model::fmu::{by_name, UNITS, VARIABLES};
+use ballscrew::fmus::ballscrew::{by_name, UNITS, VARIABLES};
 
-use ballscrew::fmi::{documentation_html, fnv1a_128, guid, model_description_xml};
+use ballscrew::fmi::fnv1a_128;
+use ballscrew::fmus::{documentation_html, guid, model_description_xml};
 use ballscrew::model::{Params, START_NAMES};
 
 #[test]
@@ -16,9 +17,9 @@ fn committed_model_description_is_the_generated_one() {
     let committed =
         std::fs::read_to_string(path).expect("modelDescription/BallScrew.xml is committed");
     assert!(
-        committed == model_description_xml(),
-        "modelDescription/BallScrew.xml differs from ballscrew::fmi::model_description_xml(): \
-         run `cargo xtask fmu` and commit the file"
+        committed == ballscrew::fmi::xml::without_commit(&model_description_xml()),
+        "modelDescription/BallScrew.xml differs from ballscrew::fmus::model_description_xml(): \
+         run `cargo xtask fmu --update-descriptions` and commit the file"
     );
 }
 
@@ -157,7 +158,7 @@ fn every_params_field_has_a_variable() {
         }
     }
     fields.push(body[start..].trim().split(':').next().unwrap().to_string());
-    assert_eq!(fields.len(), 34, "{fields:?}");
+    assert_eq!(fields.len(), 43, "{fields:?}");
     for f in &fields {
         if f == "start" {
             START_NAMES
@@ -172,7 +173,9 @@ fn every_params_field_has_a_variable() {
         .iter()
         .filter(|v| v.causality == Causality::Parameter)
         .count();
-    assert_eq!(parameters, fields.len() - 1 + START_NAMES.len());
+    assert_eq!(parameters, fields.len());
+    assert!(START_NAMES.iter().all(|n| fields.iter().any(|f| f == n)));
+    assert_eq!(Params::DECLS.len(), fields.len(), "one declaration per field");
 }
 
 #[test]
@@ -267,7 +270,7 @@ fn guid_is_a_stable_hash_of_the_table() {
     // FNV-1a 128 reference values.
     assert_eq!(fnv1a_128(b""), 0x6c62272e07bb014262b821756295c58d);
     assert_eq!(fnv1a_128(b"a"), 0xd228cb696f1a8caf78912b704e4a8964);
-    let table = ballscrew::fmi::canonical_table();
+    let table = ballscrew::fmus::canonical_table();
     assert_eq!(
         format!("{:032x}", fnv1a_128(table.as_bytes())),
         g.replace(['{', '}', '-'], "")

@@ -155,8 +155,10 @@ fn energy_is_conserved_without_damping_and_excitation() {
     p.start_at_equilibrium = false;
     let m0 = model(p.clone());
     let q = off_equilibrium_coords(&m0);
-    p.start[..5].copy_from_slice(&q);
-    p.start[7] = 1e-4; // v_z (m/s)
+    let mut start = p.start();
+    start[..5].copy_from_slice(&q);
+    start[7] = 1e-4; // v_z (m/s)
+    p.set_start(&start);
     let m = model(p);
     let mut sim = Simulation::new(m.clone(), 0.0);
     let e0 = m.energy(sim.state());
@@ -427,7 +429,7 @@ fn every_invalid_parameter_is_refused_with_its_name() {
         ("zeta_a", |p| p.zeta_a = -0.01),
         ("g", |p| p.g = f64::INFINITY),
         ("exc_F0", |p| p.exc_F0 = f64::NAN),
-        ("x_start", |p| p.start[0] = f64::NAN),
+        ("x_start", |p| p.x_start = f64::NAN),
         ("step_size", |p| p.step_size = 0.0),
         ("max_step", |p| p.max_step = -1.0),
         ("rel_tol", |p| p.rel_tol = 0.0),

@@ -1,9 +1,9 @@
 //! Sets any MODEL.md parameter of [`Params`] by its contract name from text (`--set NAME=VALUE`)
-//! or from a number (a sweep), through the FMU's variable table, so the command and the FMU
-//! accept exactly the same names.
+//! or from a number (a sweep), through the parameter declarations ([`Params::DECLS`]), the
+//! same list the FMU's parameter rows are generated from, so the command and the FMU accept
+//! exactly the same names.
 
-use crate::fmi::variables::{Access, Causality};
-use crate::model::fmu::{self, Out};
+use crate::model::decl::{self, ParamAccess};
 use crate::model::Params;
 use thiserror::Error;
 
@@ -31,7 +31,7 @@ pub enum SetError {
         /// The value given.
         value: f64,
         /// What was expected, in words.
-        expected: &'static str,
+        expected: String,
     },
 }
 
@@ -46,44 +46,44 @@ pub enum Kind {
     Boolean,
 }
 
-/// The FMU's variable table is the one list of parameter names; only parameters are settable
-/// here (not inputs, outputs or calculated parameters).
-fn parameter(name: &str) -> Option<&'static Access<Params, Out>> {
-    fmu::by_name(name)
-        .filter(|v| v.causality == Causality::Parameter)
-        .map(|v| &v.access)
+/// The declarations are the one list of parameter names.
+fn parameter(name: &str) -> Option<&'static ParamAccess<Params>> {
+    decl::find(Params::DECLS, name).map(|d| &d.access)
 }
 
 /// The kind of parameter `name`, or `None` if there is none by that name.
 pub fn kind(name: &str) -> Option<Kind> {
-    match parameter(name)? {
-        Access::Real(..) => Some(Kind::Real),
-        Access::Integer(..) => Some(Kind::Integer),
-        Access::Boolean(..) => Some(Kind::Boolean),
-        _ => None,
-    }
+    Some(match parameter(name)? {
+        ParamAccess::Real(..) => Kind::Real,
+        ParamAccess::Integer(..) => Kind::Integer,
+        ParamAccess::Boolean(..) => Kind::Boolean,
+    })
 }
 
 /// Sets parameter `name` to the number `value`. Integer parameters need an integral value,
 /// the boolean takes 0 or 1. Range checks are left to [`Params::validate`].
 pub fn set_value(p: &mut Params, name: &str, value: f64) -> Result<(), SetError> {
-    let not = |expected| SetError::NotAllowed {
+    let not = |expected: &str| SetError::NotAllowed {
         name: name.to_string(),
         value,
-        expected,
+        expected: expected.to_string(),
     };
     match parameter(name) {
-        Some(Access::Real(_, set)) => {
+        Some(ParamAccess::Real(_, set)) => {
             set(p, value);
             Ok(())
         }
-        Some(Access::Integer(_, set)) => {
+        Some(ParamAccess::Integer(_, set)) => {
             if value.fract() != 0.0 || !value.is_finite() || value.abs() > i32::MAX as f64 {
                 return Err(not("an integer"));
             }
-            set(p, value as i32).map_err(|e| not(e.allowed))
+            set(p, value as i32).map_err(|e| SetError::NotAllowed {
+                name: name.to_string(),
+                value,
+                expected: e.allowed.into_owned(),
+            })
         }
-        Some(Access::Boolean(_, set)) => {
+        Some(ParamAccess::Boolean(_, set)) => {
             if value == 0.0 || value == 1.0 {
                 set(p, value == 1.0);
                 Ok(())
@@ -138,12 +138,7 @@ pub fn apply_assignment(p: &mut Params, assignment: &str) -> Result<(), SetError
 
 /// The current value of parameter `name` as a number (integers and booleans as 0/1…).
 pub fn get_value(p: &Params, name: &str) -> Option<f64> {
-    match parameter(name)? {
-        Access::Real(get, _) => Some(get(p)),
-        Access::Integer(get, _) => Some(get(p) as f64),
-        Access::Boolean(get, _) => Some(if get(p) { 1.0 } else { 0.0 }),
-        _ => None,
-    }
+    p.get(name)
 }
 
 #[cfg(test)]
@@ -160,7 +155,7 @@ mod tests {
         set_text(&mut p, "w_y_start", "1e-3").unwrap();
         set_text(&mut p, "ball_layout", "2").unwrap();
         assert_eq!(
-            (p.exc_F0, p.N_balls, p.start_at_equilibrium, p.start[9]),
+            (p.exc_F0, p.N_balls, p.start_at_equilibrium, p.w_y_start),
             (6000.0, 20, false, 1e-3)
         );
         assert_eq!(p.ball_layout, BallLayout::Helical);

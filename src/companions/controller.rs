@@ -32,10 +32,8 @@
 //! sampled length, and out = A ∈ [0, min(u_max, −u_min)] (so the sine itself never clips).
 //! A is therefore constant over every period it is measured in.
 
-use super::{check, find_var, param_get, param_set, samples_before, VarAccessError};
-use crate::fmi::model::{FmuModel, ModelInfo};
-use crate::fmi::state::{Reader, StateError, Writer};
-use crate::fmi::variables::{base, si, variable, Access, Kind, Unit, Value, Variability, Variable};
+use super::{check, samples_before, VarAccessError};
+use crate::model::decl::{check_ranges, find, Change, Code, Range};
 use crate::model::ParamError;
 use crate::solver::SolverError;
 use std::f64::consts::TAU;
@@ -61,22 +59,20 @@ pub enum AntiWindup {
     Clamping,
 }
 
-impl ControllerMode {
-    /// The mode for its code (1 or 2).
-    pub fn from_code(code: i32) -> Result<Self, ParamError> {
+impl Code for ControllerMode {
+    fn from_code(code: i32) -> Result<Self, ParamError> {
         match code {
             1 => Ok(ControllerMode::Pid),
             2 => Ok(ControllerMode::SineAmplitude),
-            _ => Err(ParamError {
-                name: "mode",
-                value: code as f64,
-                allowed: "1 (PID on setpoint) or 2 (sine amplitude)",
-            }),
+            _ => Err(ParamError::new(
+                "mode",
+                code as f64,
+                "1 (PID on setpoint) or 2 (sine amplitude)",
+            )),
         }
     }
 
-    /// Its code.
-    pub fn code(self) -> i32 {
+    fn code(self) -> i32 {
         match self {
             ControllerMode::Pid => 1,
             ControllerMode::SineAmplitude => 2,
@@ -84,23 +80,21 @@ impl ControllerMode {
     }
 }
 
-impl AntiWindup {
-    /// The anti-windup for its code (0, 1 or 2).
-    pub fn from_code(code: i32) -> Result<Self, ParamError> {
+impl Code for AntiWindup {
+    fn from_code(code: i32) -> Result<Self, ParamError> {
         match code {
             0 => Ok(AntiWindup::Off),
             1 => Ok(AntiWindup::BackCalculation),
             2 => Ok(AntiWindup::Clamping),
-            _ => Err(ParamError {
-                name: "anti_windup",
-                value: code as f64,
-                allowed: "0 (off), 1 (back-calculation) or 2 (clamping)",
-            }),
+            _ => Err(ParamError::new(
+                "anti_windup",
+                code as f64,
+                "0 (off), 1 (back-calculation) or 2 (clamping)",
+            )),
         }
     }
 
-    /// Its code.
-    pub fn code(self) -> i32 {
+    fn code(self) -> i32 {
         match self {
             AntiWindup::Off => 0,
             AntiWindup::BackCalculation => 1,
@@ -109,69 +103,31 @@ impl AntiWindup {
     }
 }
 
-/// Parameters of the controller. Field names are the FMI variable names. Defaults: the
-/// sine-amplitude mode tuned for the default shaker on the default ball screw at 100 Hz
-/// (static gain about 33 N/V there): an integral gain that halves the amplitude error every
-/// period, a small proportional part, no derivative.
-#[allow(non_snake_case)]
-#[derive(Clone, Debug, PartialEq)]
-pub struct ControllerParams {
-    /// Mode (Integer), default 2 (sine amplitude).
-    pub mode: ControllerMode,
-    /// Proportional gain (command unit per measurement unit, e.g. V/N), default 0.005.
-    pub k_p: f64,
-    /// Integral gain (command unit per measurement unit and second), default 1.5.
-    pub k_i: f64,
-    /// Derivative gain (command unit · s per measurement unit), default 0.
-    pub k_d: f64,
-    /// Time constant of the derivative's first-order filter (s), default 1e-3.
-    pub T_f: f64,
-    /// Sample time Ts (s), default 1e-4.
-    pub Ts: f64,
-    /// Lower command limit (V), default −10.
-    pub u_min: f64,
-    /// Upper command limit (V), default 10.
-    pub u_max: f64,
-    /// Anti-windup (Integer), default 1 (back-calculation).
-    pub anti_windup: AntiWindup,
-    /// Tracking time constant of the back-calculation (s), default 1e-3.
-    pub T_t: f64,
-    /// Frequency of the reference sine in mode 2 (Hz), default 100.
-    pub f_sine: f64,
-    /// Target amplitude of the measurement in mode 2 (measurement unit, e.g. N), default 50;
-    /// tunable.
-    pub amplitude_target: f64,
-}
-
-impl Default for ControllerParams {
-    fn default() -> Self {
-        ControllerParams {
-            mode: ControllerMode::SineAmplitude,
-            k_p: 0.005,
-            k_i: 1.5,
-            k_d: 0.0,
-            T_f: 1e-3,
-            Ts: 1e-4,
-            u_min: -10.0,
-            u_max: 10.0,
-            anti_windup: AntiWindup::BackCalculation,
-            T_t: 1e-3,
-            f_sine: 100.0,
-            amplitude_target: 50.0,
-        }
-    }
+crate::declare_params! {
+    /// Parameters of the controller. Field names are the FMI variable names. Defaults: the
+    /// sine-amplitude mode tuned for the default shaker on the default ball screw at 100 Hz
+    /// (static gain about 33 N/V there): an integral gain that halves the amplitude error every
+    /// period, a small proportional part, no derivative.
+    pub struct ControllerParams;
+    code mode: ControllerMode = ControllerMode::SineAmplitude, vr 0, "", "", Fixed, Range::closed(1.0, 2.0), "1 = PID on setpoint, 2 = sine amplitude";
+    real k_p: f64 = 0.005, vr 1, "", "", Tunable, Range::closed(-1e12, 1e12), "proportional gain (e.g. V/N)";
+    real k_i: f64 = 1.5, vr 2, "", "", Tunable, Range::closed(-1e12, 1e12), "integral gain (e.g. V/(N.s))";
+    real k_d: f64 = 0.0, vr 3, "", "", Tunable, Range::closed(-1e12, 1e12), "derivative gain (e.g. V.s/N)";
+    real T_f: f64 = 1e-3, vr 4, "s", "", Fixed, Range::closed(0.0, 1e6), "derivative filter time constant";
+    real Ts: f64 = 1e-4, vr 5, "s", "", Fixed, Range::closed(1e-9, 1e6), "sample time";
+    real u_min: f64 = -10.0, vr 6, "V", "", Fixed, Range::closed(-1e9, 1e9), "lower command limit";
+    real u_max: f64 = 10.0, vr 7, "V", "", Fixed, Range::closed(-1e9, 1e9), "upper command limit";
+    code anti_windup: AntiWindup = AntiWindup::BackCalculation, vr 8, "", "", Fixed, Range::closed(0.0, 2.0), "0 = off, 1 = back-calculation, 2 = clamping";
+    real T_t: f64 = 1e-3, vr 9, "s", "", Fixed, Range::left_open(0.0, 1e6), "back-calculation tracking time constant";
+    real f_sine: f64 = 100.0, vr 10, "Hz", "", Fixed, Range::closed(0.0, 1e9), "reference sine frequency (mode 2)";
+    real amplitude_target: f64 = 50.0, vr 11, "", "", Tunable, Range::closed(-1e12, 1e12), "target amplitude of the measurement (mode 2, e.g. N)";
 }
 
 impl ControllerParams {
-    /// Checks every parameter; the first invalid one is returned.
+    /// Checks every parameter against its declared range, then the rules that tie several
+    /// together; the first invalid one is returned.
     pub fn validate(&self) -> Result<(), ParamError> {
-        for (name, v) in [("k_p", self.k_p), ("k_i", self.k_i), ("k_d", self.k_d)] {
-            check(name, v, true, "finite")?;
-        }
-        check("T_f", self.T_f, self.T_f >= 0.0, "finite and >= 0")?;
-        check("Ts", self.Ts, self.Ts > 0.0, "finite and > 0")?;
-        check("T_t", self.T_t, self.T_t > 0.0, "finite and > 0")?;
-        check("u_min", self.u_min, true, "finite")?;
+        check_ranges(Self::DECLS, self)?;
         check(
             "u_max",
             self.u_max,
@@ -201,22 +157,6 @@ impl ControllerParams {
             )?;
         }
         Ok(())
-    }
-
-    /// The parameter with value reference `vr`, if it is one (Integer codes as f64).
-    pub fn get(&self, vr: u32) -> Option<f64> {
-        param_get(find_var(VARIABLES, vr)?, self)
-    }
-
-    /// Sets the parameter with value reference `vr` (before initialisation; Integer
-    /// parameters as f64 holding a whole number). Codes are checked now, ranges by
-    /// [`validate`](Self::validate).
-    pub fn set(&mut self, vr: u32, value: f64) -> Result<(), VarAccessError> {
-        param_set(
-            find_var(VARIABLES, vr).ok_or(VarAccessError::Unknown(vr))?,
-            self,
-            value,
-        )
     }
 }
 
@@ -357,14 +297,16 @@ impl Controller {
         &self.params
     }
 
-    /// Sets a tunable parameter (`k_p`, `k_i`, `k_d`, `amplitude_target`) between steps.
-    pub fn set_tunable(&mut self, vr: u32, value: f64) -> Result<(), VarAccessError> {
-        let v = find_var(VARIABLES, vr).ok_or(VarAccessError::Unknown(vr))?;
-        if v.variability != Variability::Tunable {
-            return Err(VarAccessError::NotSettable(v.name));
+    /// Sets a tunable parameter (`k_p`, `k_i`, `k_d`, `amplitude_target`) by name between
+    /// steps; on error nothing changes.
+    pub fn set_tunable(&mut self, name: &str, value: f64) -> Result<(), VarAccessError> {
+        let d = find(ControllerParams::DECLS, name)
+            .ok_or_else(|| VarAccessError::Unknown(name.to_string()))?;
+        if d.change != Change::Tunable {
+            return Err(VarAccessError::NotSettable(d.name));
         }
         let mut p = self.params.clone();
-        p.set(vr, value)?;
+        d.set_f64(&mut p, value)?;
         p.validate()?;
         self.params = p;
         Ok(())
@@ -394,6 +336,11 @@ impl Controller {
         self.snap.inputs[j] = self.input_at(j, self.snap.time);
         self.snap.input_rates[j] = rate;
         self.snap.input_times[j] = self.snap.time;
+    }
+
+    /// An input extrapolated to the current time.
+    pub fn input_now(&self, input: ControllerInput) -> f64 {
+        self.input_at(input as usize, self.snap.time)
     }
 
     fn input_at(&self, j: usize, t: f64) -> f64 {
@@ -530,43 +477,7 @@ impl Controller {
             ControllerOut::AmplitudeCommand => self.amplitude_command(),
         }
     }
-
-    /// Any variable by value reference: parameters, inputs, outputs.
-    pub fn value(&self, vr: u32) -> Option<f64> {
-        let var = find_var(VARIABLES, vr)?;
-        if let Some(v) = param_get(var, &self.params) {
-            return Some(v);
-        }
-        Some(match var.access {
-            Access::Input(j) => self.input_at(j, self.snap.time),
-            Access::Output(_, o) => self.output_value(o),
-            _ => return None,
-        })
-    }
-
-    /// Sets an input or a tunable parameter by value reference. NaN and infinite values are
-    /// refused, leaving everything unchanged.
-    pub fn set(&mut self, vr: u32, value: f64) -> Result<(), VarAccessError> {
-        let v = find_var(VARIABLES, vr).ok_or(VarAccessError::Unknown(vr))?;
-        check(v.name, value, true, "finite")?;
-        match v.access {
-            Access::Input(j) => self.set_input(INPUTS[j], value),
-            _ => self.set_tunable(vr, value)?,
-        }
-        Ok(())
-    }
-
-    /// The input for `fmi2SetRealInputDerivatives` by value reference.
-    pub fn input_of(vr: u32) -> Option<ControllerInput> {
-        match find_var(VARIABLES, vr)?.access {
-            Access::Input(j) => Some(INPUTS[j]),
-            _ => None,
-        }
-    }
 }
-
-/// The inputs in table order (`Access::Input(j)` is `INPUTS[j]`).
-const INPUTS: [ControllerInput; 2] = [ControllerInput::Setpoint, ControllerInput::Measurement];
 
 /// An output of the controller.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -577,208 +488,4 @@ pub enum ControllerOut {
     AmplitudeMeasured,
     /// The reference sine's amplitude.
     AmplitudeCommand,
-}
-
-/// A row of the controller's table.
-pub type ControllerVar = Variable<ControllerParams, ControllerOut>;
-
-use crate::fmi::variables::Causality::{Input as In, Output as Out, Parameter as Par};
-use crate::fmi::variables::Variability::{
-    Continuous as Cont, Discrete as Disc, Fixed, Tunable as Tun,
-};
-
-/// A Real parameter stored in the `ControllerParams` field of the same name.
-macro_rules! real {
-    ($field:ident, $vr:expr, $var:expr, $unit:expr, $desc:expr) => {
-        variable(
-            stringify!($field),
-            $vr,
-            Par,
-            $var,
-            $unit,
-            None,
-            $desc,
-            Access::Real(
-                |p: &ControllerParams| p.$field,
-                |p: &mut ControllerParams, v| p.$field = v,
-            ),
-        )
-    };
-}
-
-/// The controller's FMI variables: the single source of truth for names, value references,
-/// causality, start values (= [`ControllerParams::default`]), units and descriptions.
-#[rustfmt::skip]
-pub const VARIABLES: &[ControllerVar] = &[
-    variable("mode", 0, Par, Fixed, None, None, "1 = PID on setpoint, 2 = sine amplitude",
-        Access::Integer(|p: &ControllerParams| p.mode.code(), |p, v| { p.mode = ControllerMode::from_code(v)?; Ok(()) })),
-    real!(k_p, 1, Tun, None, "proportional gain (e.g. V/N)"),
-    real!(k_i, 2, Tun, None, "integral gain (e.g. V/(N.s))"),
-    real!(k_d, 3, Tun, None, "derivative gain (e.g. V.s/N)"),
-    real!(T_f, 4, Fixed, Some("s"), "derivative filter time constant"),
-    real!(Ts, 5, Fixed, Some("s"), "sample time"),
-    real!(u_min, 6, Fixed, Some("V"), "lower command limit"),
-    real!(u_max, 7, Fixed, Some("V"), "upper command limit"),
-    variable("anti_windup", 8, Par, Fixed, None, None, "0 = off, 1 = back-calculation, 2 = clamping",
-        Access::Integer(|p: &ControllerParams| p.anti_windup.code(), |p, v| { p.anti_windup = AntiWindup::from_code(v)?; Ok(()) })),
-    real!(T_t, 9, Fixed, Some("s"), "back-calculation tracking time constant"),
-    real!(f_sine, 10, Fixed, Some("Hz"), "reference sine frequency (mode 2)"),
-    real!(amplitude_target, 11, Tun, None, "target amplitude of the measurement (mode 2, e.g. N)"),
-    variable("setpoint", 20, In, Cont, None, None, "setpoint (mode 1, measurement unit)", Access::Input(0)),
-    variable("measurement", 21, In, Cont, None, None, "measured signal (e.g. force, N)", Access::Input(1)),
-    variable("u", 30, Out, Disc, Some("V"), None, "command, held between samples", Access::Output(Kind::Real, ControllerOut::U)),
-    variable("amplitude_measured", 31, Out, Disc, None, None, "measured amplitude over the last reference period (mode 2)",
-        Access::Output(Kind::Real, ControllerOut::AmplitudeMeasured)),
-    variable("amplitude_command", 32, Out, Disc, Some("V"), None, "amplitude of the reference sine (mode 2)",
-        Access::Output(Kind::Real, ControllerOut::AmplitudeCommand)),
-];
-
-/// Every unit of the controller's variables.
-pub const UNITS: &[Unit] = &[
-    si::S,
-    si::V,
-    Unit {
-        name: "Hz",
-        base: base(0, 0, -1, 0, 0),
-        display: &[],
-    },
-];
-
-const DOCUMENTATION: &str = r#"<h2>Model</h2>
-<p>A discrete controller with a fixed sample time <code>Ts</code>: samples at t_k = t0 + k Ts (k counted from the start
-time, so time never drifts), the output held in between (zero-order hold). A sample reads the inputs as set at or
-before t_k, so no output depends directly on an input.</p>
-<p>PID law at each update with error e over dt (both modes):</p>
-<pre>P = k_p e
-D = (T_f D_prev + k_d (e &minus; e_prev)) / (T_f + dt)          filtered derivative, no kick at the first update
-v = P + I + D,  out = clamp(v, lo, hi)
-I += k_i dt e                                        anti_windup = 0
-I += k_i dt e + min(dt/T_t, 1) (out &minus; v)              anti_windup = 1 (back-calculation)
-I += k_i dt e unless saturated and e pushes further  anti_windup = 2 (clamping)</pre>
-<p><code>mode</code> = 1: e = setpoint &minus; measurement at every sample, out = u in [u_min, u_max].</p>
-<p><code>mode</code> = 2 (sine amplitude, for force-controlled sine tests): u_k = A sin(2&pi; f_sine (t_k &minus; t0)). Over each whole
-period of the reference the controller fits y &asymp; a sin + b cos + c to the measurement samples (the three-parameter
-sine fit of IEEE Std 1057); <code>amplitude_measured</code> = &radic;(a&sup2; + b&sup2;). At the first sample of the next period the
-PID law runs once with e = amplitude_target &minus; amplitude_measured, dt = the period, and out = A in
-[0, min(u_max, &minus;u_min)].</p>
-
-<h2>Co-simulation behaviour</h2>
-<ul>
-<li>A step may contain several samples or none; the result does not depend on how the run is cut into steps.</li>
-<li>Tunable during the run: <code>k_p</code>, <code>k_i</code>, <code>k_d</code>, <code>amplitude_target</code>.</li>
-<li>Output derivatives are not provided (the outputs are piecewise constant; maxOutputDerivativeOrder = 0).</li>
-<li>The FMU state can be saved, restored and serialized.</li>
-</ul>
-
-"#;
-
-impl FmuModel for Controller {
-    type Params = ControllerParams;
-    type Output = ControllerOut;
-
-    const INFO: ModelInfo = ModelInfo {
-        identifier: "Controller",
-        description: "Discrete PID controller with anti-windup and output limits, and a sine-amplitude mode for force-controlled sine tests",
-        summary: "Discrete PID controller with anti-windup, output limits and a sine-amplitude mode",
-        units: UNITS,
-        default_experiment: [0.0, 0.1, 1e-4],
-        max_output_derivative_order: 0,
-        warnings: "warnings (none are issued by this model)",
-        limits: &[],
-        documentation: DOCUMENTATION,
-    };
-    const N_INPUTS: usize = 2;
-
-    fn variables() -> &'static [ControllerVar] {
-        VARIABLES
-    }
-
-    fn validate(params: &ControllerParams) -> Result<(), ParamError> {
-        params.validate()
-    }
-
-    fn instantiate(params: &ControllerParams, t_start: f64) -> Result<Self, String> {
-        Controller::new(params.clone(), t_start).map_err(|e| e.to_string())
-    }
-
-    fn time(&self) -> f64 {
-        Controller::time(self)
-    }
-
-    fn set_input(&mut self, i: usize, value: f64) {
-        Controller::set_input(self, INPUTS[i], value)
-    }
-
-    fn set_input_rate(&mut self, i: usize, rate: f64) {
-        Controller::set_input_rate(self, INPUTS[i], rate)
-    }
-
-    fn do_step(&mut self, t_end: f64) -> Result<(), SolverError> {
-        self.advance(t_end)
-    }
-
-    fn output(&mut self, o: ControllerOut) -> Value {
-        Value::Real(self.output_value(o))
-    }
-
-    fn output_derivative(&mut self, _o: ControllerOut) -> Option<f64> {
-        None
-    }
-
-    fn set_tunables(&mut self, params: &ControllerParams) -> Result<(), ParamError> {
-        self.retune(params)
-    }
-
-    fn limit_exceeded(&mut self, _p: &ControllerParams, _k: usize) -> Option<String> {
-        None
-    }
-
-    fn write_run(&self, w: &mut Writer) {
-        let s = &self.snap;
-        w.f64(s.time);
-        w.f64(s.t0);
-        w.u64(s.next_sample);
-        w.f64(s.u);
-        w.f64(s.integral);
-        w.f64(s.derivative);
-        w.f64(s.e_prev);
-        w.flag(s.has_prev);
-        w.f64(s.amplitude_command);
-        w.f64(s.amplitude_measured);
-        w.u64(s.window_period);
-        w.u64(s.window_start);
-        w.f64s(&s.window.basis);
-        w.f64s(&s.window.data);
-        w.f64s(&s.inputs);
-        w.f64s(&s.input_rates);
-        w.f64s(&s.input_times);
-    }
-
-    fn read_run(params: &ControllerParams, r: &mut Reader) -> Result<Self, StateError> {
-        let snap = ControllerSnapshot {
-            time: r.finite("time")?,
-            t0: r.finite("start time of the sample grid")?,
-            next_sample: r.u64()?,
-            u: r.finite("command")?,
-            integral: r.finite("integral term")?,
-            derivative: r.finite("derivative term")?,
-            e_prev: r.finite("previous error")?,
-            has_prev: r.flag("previous error")?,
-            amplitude_command: r.finite("amplitude command")?,
-            amplitude_measured: r.finite("measured amplitude")?,
-            window_period: r.u64()?,
-            window_start: r.u64()?,
-            window: SineFitSums {
-                basis: r.finites("sine fit sums")?,
-                data: r.finites("sine fit sums")?,
-            },
-            inputs: r.finites("input")?,
-            input_rates: r.finites("input derivative")?,
-            input_times: r.finites("input time")?,
-        };
-        let mut c = Controller::new(params.clone(), snap.t0)
-            .map_err(|e| StateError::Content(e.to_string()))?;
-        c.restore(snap);
-        Ok(c)
-    }
 }

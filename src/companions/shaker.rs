@@ -35,10 +35,8 @@
 //! is what makes the coupling weak enough for an explicit co-simulation at 1e-4 s: its
 //! stiffness is 1/500 of the screw's axial contact stiffness.
 
-use super::{check, find_var, param_get, param_set, VarAccessError};
-use crate::fmi::model::{FmuModel, ModelInfo};
-use crate::fmi::state::{Reader, StateError, Writer};
-use crate::fmi::variables::{base, si, variable, Access, Kind, Unit, Value, Variable};
+use super::check;
+use crate::model::decl::{check_ranges, Range};
 use crate::model::ParamError;
 use crate::solver::{OdeSystem, Rk4, SolverError};
 use std::f64::consts::TAU;
@@ -46,62 +44,24 @@ use std::f64::consts::TAU;
 /// Number of states: coil current i, armature displacement x_a and velocity v_a.
 pub const N_SHAKER: usize = 3;
 
-/// Parameters of the shaker. Field names are the FMI variable names.
-#[allow(non_snake_case)]
-#[derive(Clone, Debug, PartialEq)]
-pub struct ShakerParams {
-    /// Force constant Bl (N/A, equally V·s/m for the back-EMF), default 13.
-    pub Bl: f64,
-    /// Coil resistance (Ω), default 0.6.
-    pub R: f64,
-    /// Coil inductance (H), default 3e-4.
-    pub L: f64,
-    /// Moving mass of the armature with table and force sensor (kg), default 1.2.
-    pub m_a: f64,
-    /// Suspension resonance of the free armature, sqrt(k_susp/m_a)/2π (Hz), default 20.
-    pub f_susp: f64,
-    /// Mechanical damping ratio of the suspension (1), default 0.1.
-    pub zeta_susp: f64,
-    /// Axial stiffness of stinger and force sensor in series (N/m), default 1e6.
-    pub k_stinger: f64,
-    /// Damping of stinger and force sensor (N·s/m), default 10.
-    pub c_stinger: f64,
-    /// Screw position at which the stinger is unstretched (m), default 0.
-    pub z_ref: f64,
-    /// Rated coil current, a warning limit (A), default 30.
-    pub i_max: f64,
-    /// Armature stroke limit, a warning limit (m), default 7.5e-3.
-    pub x_max: f64,
-    /// RK4 step (s), default 1e-5; the largest step ≤ this dividing the communication step.
-    pub step_size: f64,
-    /// Initial coil current (A), default 0.
-    pub i_start: f64,
-    /// Initial armature displacement (m), default 0.
-    pub x_a_start: f64,
-    /// Initial armature velocity (m/s), default 0.
-    pub v_a_start: f64,
-}
-
-impl Default for ShakerParams {
-    fn default() -> Self {
-        ShakerParams {
-            Bl: 13.0,
-            R: 0.6,
-            L: 3e-4,
-            m_a: 1.2,
-            f_susp: 20.0,
-            zeta_susp: 0.1,
-            k_stinger: 1e6,
-            c_stinger: 10.0,
-            z_ref: 0.0,
-            i_max: 30.0,
-            x_max: 7.5e-3,
-            step_size: 1e-5,
-            i_start: 0.0,
-            x_a_start: 0.0,
-            v_a_start: 0.0,
-        }
-    }
+crate::declare_params! {
+    /// Parameters of the shaker. Field names are the FMI variable names.
+    pub struct ShakerParams;
+    real Bl: f64 = 13.0, vr 0, "N/A", "", Fixed, Range::left_open(0.0, 1e4), "force constant (also the back-EMF constant, V·s/m)";
+    real R: f64 = 0.6, vr 1, "Ohm", "", Fixed, Range::left_open(0.0, 1e4), "coil resistance";
+    real L: f64 = 3e-4, vr 2, "H", "", Fixed, Range::left_open(0.0, 10.0), "coil inductance";
+    real m_a: f64 = 1.2, vr 3, "kg", "", Fixed, Range::left_open(0.0, 1e4), "moving mass: armature, table and force sensor";
+    real f_susp: f64 = 20.0, vr 4, "Hz", "", Fixed, Range::left_open(0.0, 1e5), "suspension resonance of the free armature";
+    real zeta_susp: f64 = 0.1, vr 5, "", "", Fixed, Range::closed(0.0, 100.0), "mechanical damping ratio of the suspension";
+    real k_stinger: f64 = 1e6, vr 6, "N/m", "", Fixed, Range::closed(0.0, 1e12), "axial stiffness of stinger and force sensor";
+    real c_stinger: f64 = 10.0, vr 7, "N.s/m", "", Fixed, Range::closed(0.0, 1e9), "damping of stinger and force sensor";
+    real z_ref: f64 = 0.0, vr 8, "m", "", Fixed, Range::closed(-10.0, 10.0), "screw position at which the stinger is unstretched";
+    real i_max: f64 = 30.0, vr 9, "A", "", Fixed, Range::left_open(0.0, 1e5), "rated coil current (warning limit)";
+    real x_max: f64 = 7.5e-3, vr 10, "m", "", Fixed, Range::left_open(0.0, 10.0), "armature stroke limit (warning limit)";
+    real step_size: f64 = 1e-5, vr 11, "s", "", Fixed, Range::closed(1e-9, 1.0), "RK4 step inside a communication step";
+    real i_start: f64 = 0.0, vr 12, "A", "", Fixed, Range::closed(-1e5, 1e5), "initial coil current";
+    real x_a_start: f64 = 0.0, vr 13, "m", "", Fixed, Range::closed(-10.0, 10.0), "initial armature displacement";
+    real v_a_start: f64 = 0.0, vr 14, "m/s", "", Fixed, Range::closed(-1e3, 1e3), "initial armature velocity";
 }
 
 /// Quantities computed from the parameters (FMI calculated parameters).
@@ -119,35 +79,10 @@ pub struct ShakerDerived {
 }
 
 impl ShakerParams {
-    /// Checks every parameter; the first invalid one is returned.
+    /// Checks every parameter against its declared range, then the step against the
+    /// fastest rate; the first invalid one is returned.
     pub fn validate(&self) -> Result<(), ParamError> {
-        for (name, v) in [
-            ("Bl", self.Bl),
-            ("R", self.R),
-            ("L", self.L),
-            ("m_a", self.m_a),
-            ("f_susp", self.f_susp),
-            ("i_max", self.i_max),
-            ("x_max", self.x_max),
-            ("step_size", self.step_size),
-        ] {
-            check(name, v, v > 0.0, "finite and > 0")?;
-        }
-        for (name, v) in [
-            ("zeta_susp", self.zeta_susp),
-            ("k_stinger", self.k_stinger),
-            ("c_stinger", self.c_stinger),
-        ] {
-            check(name, v, v >= 0.0, "finite and >= 0")?;
-        }
-        for (name, v) in [
-            ("z_ref", self.z_ref),
-            ("i_start", self.i_start),
-            ("x_a_start", self.x_a_start),
-            ("v_a_start", self.v_a_start),
-        ] {
-            check(name, v, true, "finite")?;
-        }
+        check_ranges(Self::DECLS, self)?;
         // RK4 is explicit: keep |λ|·h well inside its stability region (|λh| < 2.78) for the
         // fastest rate of the held-screw system, so a bad parameter set fails here and not as
         // a blow-up in the middle of a co-simulation.
@@ -173,21 +108,6 @@ impl ShakerParams {
             tau_e: self.L / self.R,
             f_loaded: ((k_susp + self.k_stinger) / self.m_a).sqrt() / TAU,
         }
-    }
-
-    /// The parameter with value reference `vr`, if it is one.
-    pub fn get(&self, vr: u32) -> Option<f64> {
-        param_get(find_var(VARIABLES, vr)?, self)
-    }
-
-    /// Sets the parameter with value reference `vr` (before initialisation). The value is
-    /// checked as a whole by [`validate`](Self::validate) later, apart from finiteness now.
-    pub fn set(&mut self, vr: u32, value: f64) -> Result<(), VarAccessError> {
-        param_set(
-            find_var(VARIABLES, vr).ok_or(VarAccessError::Unknown(vr))?,
-            self,
-            value,
-        )
     }
 }
 
@@ -411,19 +331,6 @@ impl Shaker {
         self.snap = snap;
     }
 
-    /// Any variable by value reference: parameters, calculated parameters, inputs, outputs.
-    pub fn value(&self, vr: u32) -> Option<f64> {
-        let var = find_var(VARIABLES, vr)?;
-        if let Some(v) = param_get(var, &self.params) {
-            return Some(v);
-        }
-        Some(match var.access {
-            Access::Input(j) => self.input_now(INPUTS[j]),
-            Access::Output(_, o) => self.output_value(o),
-            _ => return None,
-        })
-    }
-
     /// An output or calculated parameter.
     pub fn output_value(&self, o: ShakerOut) -> f64 {
         let d = &self.derived;
@@ -466,30 +373,7 @@ impl Shaker {
             _ => return None,
         })
     }
-
-    /// Sets an input by value reference (the shaker has no tunable parameters). NaN and
-    /// infinite values are refused, leaving the input unchanged.
-    pub fn set(&mut self, vr: u32, value: f64) -> Result<(), VarAccessError> {
-        let v = find_var(VARIABLES, vr).ok_or(VarAccessError::Unknown(vr))?;
-        let Access::Input(j) = v.access else {
-            return Err(VarAccessError::NotSettable(v.name));
-        };
-        check(v.name, value, true, "finite")?;
-        self.set_input(INPUTS[j], value);
-        Ok(())
-    }
-
-    /// The input for `fmi2SetRealInputDerivatives` by value reference.
-    pub fn input_of(vr: u32) -> Option<ShakerInput> {
-        match find_var(VARIABLES, vr)?.access {
-            Access::Input(j) => Some(INPUTS[j]),
-            _ => None,
-        }
-    }
 }
-
-/// The inputs in table order (`Access::Input(j)` is `INPUTS[j]`).
-const INPUTS: [ShakerInput; 3] = [ShakerInput::U, ShakerInput::ZLoad, ShakerInput::VLoad];
 
 /// An output or calculated parameter of the shaker.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -512,303 +396,4 @@ pub enum ShakerOut {
     F,
     /// Electrical power (W).
     PEl,
-}
-
-/// A row of the shaker's table.
-pub type ShakerVar = Variable<ShakerParams, ShakerOut>;
-
-use crate::fmi::variables::Causality::{CalculatedParameter, Input, Output, Parameter};
-use crate::fmi::variables::Variability::{Continuous, Fixed};
-
-/// A fixed Real parameter stored in the `ShakerParams` field of the same name.
-macro_rules! param {
-    ($field:ident, $vr:expr, $unit:expr, $desc:expr) => {
-        variable(
-            stringify!($field),
-            $vr,
-            Parameter,
-            Fixed,
-            $unit,
-            None,
-            $desc,
-            Access::Real(
-                |p: &ShakerParams| p.$field,
-                |p: &mut ShakerParams, v| p.$field = v,
-            ),
-        )
-    };
-}
-
-const fn calculated(
-    name: &'static str,
-    vr: u32,
-    unit: &'static str,
-    description: &'static str,
-    o: ShakerOut,
-) -> ShakerVar {
-    variable(
-        name,
-        vr,
-        CalculatedParameter,
-        Fixed,
-        Some(unit),
-        None,
-        description,
-        Access::Output(Kind::Real, o),
-    )
-}
-
-const fn input(
-    name: &'static str,
-    vr: u32,
-    unit: &'static str,
-    description: &'static str,
-    j: usize,
-) -> ShakerVar {
-    variable(
-        name,
-        vr,
-        Input,
-        Continuous,
-        Some(unit),
-        None,
-        description,
-        Access::Input(j),
-    )
-}
-
-const fn output(
-    name: &'static str,
-    vr: u32,
-    unit: &'static str,
-    description: &'static str,
-    o: ShakerOut,
-) -> ShakerVar {
-    variable(
-        name,
-        vr,
-        Output,
-        Continuous,
-        Some(unit),
-        None,
-        description,
-        Access::Output(Kind::Real, o),
-    )
-}
-
-/// The shaker's FMI variables: the single source of truth for names, value references,
-/// causality, start values (= [`ShakerParams::default`]), units and descriptions.
-#[rustfmt::skip]
-pub const VARIABLES: &[ShakerVar] = &[
-    param!(Bl, 0, Some("N/A"), "force constant (also the back-EMF constant, V·s/m)"),
-    param!(R, 1, Some("Ohm"), "coil resistance"),
-    param!(L, 2, Some("H"), "coil inductance"),
-    param!(m_a, 3, Some("kg"), "moving mass: armature, table and force sensor"),
-    param!(f_susp, 4, Some("Hz"), "suspension resonance of the free armature"),
-    param!(zeta_susp, 5, None, "mechanical damping ratio of the suspension"),
-    param!(k_stinger, 6, Some("N/m"), "axial stiffness of stinger and force sensor"),
-    param!(c_stinger, 7, Some("N.s/m"), "damping of stinger and force sensor"),
-    param!(z_ref, 8, Some("m"), "screw position at which the stinger is unstretched"),
-    param!(i_max, 9, Some("A"), "rated coil current (warning limit)"),
-    param!(x_max, 10, Some("m"), "armature stroke limit (warning limit)"),
-    param!(step_size, 11, Some("s"), "RK4 step inside a communication step"),
-    param!(i_start, 12, Some("A"), "initial coil current"),
-    param!(x_a_start, 13, Some("m"), "initial armature displacement"),
-    param!(v_a_start, 14, Some("m/s"), "initial armature velocity"),
-    calculated("k_susp", 20, "N/m", "suspension stiffness m_a·(2π·f_susp)²", ShakerOut::KSusp),
-    calculated("c_susp", 21, "N.s/m", "suspension damping 2·zeta_susp·sqrt(k_susp·m_a)", ShakerOut::CSusp),
-    calculated("tau_e", 22, "s", "electrical time constant L/R", ShakerOut::TauE),
-    calculated("f_loaded", 23, "Hz", "armature resonance on suspension and stinger, screw held", ShakerOut::FLoaded),
-    input("u", 30, "V", "coil voltage (amplifier output)", 0),
-    input("z_load", 31, "m", "axial position of the screw (ball screw output z)", 1),
-    input("v_load", 32, "m/s", "axial velocity of the screw (ball screw output v_z)", 2),
-    output("i", 40, "A", "coil current", ShakerOut::I),
-    output("x_a", 41, "m", "armature displacement", ShakerOut::XA),
-    output("v_a", 42, "m/s", "armature velocity", ShakerOut::VA),
-    output("F", 43, "N", "force on the screw along +z (force sensor reading)", ShakerOut::F),
-    output("P_el", 44, "W", "electrical power into the coil u·i", ShakerOut::PEl),
-];
-
-/// Every unit of the shaker's variables.
-pub const UNITS: &[Unit] = &[
-    Unit {
-        name: "N/A",
-        base: base(1, 1, -2, -1, 0),
-        display: &[],
-    },
-    Unit {
-        name: "Ohm",
-        base: base(1, 2, -3, -2, 0),
-        display: &[],
-    },
-    Unit {
-        name: "H",
-        base: base(1, 2, -2, -2, 0),
-        display: &[("mH", 1e3)],
-    },
-    si::KG,
-    Unit {
-        name: "Hz",
-        base: base(0, 0, -1, 0, 0),
-        display: &[],
-    },
-    Unit {
-        name: "N/m",
-        base: base(1, 0, -2, 0, 0),
-        display: &[],
-    },
-    si::N_S_PER_M,
-    si::M,
-    Unit {
-        name: "A",
-        base: base(0, 0, 0, 1, 0),
-        display: &[],
-    },
-    si::S,
-    si::M_PER_S,
-    si::V,
-    si::N,
-    Unit {
-        name: "W",
-        base: base(1, 2, -3, 0, 0),
-        display: &[],
-    },
-];
-
-const DOCUMENTATION: &str = r#"<h2>Model</h2>
-<p>An electrodynamic exciter (modal shaker) of the 500 N class, as on the paper's rig (Section 4), pushing the
-ball screw along its axis through a stinger and a force sensor. The power amplifier is an ideal voltage source:
-<code>u</code> is the coil voltage.</p>
-<pre>L di/dt       = u &minus; R i &minus; Bl v_a                    (coil: RL circuit with back-EMF)
-m_a dv_a/dt   = Bl i &minus; k_susp x_a &minus; c_susp v_a &minus; F      (armature on its suspension)
-dx_a/dt       = v_a
-F             = k_stinger (x_a &minus; (z_load &minus; z_ref)) + c_stinger (v_a &minus; v_load)</pre>
-<p>k_susp = m_a (2&pi; f_susp)&sup2;, c_susp = 2 zeta_susp &radic;(k_susp m_a). <code>F</code> is the force on the screw
-along +z (the force sensor's reading). Coupling: <code>F</code> &rarr; ball screw <code>F_z</code>; ball screw
-<code>z</code>, <code>v_z</code> &rarr; <code>z_load</code>, <code>v_load</code>.</p>
-
-<h2>Co-simulation behaviour</h2>
-<ul>
-<li>Each fmi2DoStep integrates with RK4 (the largest step &le; <code>step_size</code> that divides the communication step);
-inputs set with fmi2SetRealInputDerivatives are extrapolated linearly.</li>
-<li><code>F</code> depends directly on the inputs <code>z_load</code>, <code>v_load</code>, and <code>P_el</code> on <code>u</code>
-(declared in the ModelStructure): read them after setting the inputs.</li>
-<li>Output derivatives (order 1) from the equations.</li>
-<li>The FMU state can be saved, restored and serialized.</li>
-</ul>
-
-<h2>Limits</h2>
-<ul>
-<li>The model is linear; a warning is logged once per run when |i| first exceeds <code>i_max</code> (rated current),
-and once when |x_a| first exceeds <code>x_max</code> (stroke).</li>
-</ul>
-
-"#;
-
-impl FmuModel for Shaker {
-    type Params = ShakerParams;
-    type Output = ShakerOut;
-
-    const INFO: ModelInfo = ModelInfo {
-        identifier: "Shaker",
-        description: "Electrodynamic shaker (RL coil with back-EMF, armature on a suspension, stinger to the load)",
-        summary: "Electrodynamic shaker: voltage in; coil current, armature motion and the force on the load out",
-        units: UNITS,
-        default_experiment: [0.0, 0.1, 1e-4],
-        max_output_derivative_order: 1,
-        warnings: "warnings: coil current above i_max, armature stroke above x_max",
-        limits: &["|i| > i_max", "|x_a| > x_max"],
-        documentation: DOCUMENTATION,
-    };
-    const N_INPUTS: usize = 3;
-
-    fn variables() -> &'static [ShakerVar] {
-        VARIABLES
-    }
-
-    fn validate(params: &ShakerParams) -> Result<(), ParamError> {
-        params.validate()
-    }
-
-    fn instantiate(params: &ShakerParams, t_start: f64) -> Result<Self, String> {
-        Shaker::new(params.clone(), t_start).map_err(|e| e.to_string())
-    }
-
-    fn time(&self) -> f64 {
-        Shaker::time(self)
-    }
-
-    fn set_input(&mut self, i: usize, value: f64) {
-        Shaker::set_input(self, INPUTS[i], value)
-    }
-
-    fn set_input_rate(&mut self, i: usize, rate: f64) {
-        Shaker::set_input_rate(self, INPUTS[i], rate)
-    }
-
-    fn do_step(&mut self, t_end: f64) -> Result<(), SolverError> {
-        self.advance(t_end)
-    }
-
-    fn output(&mut self, o: ShakerOut) -> Value {
-        Value::Real(self.output_value(o))
-    }
-
-    fn output_derivative(&mut self, o: ShakerOut) -> Option<f64> {
-        Shaker::output_derivative(self, o)
-    }
-
-    fn set_tunables(&mut self, _params: &ShakerParams) -> Result<(), ParamError> {
-        Ok(()) // no tunable parameters
-    }
-
-    fn limit_exceeded(&mut self, p: &ShakerParams, k: usize) -> Option<String> {
-        match k {
-            0 => (self.current().abs() > p.i_max).then(|| {
-                format!(
-                    "coil current i = {:.4} A exceeds i_max = {} A",
-                    self.current(),
-                    p.i_max
-                )
-            }),
-            _ => (self.x_a().abs() > p.x_max).then(|| {
-                format!(
-                    "armature stroke x_a = {:.4e} m exceeds x_max = {:.4e} m",
-                    self.x_a(),
-                    p.x_max
-                )
-            }),
-        }
-    }
-
-    fn output_dependencies(vr: u32) -> &'static [u32] {
-        match vr {
-            43 => &[31, 32], // F: z_load, v_load
-            44 => &[30],     // P_el: u
-            _ => &[],
-        }
-    }
-
-    fn write_run(&self, w: &mut Writer) {
-        let s = &self.snap;
-        w.f64(s.time);
-        w.f64s(&s.state);
-        w.f64s(&s.inputs);
-        w.f64s(&s.input_rates);
-        w.f64s(&s.input_times);
-    }
-
-    fn read_run(params: &ShakerParams, r: &mut Reader) -> Result<Self, StateError> {
-        let snap = ShakerSnapshot {
-            time: r.finite("time")?,
-            state: r.finites("state")?,
-            inputs: r.finites("input")?,
-            input_rates: r.finites("input derivative")?,
-            input_times: r.finites("input time")?,
-        };
-        let mut shaker = Shaker::new(params.clone(), snap.time)
-            .map_err(|e| StateError::Content(e.to_string()))?;
-        shaker.restore(snap);
-        Ok(shaker)
-    }
 }

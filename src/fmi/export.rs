@@ -6,6 +6,7 @@
 //! `unsafe` code: the pointers come from the importer and are trusted as the FMI standard says,
 //! after the NULL checks.
 #![allow(non_snake_case, clippy::missing_safety_doc)]
+#![allow(unsafe_code)]
 
 use super::instance::{Api, Component, FmiError, FmuState, Logger, Status};
 use super::types::*;
@@ -270,7 +271,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             ));
         }
         let known = || {
-            super::MODELS
+            crate::fmus::MODELS
                 .iter()
                 .map(|e| format!("{} {}", e.identifier, (e.guid)()))
                 .collect::<Vec<_>>()
@@ -280,7 +281,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             return refuse(format!("fmuGUID must not be NULL (expected one of: {})", known()));
         }
         let given = CStr::from_ptr(fmuGUID).to_string_lossy();
-        let Some(entry) = super::model_by_guid(&given) else {
+        let Some(entry) = crate::fmus::model_by_guid(&given) else {
             return refuse(format!(
                 "fmuGUID {given} does not match any model of this binary ({}): the modelDescription.xml belongs to another build",
                 known()
@@ -730,7 +731,7 @@ mod tests {
         let messages = Rc::new(RefCell::new(Vec::new()));
         let instance: Box<dyn Component> =
             Box::new(crate::fmi::instance::Instance::<
-                crate::model::fmu::BallScrewFmu,
+                crate::fmus::ballscrew::BallScrewFmu,
             >::new(
                 "p", Box::new(Recorder(messages.clone())), false
             ));

@@ -1,6 +1,6 @@
 //! The FMI 2.0 co-simulation layer, generic over the model: one shared library serves every
-//! model of [`MODELS`] (`BallScrew`, `Shaker`, `Controller`); fmi2Instantiate picks the model
-//! by the GUID it receives.
+//! model of the registry [`crate::fmus::MODELS`]; fmi2Instantiate picks the model by the GUID
+//! it receives.
 //!
 //! - [`model`]: the [`FmuModel`] trait a model implements: its variable table, its
 //!   equations, its run state;
@@ -11,10 +11,9 @@
 //! - [`xml`]: the modelDescription.xml from a model's table;
 //! - [`types`] and [`export`]: the C types and the `extern "C"` shims; the only `unsafe` code;
 //!
-//! The models live with their physics: the ball screw in [`crate::model::fmu`], the shaker and
-//! the controller in [`crate::companions`]. This layer names them only in [`MODELS`].
-//!
-//! Adding a model means implementing [`FmuModel`] for it and adding one line to [`MODELS`].
+//! The layer names no model: the models' FMI faces and the registry of the shared library
+//! live in [`crate::fmus`]. Adding a model means implementing [`FmuModel`] for it and adding
+//! one line to [`crate::fmus::MODELS`].
 
 pub mod export;
 pub mod instance;
@@ -26,7 +25,6 @@ pub mod xml;
 
 pub use model::{FmuModel, ModelInfo};
 
-use crate::model::fmu::BallScrewFmu;
 use instance::{Component, Instance, Logger};
 use std::any::TypeId;
 use std::fmt::Write as _;
@@ -70,23 +68,6 @@ impl Entry {
     }
 }
 
-/// Every model of the shared library; `cargo xtask fmu --all` packages one FMU for each.
-pub const MODELS: &[Entry] = &[
-    Entry::of::<BallScrewFmu>(),
-    Entry::of::<crate::companions::shaker::Shaker>(),
-    Entry::of::<crate::companions::controller::Controller>(),
-];
-
-/// The model with this modelIdentifier.
-pub fn model(identifier: &str) -> Option<&'static Entry> {
-    MODELS.iter().find(|e| e.identifier == identifier)
-}
-
-/// The model with this GUID.
-pub fn model_by_guid(guid: &str) -> Option<&'static Entry> {
-    MODELS.iter().find(|e| (e.guid)() == guid)
-}
-
 /// The GUID of model `M`: a 128-bit FNV-1a hash of the canonical text of its variable table,
 /// formatted `{8-4-4-4-12}`. Any change to a name, reference, type, causality, variability,
 /// unit, start value or description changes it.
@@ -119,9 +100,10 @@ pub fn canonical_table_of<M: FmuModel>() -> String {
     let mut s = format!("{} FMI 2.0 CoSimulation\n", M::INFO.identifier);
     for v in M::variables().iter() {
         let start = v.start().map(|x| format!("{x:?}")).unwrap_or_default();
+        let (min, max) = xml::range_attributes(v);
         let _ = writeln!(
             s,
-            "{}|{}|{}|{:?}|{:?}|{:?}|{}|{}|{}|{}",
+            "{}|{}|{}|{:?}|{:?}|{:?}|{}|{}|{}|{}|{}|{}",
             v.name,
             v.vr,
             xml::kind_name(v.kind()),
@@ -131,7 +113,9 @@ pub fn canonical_table_of<M: FmuModel>() -> String {
             start,
             v.unit.unwrap_or(""),
             v.display_unit.unwrap_or(""),
-            v.description
+            v.description,
+            min.unwrap_or_default(),
+            max.unwrap_or_default()
         );
     }
     s
@@ -144,36 +128,6 @@ pub fn fnv1a_128(bytes: &[u8]) -> u128 {
     bytes
         .iter()
         .fold(OFFSET, |h, &b| (h ^ b as u128).wrapping_mul(PRIME))
-}
-
-/// The modelDescription.xml of the model with this identifier.
-pub fn model_description_xml_for(identifier: &str) -> Option<String> {
-    model(identifier).map(|e| (e.model_description)())
-}
-
-/// documentation/index.html of the model with this identifier.
-pub fn documentation_html_for(identifier: &str) -> Option<String> {
-    model(identifier).map(|e| (e.documentation)())
-}
-
-/// The ball screw's GUID (the crate's primary FMU, `BallScrew`).
-pub fn guid() -> &'static str {
-    guid_of::<BallScrewFmu>()
-}
-
-/// The text the ball screw's GUID is computed from.
-pub fn canonical_table() -> String {
-    canonical_table_of::<BallScrewFmu>()
-}
-
-/// The ball screw's modelDescription.xml.
-pub fn model_description_xml() -> String {
-    xml::model_description::<BallScrewFmu>()
-}
-
-/// The ball screw's documentation/index.html.
-pub fn documentation_html() -> String {
-    documentation_html_of::<BallScrewFmu>()
 }
 
 fn escape_html(s: &str) -> String {
@@ -215,7 +169,7 @@ pub fn documentation_html_of<M: FmuModel>() -> String {
 </head>
 <body>
 <h1>{id} &mdash; FMI 2.0 co-simulation FMU</h1>
-<p>{description}. Version {version}, GUID <code>{guid}</code>.</p>
+<p>{description}. Version {version} (commit <code>{commit}</code>), GUID <code>{guid}</code>.</p>
 
 {body}<h2>Variables</h2>
 <table>
@@ -227,6 +181,7 @@ pub fn documentation_html_of<M: FmuModel>() -> String {
         id = info.identifier,
         description = escape_html(info.summary),
         version = env!("CARGO_PKG_VERSION"),
+        commit = crate::GIT_COMMIT,
         guid = guid_of::<M>(),
         body = info.documentation,
         rows = rows

@@ -92,9 +92,9 @@ pub trait FmuModel: Sized + Clone + fmt::Debug + 'static {
     /// adds the time and logs it once per run).
     fn limit_exceeded(&mut self, params: &Self::Params, k: usize) -> Option<String>;
 
-    /// The value references of the inputs that output `vr` depends on directly (direct
-    /// feedthrough), for the ModelStructure; empty by default.
-    fn output_dependencies(_vr: u32) -> &'static [u32] {
+    /// The names of the inputs that output `name` depends on directly (direct feedthrough),
+    /// for the ModelStructure; empty by default.
+    fn output_dependencies(_name: &str) -> &'static [&'static str] {
         &[]
     }
 

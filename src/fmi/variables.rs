@@ -4,6 +4,7 @@
 //! truth); the modelDescription, the get/set dispatch, the serialized state's parameter block
 //! and the GUID are all derived from it by model-independent code.
 
+use crate::model::decl::{Change, ParamAccess, ParamDecl, Range};
 use crate::model::ParamError;
 
 /// FMI base type of a variable.
@@ -63,6 +64,17 @@ pub enum Value {
     Boolean(bool),
 }
 
+impl Value {
+    /// The value as f64 (integers as whole numbers, booleans as 0/1).
+    pub fn as_f64(self) -> f64 {
+        match self {
+            Value::Real(x) => x,
+            Value::Integer(n) => n as f64,
+            Value::Boolean(b) => b as i32 as f64,
+        }
+    }
+}
+
 /// Where a variable's value lives and how it is read or written, for a model with parameter
 /// type `P` and output selector `O`.
 pub enum Access<P: 'static, O: 'static> {
@@ -107,6 +119,8 @@ pub struct Variable<P: 'static, O: 'static> {
     pub description: &'static str,
     /// How to read or write the value.
     pub access: Access<P, O>,
+    /// The physical range of a parameter (the modelDescription's `min` and `max`).
+    pub range: Option<Range>,
 }
 
 impl<P, O: Copy> Clone for Variable<P, O> {
@@ -182,7 +196,70 @@ pub const fn variable<P, O>(
         display_unit,
         description,
         access,
+        range: None,
     }
+}
+
+/// The table row of a declared parameter: causality parameter, initial exact, the
+/// declaration's name, value reference, units, description, variability and range.
+pub const fn param_row<P, O>(d: &ParamDecl<P>) -> Variable<P, O> {
+    let access = match d.access {
+        ParamAccess::Real(get, set) => Access::Real(get, set),
+        ParamAccess::Integer(get, set) => Access::Integer(get, set),
+        ParamAccess::Boolean(get, set) => Access::Boolean(get, set),
+    };
+    let variability = match d.change {
+        Change::Fixed => Variability::Fixed,
+        Change::Tunable => Variability::Tunable,
+    };
+    let range = match d.access {
+        ParamAccess::Boolean(..) => None,
+        _ => Some(d.range),
+    };
+    Variable {
+        name: d.name,
+        vr: d.vr,
+        causality: Causality::Parameter,
+        variability,
+        initial: Some(Initial::Exact),
+        unit: d.unit,
+        display_unit: d.display_unit,
+        description: d.description,
+        access,
+        range,
+    }
+}
+
+/// A model's table: its parameter declarations as rows, merged with its other rows (inputs,
+/// outputs, calculated parameters) in value-reference order.
+pub fn table_with_params<P, O: Copy>(
+    decls: &[ParamDecl<P>],
+    others: &[Variable<P, O>],
+) -> Vec<Variable<P, O>> {
+    let mut rows: Vec<Variable<P, O>> = others.to_vec();
+    rows.extend(decls.iter().map(param_row));
+    rows.sort_by_key(|v| v.vr);
+    for pair in rows.windows(2) {
+        assert!(
+            pair[0].vr != pair[1].vr,
+            "value reference {} used twice",
+            pair[0].vr
+        );
+    }
+    rows
+}
+
+/// The value reference of the variable named `name` in `table`.
+///
+/// # Panics
+/// If there is none: a table naming a variable it lacks is a programming error caught by
+/// the tests.
+pub fn vr_of<P, O>(table: &[Variable<P, O>], name: &str) -> u32 {
+    table
+        .iter()
+        .find(|v| v.name == name)
+        .unwrap_or_else(|| panic!("no variable named `{name}`"))
+        .vr
 }
 
 /// The row of `table` with value reference `vr` (an index when references are positions).

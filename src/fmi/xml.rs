@@ -85,6 +85,13 @@ fn scalar_variable<P: Default, O: Copy>(
         if let Some(display) = v.display_unit {
             t = t.with_attribute(("displayUnit", display));
         }
+        let (min, max) = range_attributes(v);
+        if let Some(min) = &min {
+            t = t.with_attribute(("min", min.as_str()));
+        }
+        if let Some(max) = &max {
+            t = t.with_attribute(("max", max.as_str()));
+        }
         let start = v.start().map(format_value);
         if let Some(start) = &start {
             t = t.with_attribute(("start", start.as_str()));
@@ -93,6 +100,22 @@ fn scalar_variable<P: Default, O: Copy>(
         Ok(())
     })?;
     Ok(())
+}
+
+/// The `min` and `max` attributes of a parameter with a declared range, as text of the
+/// variable's type. FMI bounds are inclusive; an exclusive bound (rel_tol > 0) is written as
+/// its limit and enforced by the FMU's own check.
+pub fn range_attributes<P: Default, O: Copy>(
+    v: &Variable<P, O>,
+) -> (Option<String>, Option<String>) {
+    let Some(range) = v.range else {
+        return (None, None);
+    };
+    let text = |x: f64| match v.kind() {
+        Kind::Integer => format!("{}", x as i64),
+        _ => format_real(x),
+    };
+    (range.min_value().map(text), range.max_value().map(text))
 }
 
 fn unit_definitions<M: FmuModel>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
@@ -136,14 +159,16 @@ fn unit_definitions<M: FmuModel>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
 /// depends on directly, space-separated ("" for none).
 pub fn output_dependencies<M: FmuModel>(vr: u32) -> String {
     let table = M::variables();
-    M::output_dependencies(vr)
+    let Some(output) = find(table, vr) else {
+        return String::new();
+    };
+    M::output_dependencies(output.name)
         .iter()
         .map(|&input| {
             let position = table
                 .iter()
-                .position(|v| v.vr == input)
-                .expect("dependencies name variables of the table");
-            debug_assert!(find(table, input).is_some_and(|v| v.causality == Causality::Input));
+                .position(|v| v.name == input && v.causality == Causality::Input)
+                .unwrap_or_else(|| panic!("dependency `{input}` is not an input of the table"));
             (position + 1).to_string()
         })
         .collect::<Vec<_>>()
@@ -197,10 +222,37 @@ fn model_structure<M: FmuModel>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     Ok(())
 }
 
+/// The `generationTool` attribute: the crate's version and the git commit it was built from.
+pub fn generation_tool() -> String {
+    format!(
+        "ballscrew {} (Rust, quick-xml; commit {})",
+        env!("CARGO_PKG_VERSION"),
+        crate::GIT_COMMIT
+    )
+}
+
+/// A modelDescription with the commit taken out of its `generationTool`: the form committed
+/// under `modelDescription/`, which changes only when the description itself does.
+pub fn without_commit(xml: &str) -> String {
+    const KEY: &str = "generationTool=\"";
+    let Some(start) = xml.find(KEY).map(|i| i + KEY.len()) else {
+        return xml.to_string();
+    };
+    let end = start + xml[start..].find('"').unwrap_or(0);
+    match xml[start..end].find("; commit ") {
+        Some(i) => {
+            let cut = start + i;
+            let close = start + xml[start..end].rfind(')').unwrap_or(end - start);
+            format!("{}{}", &xml[..cut], &xml[close..])
+        }
+        None => xml.to_string(),
+    }
+}
+
 fn write<M: FmuModel>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     let info = &M::INFO;
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
-    let generation_tool = format!("ballscrew {} (Rust, quick-xml)", env!("CARGO_PKG_VERSION"));
+    let generation_tool = generation_tool();
     let max_order = info.max_output_derivative_order.to_string();
     w.create_element("fmiModelDescription")
         .with_attribute(("fmiVersion", "2.0"))

@@ -2,7 +2,7 @@
 //! equations of motion, statics and linear modes. Pure: no I/O, no `unsafe`, no C types.
 
 pub mod contact;
-pub mod fmu;
+pub mod decl;
 pub mod hertz;
 pub mod params;
 mod statics;
@@ -259,7 +259,7 @@ impl Model {
             y[..5].copy_from_slice(&self.derived.q_eq);
             y
         } else {
-            self.params.start
+            self.params.start()
         }
     }
 

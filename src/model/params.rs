@@ -1,5 +1,10 @@
-//! The model's parameters, with the contract's names, SI units and defaults (MODEL.md).
+//! The model's parameters, with the contract's names, SI units and defaults (MODEL.md), each
+//! declared once (see [`super::decl`]): the struct, its `Default`, the range checks and the
+//! FMU's parameter rows all come from the one list below.
 
+use super::decl::{check_ranges, Code, Range};
+use std::borrow::Cow;
+use std::f64::consts::{FRAC_PI_2, FRAC_PI_4};
 use thiserror::Error;
 
 /// How the balls of a section are placed around the screw.
@@ -29,122 +34,69 @@ pub struct ParamError {
     /// The value that was given.
     pub value: f64,
     /// The allowed range, in words.
-    pub allowed: &'static str,
+    pub allowed: Cow<'static, str>,
 }
 
-/// All parameters of the ball screw model. Field names are the FMI variable names.
-#[allow(non_snake_case)]
-#[derive(Clone, Debug, PartialEq)]
-pub struct Params {
-    /// Pitch circle diameter (m), default 0.042.
-    pub d_m: f64,
-    /// Lead P (m), default 0.016.
-    pub lead: f64,
-    /// Ball diameter (m), default 0.007144.
-    pub D_ball: f64,
-    /// Initial contact angle (rad), default π/4.
-    pub alpha_0: f64,
-    /// Nut length (m), default 0.144.
-    pub L_nut: f64,
-    /// Number of loaded circles (1), default 2.5.
-    pub N_c: f64,
-    /// Balls per section (the paper's N), default 23.
-    pub N_balls: i32,
-    /// Shaft mass (kg), default 5.84.
-    pub m: f64,
-    /// Rocking inertia about x (kg·m²), default 0.296.
-    pub I_x: f64,
-    /// Rocking inertia about y (kg·m²), default 0.296.
-    pub I_y: f64,
-    /// Preload of each section (N), default 1690.
-    pub F_preload: f64,
-    /// Screw groove conformity ratio (1), default 0.55.
-    pub f_s: f64,
-    /// Nut groove conformity ratio (1), default 0.55.
-    pub f_n: f64,
-    /// Young's modulus of balls and races (Pa), default 2.07e11.
-    pub E: f64,
-    /// Poisson's ratio of balls and races (1), default 0.3.
-    pub nu: f64,
-    /// Factor on the Hertz constant (1), default 1 (pure Hertz theory).
-    pub stiffness_factor: f64,
-    /// Ball placement, default [`BallLayout::OneTurn`].
-    pub ball_layout: BallLayout,
-    /// Contact pressure above which the FMU warns (Pa), default 4.2e9.
-    pub p_limit: f64,
-    /// Radial damping ratio (1), default 0.0124.
-    pub zeta_r: f64,
-    /// Frequency the radial damping was measured at (Hz), default 65.9.
-    pub f_r: f64,
-    /// Axial damping ratio (1), default 0.0213.
-    pub zeta_a: f64,
-    /// Frequency the axial damping was measured at (Hz), default 102.
-    pub f_a: f64,
-    /// Gravity along +x (m/s²), default 9.81.
-    pub g: f64,
-    /// Static tilt of the shaft about y held by `M_hold` (rad), default 0.
-    pub deflection_angle: f64,
-    /// Amplitude of the built-in harmonic excitation (N), default 0.
-    pub exc_F0: f64,
-    /// Angular frequency of the excitation (rad/s), default 0.
-    pub exc_omega: f64,
-    /// Lever arm of the excitation moment (m), default 0.072.
-    pub exc_arm: f64,
-    /// Start from the static equilibrium at rest, default true.
-    pub start_at_equilibrium: bool,
-    /// Start values of x, y, z, phi_x, phi_y, v_x, v_y, v_z, w_x, w_y (SI), default 0.
-    pub start: [f64; 10],
-    /// Integrator, default [`SolverKind::Adaptive`].
-    pub solver: SolverKind,
-    /// RK4 step (s), default 5e-6.
-    pub step_size: f64,
-    /// Largest step of the adaptive solver (s), default 1e-3.
-    pub max_step: f64,
-    /// Relative tolerance of the adaptive solver (1), default 1e-8.
-    pub rel_tol: f64,
-    /// Absolute tolerance of the adaptive solver (SI, rotations scaled by d_m/2), default 1e-12.
-    pub abs_tol: f64,
-}
-
-impl Default for Params {
-    fn default() -> Self {
-        Params {
-            d_m: 0.042,
-            lead: 0.016,
-            D_ball: 0.007144,
-            alpha_0: std::f64::consts::FRAC_PI_4,
-            L_nut: 0.144,
-            N_c: 2.5,
-            N_balls: 23,
-            m: 5.84,
-            I_x: 0.296,
-            I_y: 0.296,
-            F_preload: 1690.0,
-            f_s: 0.55,
-            f_n: 0.55,
-            E: 2.07e11,
-            nu: 0.3,
-            stiffness_factor: 1.0,
-            ball_layout: BallLayout::OneTurn,
-            p_limit: 4.2e9,
-            zeta_r: 0.0124,
-            f_r: 65.9,
-            zeta_a: 0.0213,
-            f_a: 102.0,
-            g: 9.81,
-            deflection_angle: 0.0,
-            exc_F0: 0.0,
-            exc_omega: 0.0,
-            exc_arm: 0.072,
-            start_at_equilibrium: true,
-            start: [0.0; 10],
-            solver: SolverKind::Adaptive,
-            step_size: 5e-6,
-            max_step: 1e-3,
-            rel_tol: 1e-8,
-            abs_tol: 1e-12,
+impl ParamError {
+    /// The error for parameter `name` = `value`, which must be `allowed`.
+    pub fn new(name: &'static str, value: f64, allowed: impl Into<Cow<'static, str>>) -> Self {
+        ParamError {
+            name,
+            value,
+            allowed: allowed.into(),
         }
     }
+}
+
+/// Largest number of balls per section: bounds the memory and work one model takes.
+pub const MAX_BALLS: i32 = 10_000;
+
+crate::declare_params! {
+    /// All parameters of the ball screw model. Field names are the FMI variable names.
+    pub struct Params;
+    real d_m: f64 = 0.042, vr 23, "m", "mm", Fixed, Range::closed(1e-3, 1.0), "pitch circle diameter";
+    real lead: f64 = 0.016, vr 24, "m", "mm", Fixed, Range::left_open(0.0, 1.0), "lead P";
+    real D_ball: f64 = 0.007144, vr 25, "m", "mm", Fixed, Range::left_open(0.0, 0.1), "ball diameter";
+    real alpha_0: f64 = FRAC_PI_4, vr 26, "rad", "deg", Fixed, Range::open(0.0, FRAC_PI_2), "initial contact angle";
+    real L_nut: f64 = 0.144, vr 27, "m", "mm", Fixed, Range::left_open(0.0, 10.0), "nut length";
+    real N_c: f64 = 2.5, vr 28, "", "", Fixed, Range::left_open(0.0, 1000.0), "number of loaded circles";
+    int N_balls: i32 = 23, vr 29, "", "", Fixed, Range::closed(3.0, MAX_BALLS as f64), "balls per section (the paper's N), at least 3";
+    real m: f64 = 5.84, vr 30, "kg", "", Fixed, Range::left_open(0.0, 1e6), "shaft mass";
+    real I_x: f64 = 0.296, vr 31, "kg.m2", "", Fixed, Range::left_open(0.0, 1e6), "rocking inertia about x";
+    real I_y: f64 = 0.296, vr 32, "kg.m2", "", Fixed, Range::left_open(0.0, 1e6), "rocking inertia about y";
+    real F_preload: f64 = 1690.0, vr 33, "N", "", Fixed, Range::closed(0.0, 1e8), "preload of each nut section";
+    real f_s: f64 = 0.55, vr 34, "", "", Fixed, Range::left_open(0.5, 1.0), "screw groove conformity ratio (groove radius / ball diameter)";
+    real f_n: f64 = 0.55, vr 35, "", "", Fixed, Range::left_open(0.5, 1.0), "nut groove conformity ratio (groove radius / ball diameter)";
+    real E: f64 = 2.07e11, vr 36, "Pa", "GPa", Fixed, Range::closed(1e6, 1e13), "Young's modulus of balls and races";
+    real nu: f64 = 0.3, vr 37, "", "", Fixed, Range::open(0.0, 0.5), "Poisson's ratio of balls and races";
+    real stiffness_factor: f64 = 1.0, vr 38, "", "", Fixed, Range::left_open(0.0, 1e3), "factor on the Hertz constant K; 1 = pure Hertz theory";
+    code ball_layout: BallLayout = BallLayout::OneTurn, vr 39, "", "", Fixed, Range::closed(1.0, 2.0), "ball placement: 1 = the paper's eqs. 1-4 (one turn per section), 2 = helical over N_c turns";
+    real p_limit: f64 = 4.2e9, vr 40, "Pa", "MPa", Fixed, Range::left_open(0.0, 1e12), "contact pressure above which a warning is logged";
+    real zeta_r: f64 = 0.0124, vr 41, "", "", Tunable, Range::closed(0.0, 10.0), "radial damping ratio";
+    real f_r: f64 = 65.9, vr 42, "Hz", "", Fixed, Range::closed(0.0, 1e6), "frequency the radial damping ratio was measured at";
+    real zeta_a: f64 = 0.0213, vr 43, "", "", Tunable, Range::closed(0.0, 10.0), "axial damping ratio";
+    real f_a: f64 = 102.0, vr 44, "Hz", "", Fixed, Range::closed(0.0, 1e6), "frequency the axial damping ratio was measured at";
+    real g: f64 = 9.81, vr 45, "m/s2", "", Fixed, Range::closed(-1e3, 1e3), "gravity along +x";
+    real deflection_angle: f64 = 0.0, vr 46, "rad", "deg", Fixed, Range::open(-0.1, 0.1), "static tilt of the shaft about y, held by the moment M_hold";
+    real exc_F0: f64 = 0.0, vr 47, "N", "", Tunable, Range::closed(-1e8, 1e8), "amplitude F0 of the built-in harmonic excitation";
+    real exc_omega: f64 = 0.0, vr 48, "rad/s", "rpm", Tunable, Range::closed(-1e7, 1e7), "angular frequency of the excitation (phase stays continuous when changed)";
+    real exc_arm: f64 = 0.072, vr 49, "m", "mm", Fixed, Range::closed(-100.0, 100.0), "lever arm l of the excitation moment";
+    bool start_at_equilibrium: bool = true, vr 50, "", "", Fixed, Range::ANY, "start from the static equilibrium at rest; else from the *_start values";
+    real x_start: f64 = 0.0, vr 51, "m", "um", Fixed, Range::closed(-0.1, 0.1), "start value of x (if start_at_equilibrium is false)";
+    real y_start: f64 = 0.0, vr 52, "m", "um", Fixed, Range::closed(-0.1, 0.1), "start value of y (if start_at_equilibrium is false)";
+    real z_start: f64 = 0.0, vr 53, "m", "um", Fixed, Range::closed(-0.1, 0.1), "start value of z (if start_at_equilibrium is false)";
+    real phi_x_start: f64 = 0.0, vr 54, "rad", "deg", Fixed, Range::closed(-0.1, 0.1), "start value of phi_x (if start_at_equilibrium is false)";
+    real phi_y_start: f64 = 0.0, vr 55, "rad", "deg", Fixed, Range::closed(-0.1, 0.1), "start value of phi_y (if start_at_equilibrium is false)";
+    real v_x_start: f64 = 0.0, vr 56, "m/s", "", Fixed, Range::closed(-1e3, 1e3), "start value of v_x (if start_at_equilibrium is false)";
+    real v_y_start: f64 = 0.0, vr 57, "m/s", "", Fixed, Range::closed(-1e3, 1e3), "start value of v_y (if start_at_equilibrium is false)";
+    real v_z_start: f64 = 0.0, vr 58, "m/s", "", Fixed, Range::closed(-1e3, 1e3), "start value of v_z (if start_at_equilibrium is false)";
+    real w_x_start: f64 = 0.0, vr 59, "rad/s", "", Fixed, Range::closed(-1e5, 1e5), "start value of w_x (if start_at_equilibrium is false)";
+    real w_y_start: f64 = 0.0, vr 60, "rad/s", "", Fixed, Range::closed(-1e5, 1e5), "start value of w_y (if start_at_equilibrium is false)";
+    code solver: SolverKind = SolverKind::Adaptive, vr 61, "", "", Fixed, Range::closed(1.0, 2.0), "integrator: 1 = fixed-step classical RK4, 2 = adaptive Dormand-Prince 5(4)";
+    real step_size: f64 = 5e-6, vr 62, "s", "", Fixed, Range::closed(1e-9, 1.0), "RK4 step (the largest step that divides the communication step is used)";
+    real max_step: f64 = 1e-3, vr 63, "s", "", Fixed, Range::left_open(0.0, 10.0), "largest step of the adaptive solver";
+    real rel_tol: f64 = 1e-8, vr 64, "", "", Fixed, Range::left_open(0.0, 1.0), "relative tolerance of the adaptive solver";
+    real abs_tol: f64 = 1e-12, vr 65, "m", "", Fixed, Range::left_open(0.0, 1.0), "absolute tolerance of the adaptive solver (rotations scaled by d_m/2)";
 }
 
 /// Names of the ten start values, in state order.
@@ -161,125 +113,110 @@ pub const START_NAMES: [&str; 10] = [
     "w_y_start",
 ];
 
-impl BallLayout {
-    /// The layout for its contract code (1 or 2).
-    pub fn from_code(code: i32) -> Result<Self, ParamError> {
+impl Code for BallLayout {
+    fn code(self) -> i32 {
+        self as i32
+    }
+
+    fn from_code(code: i32) -> Result<Self, ParamError> {
         match code {
             1 => Ok(BallLayout::OneTurn),
             2 => Ok(BallLayout::Helical),
-            _ => Err(ParamError {
-                name: "ball_layout",
-                value: code as f64,
-                allowed: "1 (one turn) or 2 (helical)",
-            }),
+            _ => Err(ParamError::new(
+                "ball_layout",
+                code as f64,
+                "1 (one turn) or 2 (helical)",
+            )),
         }
+    }
+}
+
+impl Code for SolverKind {
+    fn code(self) -> i32 {
+        self as i32
+    }
+
+    fn from_code(code: i32) -> Result<Self, ParamError> {
+        match code {
+            1 => Ok(SolverKind::Rk4),
+            2 => Ok(SolverKind::Adaptive),
+            _ => Err(ParamError::new(
+                "solver",
+                code as f64,
+                "1 (RK4) or 2 (adaptive)",
+            )),
+        }
+    }
+}
+
+impl BallLayout {
+    /// The layout for its contract code (1 or 2).
+    pub fn from_code(code: i32) -> Result<Self, ParamError> {
+        <Self as Code>::from_code(code)
     }
 }
 
 impl SolverKind {
     /// The solver for its contract code (1 or 2).
     pub fn from_code(code: i32) -> Result<Self, ParamError> {
-        match code {
-            1 => Ok(SolverKind::Rk4),
-            2 => Ok(SolverKind::Adaptive),
-            _ => Err(ParamError {
-                name: "solver",
-                value: code as f64,
-                allowed: "1 (RK4) or 2 (adaptive)",
-            }),
-        }
+        <Self as Code>::from_code(code)
     }
-}
-
-fn check(
-    name: &'static str,
-    value: f64,
-    ok: bool,
-    allowed: &'static str,
-) -> Result<(), ParamError> {
-    if value.is_finite() && ok {
-        Ok(())
-    } else {
-        Err(ParamError {
-            name,
-            value,
-            allowed,
-        })
-    }
-}
-
-fn positive(name: &'static str, value: f64) -> Result<(), ParamError> {
-    check(name, value, value > 0.0, "finite and > 0")
-}
-
-fn non_negative(name: &'static str, value: f64) -> Result<(), ParamError> {
-    check(name, value, value >= 0.0, "finite and >= 0")
-}
-
-fn finite(name: &'static str, value: f64) -> Result<(), ParamError> {
-    check(name, value, true, "finite")
 }
 
 impl Params {
-    /// Checks every parameter; the first invalid one is returned.
+    /// Checks every parameter against its declared range, then the rules that tie several
+    /// together; the first invalid one is returned.
     pub fn validate(&self) -> Result<(), ParamError> {
-        for (name, v) in [
-            ("d_m", self.d_m),
-            ("lead", self.lead),
-            ("D_ball", self.D_ball),
-            ("L_nut", self.L_nut),
-        ] {
-            positive(name, v)?;
+        check_ranges(Self::DECLS, self)?;
+        // The root diameter d_m − D_ball must be positive.
+        if self.d_m <= self.D_ball {
+            return Err(ParamError::new(
+                "d_m",
+                self.d_m,
+                "> D_ball (the ball must fit the screw)",
+            ));
         }
-        check(
-            "alpha_0",
-            self.alpha_0,
-            self.alpha_0 > 0.0 && self.alpha_0 < std::f64::consts::FRAC_PI_2,
-            "in (0, π/2)",
-        )?;
-        positive("N_c", self.N_c)?;
-        if self.N_balls < 3 {
-            return Err(ParamError {
-                name: "N_balls",
-                value: self.N_balls as f64,
-                allowed: ">= 3",
-            });
+        // A section's balls must fit on its N_c loaded turns.
+        let room = std::f64::consts::PI * self.d_m * self.N_c;
+        if self.N_balls as f64 * self.D_ball > room {
+            return Err(ParamError::new(
+                "N_balls",
+                self.N_balls as f64,
+                "<= π·d_m·N_c / D_ball (the balls must fit on the loaded turns)",
+            ));
         }
-        for (name, v) in [
-            ("m", self.m),
-            ("I_x", self.I_x),
-            ("I_y", self.I_y),
-            ("E", self.E),
-        ] {
-            positive(name, v)?;
-        }
-        non_negative("F_preload", self.F_preload)?;
-        check("f_s", self.f_s, self.f_s > 0.5, "finite and > 0.5")?;
-        check("f_n", self.f_n, self.f_n > 0.5, "finite and > 0.5")?;
-        check("nu", self.nu, self.nu > 0.0 && self.nu < 0.5, "in (0, 0.5)")?;
-        positive("stiffness_factor", self.stiffness_factor)?;
-        positive("p_limit", self.p_limit)?;
-        non_negative("zeta_r", self.zeta_r)?;
-        non_negative("zeta_a", self.zeta_a)?;
-        non_negative("f_r", self.f_r)?;
-        non_negative("f_a", self.f_a)?;
-        finite("g", self.g)?;
-        check(
-            "deflection_angle",
-            self.deflection_angle,
-            self.deflection_angle.abs() < 0.1,
-            "finite with |value| < 0.1 rad (small-rotation model)",
-        )?;
-        finite("exc_F0", self.exc_F0)?;
-        finite("exc_omega", self.exc_omega)?;
-        finite("exc_arm", self.exc_arm)?;
-        for (name, v) in START_NAMES.iter().zip(self.start) {
-            finite(name, v)?;
-        }
-        positive("step_size", self.step_size)?;
-        positive("max_step", self.max_step)?;
-        positive("rel_tol", self.rel_tol)?;
-        positive("abs_tol", self.abs_tol)?;
         Ok(())
+    }
+
+    /// The ten start values x … w_y, in state order.
+    pub fn start(&self) -> [f64; 10] {
+        [
+            self.x_start,
+            self.y_start,
+            self.z_start,
+            self.phi_x_start,
+            self.phi_y_start,
+            self.v_x_start,
+            self.v_y_start,
+            self.v_z_start,
+            self.w_x_start,
+            self.w_y_start,
+        ]
+    }
+
+    /// Sets the ten start values from a state.
+    pub fn set_start(&mut self, y: &[f64; 10]) {
+        [
+            self.x_start,
+            self.y_start,
+            self.z_start,
+            self.phi_x_start,
+            self.phi_y_start,
+            self.v_x_start,
+            self.v_y_start,
+            self.v_z_start,
+            self.w_x_start,
+            self.w_y_start,
+        ] = *y;
     }
 }

@@ -5,7 +5,7 @@
 use ballscrew::fmi::export::*;
 use ballscrew::fmi::types::*;
 use ballscrew::fmi::variables::{Causality, Kind};
-use ballscrew::model::fmu::{by_name, VARIABLES};
+use ballscrew::fmus::ballscrew::{by_name, VARIABLES};
 use std::ffi::{c_void, CStr, CString};
 use std::ptr;
 use std::sync::Mutex;
@@ -98,7 +98,7 @@ pub struct Fmu {
 
 impl Fmu {
     pub fn new() -> Self {
-        let (c, log) = instantiate(ballscrew::fmi::guid(), fmi2CoSimulation);
+        let (c, log) = instantiate(ballscrew::fmus::guid(), fmi2CoSimulation);
         assert!(
             !c.is_null(),
             "instantiate failed: {:?}",

@@ -1,12 +1,14 @@
-//! The ball screw as an FMU model: its variable table (the names of MODEL.md), its units and
-//! documentation, and the [`FmuModel`] implementation around a [`Simulation`].
+//! The ball screw's FMI face: its variable table (the names of MODEL.md; parameter rows come
+//! from the declarations in [`crate::model::params`]), its units and documentation, and the
+//! [`FmuModel`] implementation around a [`Simulation`].
 
 use crate::fmi::model::{FmuModel, ModelInfo};
 use crate::fmi::state::{Reader, StateError, Writer};
 use crate::fmi::variables::{self as v, base, si, variable, Access, Kind, Unit, Value, Variable};
-use crate::model::{BallLayout, Derived, Model, ParamError, Params, SolverKind, N_STATE};
+use crate::model::{Derived, Model, ParamError, Params, N_STATE};
 use crate::simulation::{Outputs, Simulation, Snapshot};
 use crate::solver::SolverError;
+use std::sync::LazyLock;
 
 /// An output or calculated parameter of the ball screw.
 #[derive(Clone, Copy, Debug)]
@@ -41,38 +43,6 @@ pub fn by_name(name: &str) -> Option<&'static Var> {
 use crate::fmi::variables::Causality::*;
 use crate::fmi::variables::Variability::*;
 
-/// A Real parameter stored in the `Params` field of the same name.
-macro_rules! real_param {
-    ($vr:expr, $field:ident, $var:expr, $unit:expr, $disp:expr, $desc:expr) => {
-        variable(
-            stringify!($field),
-            $vr,
-            Parameter,
-            $var,
-            $unit,
-            $disp,
-            $desc,
-            Access::Real(|p| p.$field, |p, v| p.$field = v),
-        )
-    };
-}
-
-/// A start value, `Params::start[$i]`.
-macro_rules! start_param {
-    ($vr:expr, $name:expr, $i:expr, $unit:expr, $disp:expr, $desc:expr) => {
-        variable(
-            $name,
-            $vr,
-            Parameter,
-            Fixed,
-            $unit,
-            $disp,
-            $desc,
-            Access::Real(|p| p.start[$i], |p, v| p.start[$i] = v),
-        )
-    };
-}
-
 /// A calculated parameter read from `Derived`.
 macro_rules! derived {
     ($vr:expr, $name:expr, $var:expr, $unit:expr, $disp:expr, $desc:expr, |$d:ident| $get:expr) => {
@@ -97,16 +67,19 @@ const MPS: Option<&str> = Some("m/s");
 const RADPS: Option<&str> = Some("rad/s");
 const HZ: Option<&str> = Some("Hz");
 const PA: Option<&str> = Some("Pa");
-const S: Option<&str> = Some("s");
 const UM: Option<&str> = Some("um");
 const MM: Option<&str> = Some("mm");
 const DEG: Option<&str> = Some("deg");
 const NONE: Option<&str> = None;
 
-/// Every FMI variable of the FMU, in value-reference order.
-pub static VARIABLES: [Var; 79] = TABLE;
+/// Every FMI variable of the FMU, in value-reference order: the rows below and one row per
+/// parameter declaration of [`Params`].
+pub static VARIABLES: LazyLock<Vec<Var>> =
+    LazyLock::new(|| v::table_with_params(Params::DECLS, &OTHERS));
 
-const TABLE: [Var; 79] = [
+/// The rows that are not parameters: inputs, outputs and calculated parameters.
+#[rustfmt::skip]
+const OTHERS: [Var; 36] = [
     // Inputs.
     variable("F_x", 0, Input, Continuous, N, NONE, "external force on the shaft along x (radial, gravity direction)", Access::Input(0)),
     variable("F_y", 1, Input, Continuous, N, NONE, "external force on the shaft along y (radial)", Access::Input(1)),
@@ -133,56 +106,6 @@ const TABLE: [Var; 79] = [
     variable("n_contact", 20, Output, Discrete, NONE, NONE, "number of balls in contact (delta > 0)", Access::Output(Kind::Integer, Out::NContact)),
     variable("Q_max", 21, Output, Continuous, N, NONE, "largest ball load", Access::Output(Kind::Real, Out::QMax)),
     variable("p_max", 22, Output, Continuous, PA, Some("MPa"), "largest Hertz contact pressure", Access::Output(Kind::Real, Out::PMax)),
-    // Parameters.
-    real_param!(23, d_m, Fixed, M, MM, "pitch circle diameter"),
-    real_param!(24, lead, Fixed, M, MM, "lead P"),
-    real_param!(25, D_ball, Fixed, M, MM, "ball diameter"),
-    real_param!(26, alpha_0, Fixed, RAD, DEG, "initial contact angle"),
-    real_param!(27, L_nut, Fixed, M, MM, "nut length"),
-    real_param!(28, N_c, Fixed, NONE, NONE, "number of loaded circles"),
-    variable("N_balls", 29, Parameter, Fixed, NONE, NONE, "balls per section (the paper's N), at least 3",
-        Access::Integer(|p| p.N_balls, |p, v| { p.N_balls = v; Ok(()) })),
-    real_param!(30, m, Fixed, Some("kg"), NONE, "shaft mass"),
-    real_param!(31, I_x, Fixed, Some("kg.m2"), NONE, "rocking inertia about x"),
-    real_param!(32, I_y, Fixed, Some("kg.m2"), NONE, "rocking inertia about y"),
-    real_param!(33, F_preload, Fixed, N, NONE, "preload of each nut section"),
-    real_param!(34, f_s, Fixed, NONE, NONE, "screw groove conformity ratio (groove radius / ball diameter)"),
-    real_param!(35, f_n, Fixed, NONE, NONE, "nut groove conformity ratio (groove radius / ball diameter)"),
-    real_param!(36, E, Fixed, PA, Some("GPa"), "Young's modulus of balls and races"),
-    real_param!(37, nu, Fixed, NONE, NONE, "Poisson's ratio of balls and races"),
-    real_param!(38, stiffness_factor, Fixed, NONE, NONE, "factor on the Hertz constant K; 1 = pure Hertz theory"),
-    variable("ball_layout", 39, Parameter, Fixed, NONE, NONE,
-        "ball placement: 1 = the paper's eqs. 1-4 (one turn per section), 2 = helical over N_c turns",
-        Access::Integer(|p| p.ball_layout as i32, |p, v| { p.ball_layout = BallLayout::from_code(v)?; Ok(()) })),
-    real_param!(40, p_limit, Fixed, PA, Some("MPa"), "contact pressure above which a warning is logged"),
-    real_param!(41, zeta_r, Tunable, NONE, NONE, "radial damping ratio"),
-    real_param!(42, f_r, Fixed, HZ, NONE, "frequency the radial damping ratio was measured at"),
-    real_param!(43, zeta_a, Tunable, NONE, NONE, "axial damping ratio"),
-    real_param!(44, f_a, Fixed, HZ, NONE, "frequency the axial damping ratio was measured at"),
-    real_param!(45, g, Fixed, Some("m/s2"), NONE, "gravity along +x"),
-    real_param!(46, deflection_angle, Fixed, RAD, DEG, "static tilt of the shaft about y, held by the moment M_hold"),
-    real_param!(47, exc_F0, Tunable, N, NONE, "amplitude F0 of the built-in harmonic excitation"),
-    real_param!(48, exc_omega, Tunable, RADPS, Some("rpm"), "angular frequency of the excitation (phase stays continuous when changed)"),
-    real_param!(49, exc_arm, Fixed, M, MM, "lever arm l of the excitation moment"),
-    variable("start_at_equilibrium", 50, Parameter, Fixed, NONE, NONE,
-        "start from the static equilibrium at rest; else from the *_start values",
-        Access::Boolean(|p| p.start_at_equilibrium, |p, v| p.start_at_equilibrium = v)),
-    start_param!(51, "x_start", 0, M, UM, "start value of x (if start_at_equilibrium is false)"),
-    start_param!(52, "y_start", 1, M, UM, "start value of y (if start_at_equilibrium is false)"),
-    start_param!(53, "z_start", 2, M, UM, "start value of z (if start_at_equilibrium is false)"),
-    start_param!(54, "phi_x_start", 3, RAD, DEG, "start value of phi_x (if start_at_equilibrium is false)"),
-    start_param!(55, "phi_y_start", 4, RAD, DEG, "start value of phi_y (if start_at_equilibrium is false)"),
-    start_param!(56, "v_x_start", 5, MPS, NONE, "start value of v_x (if start_at_equilibrium is false)"),
-    start_param!(57, "v_y_start", 6, MPS, NONE, "start value of v_y (if start_at_equilibrium is false)"),
-    start_param!(58, "v_z_start", 7, MPS, NONE, "start value of v_z (if start_at_equilibrium is false)"),
-    start_param!(59, "w_x_start", 8, RADPS, NONE, "start value of w_x (if start_at_equilibrium is false)"),
-    start_param!(60, "w_y_start", 9, RADPS, NONE, "start value of w_y (if start_at_equilibrium is false)"),
-    variable("solver", 61, Parameter, Fixed, NONE, NONE, "integrator: 1 = fixed-step classical RK4, 2 = adaptive Dormand-Prince 5(4)",
-        Access::Integer(|p| p.solver as i32, |p, v| { p.solver = SolverKind::from_code(v)?; Ok(()) })),
-    real_param!(62, step_size, Fixed, S, NONE, "RK4 step (the largest step that divides the communication step is used)"),
-    real_param!(63, max_step, Fixed, S, NONE, "largest step of the adaptive solver"),
-    real_param!(64, rel_tol, Fixed, NONE, NONE, "relative tolerance of the adaptive solver"),
-    real_param!(65, abs_tol, Fixed, M, NONE, "absolute tolerance of the adaptive solver (rotations scaled by d_m/2)"),
     // Calculated parameters.
     derived!(66, "A", Fixed, M, MM, "distance between the raceway curvature centres, (f_s + f_n - 1) D_ball", |d| d.A),
     derived!(67, "K", Fixed, Some("N/m1.5"), NONE, "Hertz load-deflection constant of one ball, Q = K delta^1.5", |d| d.K),
@@ -198,18 +121,6 @@ const TABLE: [Var; 79] = [
     derived!(77, "f_nat_4", Fixed, HZ, NONE, "4th undamped natural frequency at the static equilibrium", |d| d.f_nat[3]),
     derived!(78, "f_nat_5", Fixed, HZ, NONE, "5th undamped natural frequency at the static equilibrium", |d| d.f_nat[4]),
 ];
-
-// Value references are positions in the table, so lookup is an index.
-const _: () = {
-    let mut i = 0;
-    while i < TABLE.len() {
-        assert!(
-            TABLE[i].vr as usize == i,
-            "value references must equal table positions"
-        );
-        i += 1;
-    }
-};
 
 /// Every unit the variables use.
 pub const UNITS: &[Unit] = &[
@@ -269,68 +180,7 @@ pub const UNITS: &[Unit] = &[
 
 /// The ball screw's documentation sections (equations, co-simulation behaviour, limits,
 /// deviations from the paper).
-const DOCUMENTATION: &str = r#"<h2>Model</h2>
-<p>The screw shaft moves relative to the nut: translations <code>x</code>, <code>y</code> (radial), <code>z</code> (axial)
-and small rotations <code>phi_x</code>, <code>phi_y</code>; gravity acts along +x. Each of the two nut sections holds
-<code>N_balls</code> balls. For ball k of a section (u = &minus;1, v = +1 for the left section, u = +1, v = &minus;1 for the right):</p>
-<pre>r = A cos&alpha;0 + (x + u a phi_y) cos&theta; + (y &minus; u a phi_x) sin&theta;
-s = v (A sin&alpha;0 + z_p) + z + (d_m/2)(phi_x sin&theta; &minus; phi_y cos&theta;)
-&rho; = &radic;(r&sup2; + s&sup2;),  &delta; = max(&rho; &minus; A, 0),  Q = K &delta;^1.5,  cos&alpha; = r/&rho;,  sin&alpha; = s/&rho;</pre>
-<p>The restoring loads are the gradient of the contact potential V = &Sigma; (2/5) K &delta;^2.5:</p>
-<pre>F_Nx = &Sigma; Q cos&alpha; cos&theta;    F_Ny = &Sigma; Q cos&alpha; sin&theta;    F_Nz = &Sigma; Q sin&alpha;
-M_Nx = &Sigma; Q (&minus;u a cos&alpha; + (d_m/2) sin&alpha;) sin&theta;
-M_Ny = &Sigma; Q ( u a cos&alpha; &minus; (d_m/2) sin&alpha;) cos&theta;</pre>
-<p>Equations of motion (F_x &hellip; M_y are the inputs, F0 = <code>exc_F0</code>, l = <code>exc_arm</code>, d&thetasym;/dt = <code>exc_omega</code>):</p>
-<pre>m x''   + c_r x'   + F_Nx = m g + F_x + F0 sin&thetasym;
-m y''   + c_r y'   + F_Ny =       F_y + F0 sin&thetasym;
-m z''   + c_a z'   + F_Nz =       F_z + F0 sin&thetasym;
-I_x phi_x'' + c_phi_x phi_x' + M_Nx = M_x + l F0 sin&thetasym;
-I_y phi_y'' + c_phi_y phi_y' + M_Ny = M_y + l F0 sin&thetasym; + M_hold</pre>
-<p><code>K</code> is the exact Hertz point-contact constant of the ball&ndash;screw and ball&ndash;nut contacts in series
-(times <code>stiffness_factor</code>), <code>z_p</code> the axial offset giving <code>F_preload</code> per section,
-c_r = 4&pi; zeta_r f_r m, c_a = 4&pi; zeta_a f_a m, c_phi = c_r I/m. <code>M_hold</code> holds the shaft at the tilt
-<code>deflection_angle</code> from its free equilibrium; the run starts from that equilibrium at rest when
-<code>start_at_equilibrium</code> is true. <code>f_nat_1</code>&hellip;<code>f_nat_5</code> are the undamped natural
-frequencies linearised there.</p>
-
-<h2>Co-simulation behaviour</h2>
-<ul>
-<li>Each fmi2DoStep integrates from the current communication point and lands on the next one exactly,
-with RK4 (<code>solver</code> = 1, the largest step &le; <code>step_size</code> dividing the communication step) or the adaptive
-Dormand&ndash;Prince 5(4) (<code>solver</code> = 2, tolerances <code>rel_tol</code>, <code>abs_tol</code>, step &le; <code>max_step</code>).
-While all communication steps are equal, time is t_start + n&middot;h exactly.</li>
-<li>Inputs set with fmi2SetRealInputDerivatives are extrapolated linearly inside a step.
-Output derivatives (order 1): states from the equations of motion, loads as &part;F_N/&part;q &middot; dq/dt, Q_max and
-p_max by a central difference along the velocity.</li>
-<li>Tunable during the run: <code>exc_F0</code>, <code>exc_omega</code> (the excitation phase stays continuous),
-<code>zeta_r</code>, <code>zeta_a</code>. All other parameters are fixed and refused after initialisation.</li>
-<li>A failed integration returns fmi2Discard; fmi2GetRealStatus(fmi2LastSuccessfulTime) gives the time kept.</li>
-<li>The FMU state can be saved, restored and serialized (a versioned little-endian format with a CRC-32).</li>
-<li>Directional derivatives are not provided: no output depends directly on an input.</li>
-</ul>
-
-<h2>Limits</h2>
-<ul>
-<li>Small rotations: |<code>deflection_angle</code>| &lt; 0.1 rad; the kinematics are linear in phi_x, phi_y.</li>
-<li>A warning is logged once per run when <code>p_max</code> first exceeds <code>p_limit</code> (the static-rating criterion);
-the Hertz solution itself has no limit but the material does.</li>
-<li>Balls lose contact individually (&delta; = 0), so large loads or tilts unload part of a section; there is no
-ball&ndash;ball contact, friction, or shaft elasticity.</li>
-</ul>
-
-<h2>Where this differs from the paper</h2>
-<ol>
-<li>The radial term carries A cos&alpha;0 (the paper omits it, which would make every &delta; negative at rest).</li>
-<li>The contact angle is signed (s/&rho;) in every sum, so the loads are the gradient of one potential.</li>
-<li>Rotational damping has its own, dimensionally correct coefficient c_phi = c_r I/m.</li>
-<li>I_x, I_y are not in the paper; the default is a solid steel cylinder of the root diameter and the shaft mass.</li>
-<li>K is not in the paper; here it is Hertz theory from the geometry. The linearised axial natural frequency is then
-near 1.6 kHz, far above the paper's measured 102 Hz, a test-rig frequency that includes shaft and supports.
-<code>stiffness_factor</code> scales K to match a measured frequency: this calibrates the contact stiffness to the
-whole rig, it does not make the rig's other compliances part of the model.</li>
-</ol>
-
-"#;
+const DOCUMENTATION: &str = include_str!("doc/ballscrew.html");
 
 /// The ball screw FMU's run: the simulation, with its outputs and derivative computed on first
 /// use after each change.

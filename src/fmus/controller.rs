@@ -1,0 +1,201 @@
+//! The controller's FMI face: its variable table (parameter rows from the declarations of
+//! [`ControllerParams`]), units, documentation and the [`FmuModel`] implementation of
+//! [`Controller`].
+
+use crate::companions::controller::{
+    Controller, ControllerInput, ControllerOut, ControllerParams, ControllerSnapshot, SineFitSums,
+};
+use crate::companions::VarAccessError;
+use crate::fmi::model::{FmuModel, ModelInfo};
+use crate::fmi::state::{Reader, StateError, Writer};
+use crate::fmi::variables::{self as v, base, si, variable, Access, Kind, Unit, Value, Variable};
+use crate::model::ParamError;
+use crate::solver::SolverError;
+use std::sync::LazyLock;
+
+/// The controller as the registry names it.
+pub type ControllerFmu = Controller;
+
+/// Every FMI variable of the controller, in value-reference order: the rows below and one
+/// row per parameter declaration.
+pub static VARIABLES: LazyLock<Vec<ControllerVar>> =
+    LazyLock::new(|| v::table_with_params(ControllerParams::DECLS, OTHERS));
+
+/// Any variable of `c` by value reference: parameters, inputs, outputs.
+pub fn value(c: &Controller, vr: u32) -> Option<f64> {
+    let var = v::find(&VARIABLES, vr)?;
+    if let Some(x) = var.param_value(c.params()) {
+        return Some(x.as_f64());
+    }
+    Some(match var.access {
+        Access::Input(j) => c.input_now(INPUTS[j]),
+        Access::Output(_, o) => c.output_value(o),
+        _ => return None,
+    })
+}
+
+/// Sets an input or a tunable parameter of `c` by value reference. NaN and infinite values
+/// are refused, leaving everything unchanged.
+pub fn set(c: &mut Controller, vr: u32, value: f64) -> Result<(), VarAccessError> {
+    let var = v::find(&VARIABLES, vr).ok_or(VarAccessError::Unknown(vr.to_string()))?;
+    crate::companions::check(var.name, value, true, "finite")?;
+    match var.access {
+        Access::Input(j) => c.set_input(INPUTS[j], value),
+        _ => c.set_tunable(var.name, value)?,
+    }
+    Ok(())
+}
+
+/// The input for `fmi2SetRealInputDerivatives` by value reference.
+pub fn input_of(vr: u32) -> Option<ControllerInput> {
+    match v::find(&VARIABLES, vr)?.access {
+        Access::Input(j) => Some(INPUTS[j]),
+        _ => None,
+    }
+}
+
+/// The inputs in table order (`Access::Input(j)` is `INPUTS[j]`).
+const INPUTS: [ControllerInput; 2] = [ControllerInput::Setpoint, ControllerInput::Measurement];
+
+/// A row of the controller's table.
+pub type ControllerVar = Variable<ControllerParams, ControllerOut>;
+
+use crate::fmi::variables::Causality::{Input as In, Output as Out};
+use crate::fmi::variables::Variability::{Continuous as Cont, Discrete as Disc};
+
+/// The controller's FMI variables: the single source of truth for names, value references,
+/// causality, start values (= [`ControllerParams::default`]), units and descriptions.
+#[rustfmt::skip]
+const OTHERS: &[ControllerVar] = &[
+    variable("setpoint", 20, In, Cont, None, None, "setpoint (mode 1, measurement unit)", Access::Input(0)),
+    variable("measurement", 21, In, Cont, None, None, "measured signal (e.g. force, N)", Access::Input(1)),
+    variable("u", 30, Out, Disc, Some("V"), None, "command, held between samples", Access::Output(Kind::Real, ControllerOut::U)),
+    variable("amplitude_measured", 31, Out, Disc, None, None, "measured amplitude over the last reference period (mode 2)",
+        Access::Output(Kind::Real, ControllerOut::AmplitudeMeasured)),
+    variable("amplitude_command", 32, Out, Disc, Some("V"), None, "amplitude of the reference sine (mode 2)",
+        Access::Output(Kind::Real, ControllerOut::AmplitudeCommand)),
+];
+
+/// Every unit of the controller's variables.
+pub const UNITS: &[Unit] = &[
+    si::S,
+    si::V,
+    Unit {
+        name: "Hz",
+        base: base(0, 0, -1, 0, 0),
+        display: &[],
+    },
+];
+
+const DOCUMENTATION: &str = include_str!("doc/controller.html");
+
+impl FmuModel for Controller {
+    type Params = ControllerParams;
+    type Output = ControllerOut;
+
+    const INFO: ModelInfo = ModelInfo {
+        identifier: "Controller",
+        description: "Discrete PID controller with anti-windup and output limits, and a sine-amplitude mode for force-controlled sine tests",
+        summary: "Discrete PID controller with anti-windup, output limits and a sine-amplitude mode",
+        units: UNITS,
+        default_experiment: [0.0, 0.1, 1e-4],
+        max_output_derivative_order: 0,
+        warnings: "warnings (none are issued by this model)",
+        limits: &[],
+        documentation: DOCUMENTATION,
+    };
+    const N_INPUTS: usize = 2;
+
+    fn variables() -> &'static [ControllerVar] {
+        &VARIABLES
+    }
+
+    fn validate(params: &ControllerParams) -> Result<(), ParamError> {
+        params.validate()
+    }
+
+    fn instantiate(params: &ControllerParams, t_start: f64) -> Result<Self, String> {
+        Controller::new(params.clone(), t_start).map_err(|e| e.to_string())
+    }
+
+    fn time(&self) -> f64 {
+        Controller::time(self)
+    }
+
+    fn set_input(&mut self, i: usize, value: f64) {
+        Controller::set_input(self, INPUTS[i], value)
+    }
+
+    fn set_input_rate(&mut self, i: usize, rate: f64) {
+        Controller::set_input_rate(self, INPUTS[i], rate)
+    }
+
+    fn do_step(&mut self, t_end: f64) -> Result<(), SolverError> {
+        self.advance(t_end)
+    }
+
+    fn output(&mut self, o: ControllerOut) -> Value {
+        Value::Real(self.output_value(o))
+    }
+
+    fn output_derivative(&mut self, _o: ControllerOut) -> Option<f64> {
+        None
+    }
+
+    fn set_tunables(&mut self, params: &ControllerParams) -> Result<(), ParamError> {
+        self.retune(params)
+    }
+
+    fn limit_exceeded(&mut self, _p: &ControllerParams, _k: usize) -> Option<String> {
+        None
+    }
+
+    fn write_run(&self, w: &mut Writer) {
+        let s = self.snapshot();
+        w.f64(s.time);
+        w.f64(s.t0);
+        w.u64(s.next_sample);
+        w.f64(s.u);
+        w.f64(s.integral);
+        w.f64(s.derivative);
+        w.f64(s.e_prev);
+        w.flag(s.has_prev);
+        w.f64(s.amplitude_command);
+        w.f64(s.amplitude_measured);
+        w.u64(s.window_period);
+        w.u64(s.window_start);
+        w.f64s(&s.window.basis);
+        w.f64s(&s.window.data);
+        w.f64s(&s.inputs);
+        w.f64s(&s.input_rates);
+        w.f64s(&s.input_times);
+    }
+
+    fn read_run(params: &ControllerParams, r: &mut Reader) -> Result<Self, StateError> {
+        let snap = ControllerSnapshot {
+            time: r.finite("time")?,
+            t0: r.finite("start time of the sample grid")?,
+            next_sample: r.u64()?,
+            u: r.finite("command")?,
+            integral: r.finite("integral term")?,
+            derivative: r.finite("derivative term")?,
+            e_prev: r.finite("previous error")?,
+            has_prev: r.flag("previous error")?,
+            amplitude_command: r.finite("amplitude command")?,
+            amplitude_measured: r.finite("measured amplitude")?,
+            window_period: r.u64()?,
+            window_start: r.u64()?,
+            window: SineFitSums {
+                basis: r.finites("sine fit sums")?,
+                data: r.finites("sine fit sums")?,
+            },
+            inputs: r.finites("input")?,
+            input_rates: r.finites("input derivative")?,
+            input_times: r.finites("input time")?,
+        };
+        let mut c = Controller::new(params.clone(), snap.t0)
+            .map_err(|e| StateError::Content(e.to_string()))?;
+        c.restore(snap);
+        Ok(c)
+    }
+}

@@ -1,0 +1,67 @@
+//! The FMI faces of the models, one file each, and the registry of the shared library.
+//!
+//! - [`ballscrew`]: the ball screw (`BallScrew.fmu`), around [`crate::simulation::Simulation`];
+//! - [`shaker`]: the electrodynamic exciter (`Shaker.fmu`), around [`crate::companions::shaker`];
+//! - [`controller`]: the discrete controller (`Controller.fmu`), around
+//!   [`crate::companions::controller`].
+//!
+//! Each face holds its variable table (parameter rows generated from the model's parameter
+//! declarations; inputs, outputs and calculated parameters declared here), its units, its
+//! documentation page (`doc/*.html`, pulled in with `include_str!`) and its
+//! [`FmuModel`](crate::fmi::FmuModel) implementation. The generic FMI layer ([`crate::fmi`])
+//! names no model; it finds them in [`MODELS`].
+
+pub mod ballscrew;
+pub mod controller;
+pub mod shaker;
+
+use crate::fmi::{self, Entry};
+use ballscrew::BallScrewFmu;
+
+/// Every model of the shared library; `cargo xtask fmu --all` packages one FMU for each, and
+/// fmi2Instantiate picks one by its GUID.
+pub const MODELS: &[Entry] = &[
+    Entry::of::<BallScrewFmu>(),
+    Entry::of::<shaker::ShakerFmu>(),
+    Entry::of::<controller::ControllerFmu>(),
+];
+
+/// The model with this modelIdentifier.
+pub fn model(identifier: &str) -> Option<&'static Entry> {
+    MODELS.iter().find(|e| e.identifier == identifier)
+}
+
+/// The model with this GUID.
+pub fn model_by_guid(guid: &str) -> Option<&'static Entry> {
+    MODELS.iter().find(|e| (e.guid)() == guid)
+}
+
+/// The modelDescription.xml of the model with this identifier.
+pub fn model_description_xml_for(identifier: &str) -> Option<String> {
+    model(identifier).map(|e| (e.model_description)())
+}
+
+/// documentation/index.html of the model with this identifier.
+pub fn documentation_html_for(identifier: &str) -> Option<String> {
+    model(identifier).map(|e| (e.documentation)())
+}
+
+/// The ball screw's GUID (the crate's primary FMU, `BallScrew`).
+pub fn guid() -> &'static str {
+    fmi::guid_of::<BallScrewFmu>()
+}
+
+/// The text the ball screw's GUID is computed from.
+pub fn canonical_table() -> String {
+    fmi::canonical_table_of::<BallScrewFmu>()
+}
+
+/// The ball screw's modelDescription.xml.
+pub fn model_description_xml() -> String {
+    fmi::xml::model_description::<BallScrewFmu>()
+}
+
+/// The ball screw's documentation/index.html.
+pub fn documentation_html() -> String {
+    fmi::documentation_html_of::<BallScrewFmu>()
+}

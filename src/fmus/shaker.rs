@@ -1,0 +1,292 @@
+//! The shaker's FMI face: its variable table (parameter rows from the declarations of
+//! [`ShakerParams`]), units, documentation and the [`FmuModel`] implementation of [`Shaker`].
+
+use crate::companions::shaker::{Shaker, ShakerInput, ShakerOut, ShakerParams, ShakerSnapshot};
+use crate::companions::VarAccessError;
+use crate::fmi::model::{FmuModel, ModelInfo};
+use crate::fmi::state::{Reader, StateError, Writer};
+use crate::fmi::variables::{self as v, base, si, variable, Access, Kind, Unit, Value, Variable};
+use crate::model::ParamError;
+use crate::solver::SolverError;
+use std::sync::LazyLock;
+
+/// The shaker as the registry names it.
+pub type ShakerFmu = Shaker;
+
+/// Every FMI variable of the shaker, in value-reference order: the rows below and one row per
+/// parameter declaration.
+pub static VARIABLES: LazyLock<Vec<ShakerVar>> =
+    LazyLock::new(|| v::table_with_params(ShakerParams::DECLS, OTHERS));
+
+/// Any variable of `s` by value reference: parameters, calculated parameters, inputs, outputs.
+pub fn value(s: &Shaker, vr: u32) -> Option<f64> {
+    let var = v::find(&VARIABLES, vr)?;
+    if let Some(x) = var.param_value(s.params()) {
+        return Some(x.as_f64());
+    }
+    Some(match var.access {
+        Access::Input(j) => s.input_now(INPUTS[j]),
+        Access::Output(_, o) => s.output_value(o),
+        _ => return None,
+    })
+}
+
+/// Sets an input of `s` by value reference (the shaker has no tunable parameters). NaN and
+/// infinite values are refused, leaving the input unchanged.
+pub fn set(s: &mut Shaker, vr: u32, value: f64) -> Result<(), VarAccessError> {
+    let var = v::find(&VARIABLES, vr).ok_or(VarAccessError::Unknown(vr.to_string()))?;
+    let Access::Input(j) = var.access else {
+        return Err(VarAccessError::NotSettable(var.name));
+    };
+    crate::companions::check(var.name, value, true, "finite")?;
+    s.set_input(INPUTS[j], value);
+    Ok(())
+}
+
+/// The input for `fmi2SetRealInputDerivatives` by value reference.
+pub fn input_of(vr: u32) -> Option<ShakerInput> {
+    match v::find(&VARIABLES, vr)?.access {
+        Access::Input(j) => Some(INPUTS[j]),
+        _ => None,
+    }
+}
+
+/// The inputs in table order (`Access::Input(j)` is `INPUTS[j]`).
+const INPUTS: [ShakerInput; 3] = [ShakerInput::U, ShakerInput::ZLoad, ShakerInput::VLoad];
+
+/// A row of the shaker's table.
+pub type ShakerVar = Variable<ShakerParams, ShakerOut>;
+
+use crate::fmi::variables::Causality::{CalculatedParameter, Input, Output};
+use crate::fmi::variables::Variability::{Continuous, Fixed};
+
+const fn calculated(
+    name: &'static str,
+    vr: u32,
+    unit: &'static str,
+    description: &'static str,
+    o: ShakerOut,
+) -> ShakerVar {
+    variable(
+        name,
+        vr,
+        CalculatedParameter,
+        Fixed,
+        Some(unit),
+        None,
+        description,
+        Access::Output(Kind::Real, o),
+    )
+}
+
+const fn input(
+    name: &'static str,
+    vr: u32,
+    unit: &'static str,
+    description: &'static str,
+    j: usize,
+) -> ShakerVar {
+    variable(
+        name,
+        vr,
+        Input,
+        Continuous,
+        Some(unit),
+        None,
+        description,
+        Access::Input(j),
+    )
+}
+
+const fn output(
+    name: &'static str,
+    vr: u32,
+    unit: &'static str,
+    description: &'static str,
+    o: ShakerOut,
+) -> ShakerVar {
+    variable(
+        name,
+        vr,
+        Output,
+        Continuous,
+        Some(unit),
+        None,
+        description,
+        Access::Output(Kind::Real, o),
+    )
+}
+
+/// The shaker's FMI variables: the single source of truth for names, value references,
+/// causality, start values (= [`ShakerParams::default`]), units and descriptions.
+#[rustfmt::skip]
+const OTHERS: &[ShakerVar] = &[
+    calculated("k_susp", 20, "N/m", "suspension stiffness m_a·(2π·f_susp)²", ShakerOut::KSusp),
+    calculated("c_susp", 21, "N.s/m", "suspension damping 2·zeta_susp·sqrt(k_susp·m_a)", ShakerOut::CSusp),
+    calculated("tau_e", 22, "s", "electrical time constant L/R", ShakerOut::TauE),
+    calculated("f_loaded", 23, "Hz", "armature resonance on suspension and stinger, screw held", ShakerOut::FLoaded),
+    input("u", 30, "V", "coil voltage (amplifier output)", 0),
+    input("z_load", 31, "m", "axial position of the screw (ball screw output z)", 1),
+    input("v_load", 32, "m/s", "axial velocity of the screw (ball screw output v_z)", 2),
+    output("i", 40, "A", "coil current", ShakerOut::I),
+    output("x_a", 41, "m", "armature displacement", ShakerOut::XA),
+    output("v_a", 42, "m/s", "armature velocity", ShakerOut::VA),
+    output("F", 43, "N", "force on the screw along +z (force sensor reading)", ShakerOut::F),
+    output("P_el", 44, "W", "electrical power into the coil u·i", ShakerOut::PEl),
+];
+
+/// Every unit of the shaker's variables.
+pub const UNITS: &[Unit] = &[
+    Unit {
+        name: "N/A",
+        base: base(1, 1, -2, -1, 0),
+        display: &[],
+    },
+    Unit {
+        name: "Ohm",
+        base: base(1, 2, -3, -2, 0),
+        display: &[],
+    },
+    Unit {
+        name: "H",
+        base: base(1, 2, -2, -2, 0),
+        display: &[("mH", 1e3)],
+    },
+    si::KG,
+    Unit {
+        name: "Hz",
+        base: base(0, 0, -1, 0, 0),
+        display: &[],
+    },
+    Unit {
+        name: "N/m",
+        base: base(1, 0, -2, 0, 0),
+        display: &[],
+    },
+    si::N_S_PER_M,
+    si::M,
+    Unit {
+        name: "A",
+        base: base(0, 0, 0, 1, 0),
+        display: &[],
+    },
+    si::S,
+    si::M_PER_S,
+    si::V,
+    si::N,
+    Unit {
+        name: "W",
+        base: base(1, 2, -3, 0, 0),
+        display: &[],
+    },
+];
+
+const DOCUMENTATION: &str = include_str!("doc/shaker.html");
+
+impl FmuModel for Shaker {
+    type Params = ShakerParams;
+    type Output = ShakerOut;
+
+    const INFO: ModelInfo = ModelInfo {
+        identifier: "Shaker",
+        description: "Electrodynamic shaker (RL coil with back-EMF, armature on a suspension, stinger to the load)",
+        summary: "Electrodynamic shaker: voltage in; coil current, armature motion and the force on the load out",
+        units: UNITS,
+        default_experiment: [0.0, 0.1, 1e-4],
+        max_output_derivative_order: 1,
+        warnings: "warnings: coil current above i_max, armature stroke above x_max",
+        limits: &["|i| > i_max", "|x_a| > x_max"],
+        documentation: DOCUMENTATION,
+    };
+    const N_INPUTS: usize = 3;
+
+    fn variables() -> &'static [ShakerVar] {
+        &VARIABLES
+    }
+
+    fn validate(params: &ShakerParams) -> Result<(), ParamError> {
+        params.validate()
+    }
+
+    fn instantiate(params: &ShakerParams, t_start: f64) -> Result<Self, String> {
+        Shaker::new(params.clone(), t_start).map_err(|e| e.to_string())
+    }
+
+    fn time(&self) -> f64 {
+        Shaker::time(self)
+    }
+
+    fn set_input(&mut self, i: usize, value: f64) {
+        Shaker::set_input(self, INPUTS[i], value)
+    }
+
+    fn set_input_rate(&mut self, i: usize, rate: f64) {
+        Shaker::set_input_rate(self, INPUTS[i], rate)
+    }
+
+    fn do_step(&mut self, t_end: f64) -> Result<(), SolverError> {
+        self.advance(t_end)
+    }
+
+    fn output(&mut self, o: ShakerOut) -> Value {
+        Value::Real(self.output_value(o))
+    }
+
+    fn output_derivative(&mut self, o: ShakerOut) -> Option<f64> {
+        Shaker::output_derivative(self, o)
+    }
+
+    fn set_tunables(&mut self, _params: &ShakerParams) -> Result<(), ParamError> {
+        Ok(()) // no tunable parameters
+    }
+
+    fn limit_exceeded(&mut self, p: &ShakerParams, k: usize) -> Option<String> {
+        match k {
+            0 => (self.current().abs() > p.i_max).then(|| {
+                format!(
+                    "coil current i = {:.4} A exceeds i_max = {} A",
+                    self.current(),
+                    p.i_max
+                )
+            }),
+            _ => (self.x_a().abs() > p.x_max).then(|| {
+                format!(
+                    "armature stroke x_a = {:.4e} m exceeds x_max = {:.4e} m",
+                    self.x_a(),
+                    p.x_max
+                )
+            }),
+        }
+    }
+
+    fn output_dependencies(name: &str) -> &'static [&'static str] {
+        match name {
+            "F" => &["z_load", "v_load"],
+            "P_el" => &["u"],
+            _ => &[],
+        }
+    }
+
+    fn write_run(&self, w: &mut Writer) {
+        let s = self.snapshot();
+        w.f64(s.time);
+        w.f64s(&s.state);
+        w.f64s(&s.inputs);
+        w.f64s(&s.input_rates);
+        w.f64s(&s.input_times);
+    }
+
+    fn read_run(params: &ShakerParams, r: &mut Reader) -> Result<Self, StateError> {
+        let snap = ShakerSnapshot {
+            time: r.finite("time")?,
+            state: r.finites("state")?,
+            inputs: r.finites("input")?,
+            input_rates: r.finites("input derivative")?,
+            input_times: r.finites("input time")?,
+        };
+        let mut shaker = Shaker::new(params.clone(), snap.time)
+            .map_err(|e| StateError::Content(e.to_string()))?;
+        shaker.restore(snap);
+        Ok(shaker)
+    }
+}

@@ -1,0 +1,135 @@
+//! The composite tasks: the test suite, the rig, the benches and the summary.
+
+use crate::util::{describe, err, run, status_of, step, Error, Result};
+use crate::workspace::Workspace;
+use crate::{
+    TestOpts, BENCH_FMU_PY, CRATE, MODEL_IDENTIFIER, PYTHON_TESTS, RIG_SSD, SYSTEM_MASTER_PY,
+};
+use std::process::Command;
+use std::time::Instant;
+
+impl Workspace {
+    /// `cargo xtask system`: all FMUs, then the rig through system_master.py (libcosim and
+    /// fmpy), writing target/system/rig.csv and rig.svg.
+    pub(crate) fn system(&self) -> Result<()> {
+        self.ensure_venv()?;
+        self.build_lib()?;
+        self.package_all()?;
+        let out = self.target.join("system");
+        step(&format!("running {RIG_SSD} ({SYSTEM_MASTER_PY})"));
+        run(Command::new(self.venv_python())
+            .current_dir(&self.root)
+            .arg(SYSTEM_MASTER_PY)
+            .arg(RIG_SSD)
+            .arg("--out")
+            .arg(&out)
+            .arg("--libcosim"))?;
+        println!("\nwrote {0}/rig.csv and {0}/rig.svg", out.display());
+        Ok(())
+    }
+
+    /// Run the CLI's default simulation summary. Never fails the caller.
+    pub(crate) fn print_summary(&self) {
+        step("default simulation summary (`ballscrew summary`)");
+        let status = self
+            .cargo()
+            .args([
+                "run",
+                "--release",
+                "--quiet",
+                "--bin",
+                CRATE,
+                "--",
+                "summary",
+            ])
+            .status();
+        match status {
+            Ok(s) if s.success() => {}
+            Ok(s) => eprintln!(
+                "warning: `ballscrew summary` failed ({}); the FMU was still packaged",
+                describe(s)
+            ),
+            Err(e) => eprintln!(
+                "warning: could not run `ballscrew summary`: {e}; the FMU was still packaged"
+            ),
+        }
+    }
+
+    pub(crate) fn test(&self, opts: &TestOpts) -> Result<()> {
+        let started = Instant::now();
+        self.check_descriptions()?;
+        if opts.python {
+            self.ensure_venv()?;
+        }
+        self.build_lib()?;
+        self.build_lib_and_bin()?;
+        // All three: the system tests run the ball screw next to the companions.
+        let fmu = self.package_all()?.remove(0);
+
+        if opts.rust {
+            step("cargo test --workspace --release");
+            run(self.cargo().args(["test", "--workspace", "--release"]))
+                .map_err(|e| Error(format!("Rust tests failed: {e}")))?;
+        }
+
+        if opts.python {
+            let bin = self.bin_path();
+            if !bin.is_file() {
+                return err(format!(
+                    "CLI binary {} not found after the build",
+                    bin.display()
+                ));
+            }
+            step("pytest tests/python");
+            let mut cmd = Command::new(self.venv_python());
+            cmd.current_dir(&self.root)
+                .args(["-m", "pytest", PYTHON_TESTS, "-q"])
+                .args(&opts.pytest_args)
+                .env("BALLSCREW_FMU", &fmu)
+                .env("BALLSCREW_BIN", &bin);
+            let status = status_of(&mut cmd)?;
+            match status.code() {
+                Some(0) => {}
+                Some(5) => {
+                    return err("pytest collected no tests (exit code 5): counted as a failure")
+                }
+                _ => return err(format!("Python tests failed: pytest {}", describe(status))),
+            }
+        }
+
+        println!(
+            "\nxtask: all requested test steps passed in {:.0} s",
+            started.elapsed().as_secs_f64()
+        );
+        Ok(())
+    }
+
+    pub(crate) fn bench(&self, args: &[String]) -> Result<()> {
+        let bench_args: &[String] = match args.split_first() {
+            None => &[],
+            Some((first, rest)) if first == "--" => rest,
+            Some((first, _)) => {
+                return err(format!(
+                    "bench: unexpected argument `{first}` (pass cargo bench arguments after `--`)"
+                ))
+            }
+        };
+        step("cargo bench -p ballscrew");
+        run(self.cargo().args(["bench", "-p", CRATE]).args(bench_args))?;
+
+        let script = self.root.join(BENCH_FMU_PY);
+        if script.is_file() {
+            self.ensure_venv()?;
+            self.build_lib()?;
+            self.build_lib_and_bin()?;
+            let fmu = self.package_fmu(MODEL_IDENTIFIER, None)?;
+            step(BENCH_FMU_PY);
+            run(Command::new(self.venv_python())
+                .current_dir(&self.root)
+                .arg(&script)
+                .env("BALLSCREW_FMU", &fmu)
+                .env("BALLSCREW_BIN", self.bin_path()))?;
+        }
+        Ok(())
+    }
+}
