@@ -11,8 +11,13 @@ skipped the FMU tests would look green while testing nothing.
 
 import os
 import pathlib
+import sys
 
 import pytest
+
+# tools/system_master.py (the rig's fmpy master, also run by `cargo xtask system`) is
+# imported by the system tests.
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "tools"))
 
 
 def _required_file(var: str, what: str) -> str:

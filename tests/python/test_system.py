@@ -1,5 +1,5 @@
 """The shaker rig (systems/shaker_rig.ssd): Controller -> Shaker -> BallScrew, run from the SSP
-file in libcosim and in the fmpy master of system_master.py.
+file in libcosim and in the fmpy master of tools/system_master.py.
 
 Needs target/fmu/{Controller,Shaker,BallScrew}.fmu (`cargo xtask fmu --all`); a missing FMU
 is a test failure, not a skip.

@@ -4,7 +4,8 @@
 //! cargo xtask fmu   [--all] [--release-binaries DIR]   build the cdylib and package target/fmu/BallScrew.fmu
 //!                                                    (--all: also Shaker.fmu and Controller.fmu)
 //! cargo xtask test  [--rust-only|--python-only] [-- PYTEST_ARGS...]
-//! cargo xtask system                              run the shaker rig, write target/system/rig.{csv,svg}
+//! cargo xtask system                              package the rig as target/system/shaker_rig.ssp, run it,
+//!                                                    write target/system/rig.{csv,svg}
 //! cargo xtask bench [-- CARGO_BENCH_ARGS...]
 //! cargo xtask figures [-- FIGURES_ARGS...]   regenerate docs/figures/ and docs/paper-comparison.md
 //! ```
@@ -21,6 +22,8 @@ use std::path::{Path, PathBuf};
 use std::process::{self, Command, ExitStatus};
 use std::time::Instant;
 
+mod ssp;
+
 /// FMI `modelIdentifier`: names the binary inside the FMU and the committed XML.
 const MODEL_IDENTIFIER: &str = "BallScrew";
 /// Cargo package and library (cdylib) name of the model crate.
@@ -31,7 +34,7 @@ const MODEL_DESCRIPTION_DIR: &str = "modelDescription";
 /// The shaker rig's SSP system structure, relative to the workspace root.
 const RIG_SSD: &str = "systems/shaker_rig.ssd";
 /// The Python co-simulation master, relative to the workspace root.
-const SYSTEM_MASTER_PY: &str = "tests/python/system_master.py";
+const SYSTEM_MASTER_PY: &str = "tools/system_master.py";
 /// Python test requirements, relative to the workspace root.
 const REQUIREMENTS: &str = "tests/python/requirements.txt";
 /// Python test directory, relative to the workspace root.
@@ -58,9 +61,10 @@ commands:
         Set up .venv from tests/python/requirements.txt, build and package all FMUs,
         run `cargo test --workspace --release`, then pytest on tests/python.
   system
-        Package all FMUs and run the shaker rig (systems/shaker_rig.ssd) in libcosim and in
-        the fmpy master; write target/system/rig.csv and target/system/rig.svg (force
-        amplitude and the screw's axial response over time).
+        Package all FMUs and the rig as target/system/shaker_rig.ssp (SystemStructure.ssd
+        and resources/*.fmu), run the shaker rig (systems/shaker_rig.ssd) in libcosim and in
+        the fmpy master, and the .ssp in libcosim and Ecos; write target/system/rig.csv and
+        target/system/rig.svg (force amplitude and the screw's axial response over time).
   bench [-- CARGO_BENCH_ARGS...]
         Run `cargo bench -p ballscrew`, then tests/python/bench_fmu.py if it exists.
   figures [-- FIGURES_ARGS...]
@@ -476,6 +480,10 @@ impl Workspace {
         self.build_lib()?;
         self.package_all()?;
         let out = self.target.join("system");
+        let package = out.join("shaker_rig.ssp");
+        step(&format!("packaging {RIG_SSD} as {}", package.display()));
+        ssp::write_ssp(&self.root.join(RIG_SSD), &package).map_err(Error)?;
+        println!("wrote {}", package.display());
         step(&format!("running {RIG_SSD} ({SYSTEM_MASTER_PY})"));
         run(Command::new(self.venv_python())
             .current_dir(&self.root)
@@ -483,7 +491,9 @@ impl Workspace {
             .arg(RIG_SSD)
             .arg("--out")
             .arg(&out)
-            .arg("--libcosim"))?;
+            .arg("--libcosim")
+            .arg("--ssp")
+            .arg(&package))?;
         println!("\nwrote {0}/rig.csv and {0}/rig.svg", out.display());
         Ok(())
     }
@@ -523,6 +533,9 @@ impl Workspace {
         self.build_lib_and_bin()?;
         // All three: the system tests run the ball screw next to the companions.
         let fmu = self.package_all()?.remove(0);
+        // The rig's .ssp, for the Ecos and libcosim tests of the package.
+        let package = self.target.join("system").join("shaker_rig.ssp");
+        ssp::write_ssp(&self.root.join(RIG_SSD), &package).map_err(Error)?;
 
         if opts.rust {
             step("cargo test --workspace --release");

@@ -1,8 +1,10 @@
-"""A plain fixed-step co-simulation master for the shaker rig, on fmpy's FMU2Slave.
+"""A plain fixed-step co-simulation master for the shaker rig, on fmpy's FMU2Slave, and the
+same system run in libcosim and in Ecos, for comparison.
 
-Everything about the system comes from the SSP file (systems/shaker_rig.ssd): the components
-and their FMUs, the connections, the parameter values and the default step and stop time, so
-the libcosim run and this one cannot drift apart.
+Everything about the system comes from the SSP file (systems/shaker_rig.ssd, or the package
+target/system/shaker_rig.ssp that `cargo xtask system` makes from it): the components and
+their FMUs, the connections, the parameter values and the default step and stop time, so the
+masters cannot drift apart.
 
 Coupling: Jacobi with zero-order hold, the same order as libcosim's fixed-step algorithm.
 At each communication point t_n = t0 + n*h (time as t0 + n*h, never accumulated):
@@ -16,9 +18,12 @@ the inputs are set: the values that were transferred (libcosim's observers see t
 
 from __future__ import annotations
 
+import contextlib
 import os
 import shutil
+import tempfile
 import xml.etree.ElementTree as ET
+import zipfile
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -65,11 +70,41 @@ def _value(kind: str, text: str):
     raise ValueError(f"unsupported parameter {kind} = {text!r}")
 
 
+#: The system structure description inside an .ssp package.
+SSD_IN_SSP = "SystemStructure.ssd"
+
+
+def is_ssp(path: str) -> bool:
+    return path.lower().endswith(".ssp")
+
+
+@contextlib.contextmanager
+def unpacked(path: str):
+    """Yields a .ssd path for `path`: the file itself, or for an .ssp package its
+    SystemStructure.ssd unpacked (with the resources) into a temporary folder."""
+    if not is_ssp(path):
+        yield path
+        return
+    with tempfile.TemporaryDirectory(prefix="ssp-") as folder:
+        with zipfile.ZipFile(path) as z:
+            if SSD_IN_SSP not in z.namelist():
+                raise ValueError(f"{path}: no {SSD_IN_SSP} in the package")
+            z.extractall(folder)
+        yield os.path.join(folder, SSD_IN_SSP)
+
+
 def read_ssd(path: str) -> System:
     """Parses an SSP 1.0 .ssd: components (FMU paths resolved against the .ssd's folder, as
-    libcosim does), connectors, inline parameter sets, connections, default experiment."""
-    root = ET.parse(path).getroot()
-    base = os.path.dirname(os.path.abspath(path))
+    libcosim does), connectors, inline parameter sets, connections, default experiment.
+    For an .ssp package, reads its SystemStructure.ssd without unpacking: the FMU paths then
+    name the resources inside the package (`<package>/resources/X.fmu`), not files."""
+    if is_ssp(path):
+        with zipfile.ZipFile(path) as z:
+            root = ET.fromstring(z.read(SSD_IN_SSP))
+        base = os.path.abspath(path)
+    else:
+        root = ET.parse(path).getroot()
+        base = os.path.dirname(os.path.abspath(path))
     system = root.find("ssd:System", NS)
     comps = {}
     for c in system.find("ssd:Elements", NS).findall("ssd:Component", NS):
@@ -154,11 +189,20 @@ def run(
     step: float | None = None,
     stop_time: float | None = None,
     record: list[str] | None = None,
+    parameters: dict[str, float | int | bool] | None = None,
 ) -> dict[str, np.ndarray]:
-    """Runs the system of `ssd_path` with a fixed communication step (default: the .ssd's
-    baseStepSize) to `stop_time` (default: its stopTime). Returns arrays keyed "time" and
-    "Component.variable" for every recorded variable (default: every connector)."""
+    """Runs the system of `ssd_path` (an .ssd, or an .ssp package) with a fixed communication
+    step (default: the .ssd's baseStepSize) to `stop_time` (default: its stopTime).
+    `parameters` ("Component.name" -> value) override or add to the .ssd's parameter values.
+    Returns arrays keyed "time" and "Component.variable" for every recorded variable (default:
+    every connector)."""
+    if is_ssp(ssd_path):
+        with unpacked(ssd_path) as ssd:
+            return run(ssd, step, stop_time, record, parameters)
     sysd = read_ssd(ssd_path)
+    for key, value in (parameters or {}).items():
+        comp, name = key.split(".", 1)
+        sysd.components[comp].parameters[name] = (type(value).__name__, value)
     h = step if step is not None else sysd.step
     t_stop = stop_time if stop_time is not None else sysd.stop_time
     if h is None or t_stop is None:
@@ -229,10 +273,14 @@ def period_amplitudes(t: np.ndarray, y: np.ndarray, f: float) -> tuple[np.ndarra
 
 
 def run_libcosim(ssd_path: str, signals: list[str]) -> dict[str, np.ndarray]:
-    """The same system in libcosim (CosimExecution.from_ssp_file), with a last-value observer
-    read after every step; keyed like run()."""
+    """The same system in libcosim (CosimExecution.from_ssp_file, which opens an .ssd or an
+    .ssp and applies the .ssd's parameter values), with a last-value observer read after
+    every step; keyed like run() without its row 0. Signals are Real variables."""
     from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimObserver import CosimObserver
+
+    log_output_level(CosimLogLevel.WARNING)  # libcosim's default is a debug line per call
 
     sysd = read_ssd(ssd_path)
     execution = CosimExecution.from_ssp_file(ssd_path)
@@ -252,6 +300,52 @@ def run_libcosim(ssd_path: str, signals: list[str]) -> dict[str, np.ndarray]:
         rows.append([observer.last_real_values(slave_index=index[c], variable_references=[refs[(c, v)]])[0] for c, v in targets])
     rows = np.array(rows)
     out = {"time": sysd.start_time + sysd.step * np.arange(1, n_steps + 1)}
+    for j, key in enumerate(signals):
+        out[key] = rows[:, j]
+    return out
+
+
+def run_ecos(ssp_path: str, signals: list[str], parameter_set: str | None = "rig") -> dict[str, np.ndarray]:
+    """The same system in Ecos (ecospy.EcosSimulation from the .ssp package, fixed step = the
+    .ssd's baseStepSize, to its stopTime); keyed like run() without its row 0.
+
+    Ecos applies a parameter set of the .ssd only when it is named in init(): with
+    parameter_set=None every FMU runs on its own defaults (the .ssd's values are dropped).
+    Values are read in Ecos's post-step callback, which runs after Ecos has transferred the
+    connections: an output with direct feedthrough (Shaker.F) then already reflects the new
+    inputs, unlike the rows of run() and run_libcosim(); the input it fed (BallScrew.F_z)
+    holds the value transferred. Signals are Real variables."""
+    from ecospy import EcosLib, EcosSimulation, SimulationListener
+
+    EcosLib.set_log_level("warn")
+    sysd = read_ssd(ssp_path)
+    n_steps = int(round((sysd.stop_time - sysd.start_time) / sysd.step))
+    names = [s.replace(".", "::", 1) for s in signals]
+    rows, times = [], []
+    sim = EcosSimulation(ssp_path=ssp_path, step_size=sysd.step)
+    try:
+
+        class Recorder(SimulationListener):
+            def post(self, info):
+                times.append(info.time)
+                rows.append([sim.get_real(n) for n in names])
+
+        sim.add_listener("recorder", Recorder())
+        if not sim.init(start_time=sysd.start_time, parameter_set=parameter_set):
+            raise RuntimeError(f"Ecos could not initialise {ssp_path}: {EcosLib.get_last_error()}")
+        sim.step(n_steps)
+        sim.terminate()
+    finally:
+        sim.free()
+    if len(rows) != n_steps:
+        raise RuntimeError(f"Ecos made {len(rows)} steps, not {n_steps}")
+    grid = sysd.start_time + sysd.step * np.arange(1, n_steps + 1)
+    # Ecos accumulates its clock (t += h): it drifts from the grid only in the last bits.
+    drift = np.max(np.abs(np.array(times) - grid))
+    if drift > 1e-9 * sysd.step * n_steps:
+        raise RuntimeError(f"Ecos's clock is {drift} s off the grid t0 + n*h")
+    rows = np.array(rows)
+    out = {"time": grid}
     for j, key in enumerate(signals):
         out[key] = rows[:, j]
     return out
@@ -318,9 +412,10 @@ def main(argv: list[str]) -> int:
 
     here = os.path.dirname(os.path.abspath(__file__))
     ap = argparse.ArgumentParser(description="Run the shaker rig from its .ssd and write a CSV and an SVG plot.")
-    ap.add_argument("ssd", nargs="?", default=os.path.join(here, "..", "..", "systems", "shaker_rig.ssd"))
+    ap.add_argument("ssd", nargs="?", default=os.path.join(here, "..", "systems", "shaker_rig.ssd"))
     ap.add_argument("--out", default=None, help="folder for rig.csv and rig.svg (default: only print)")
     ap.add_argument("--libcosim", action="store_true", help="also run libcosim and compare")
+    ap.add_argument("--ssp", default=None, help="also run this .ssp package in libcosim and in Ecos and compare")
     args = ap.parse_args(argv)
     sysd = read_ssd(args.ssd)
     res = run(args.ssd, record=SIGNALS)
@@ -338,6 +433,22 @@ def main(argv: list[str]) -> int:
         for key in SIGNALS:
             d = np.max(np.abs(cos[key] - res[key][1:]))
             print(f"libcosim vs fmpy  {key:32s} max |diff| = {d:.3e}  (span {np.ptp(res[key]):.3e})")
+    if args.ssp:
+        cos = run_libcosim(args.ssp, SIGNALS)
+        # Ecos reads Shaker.F after the transfer (direct feedthrough): compare the force it
+        # transferred, BallScrew.F_z.
+        ecos_signals = ["BallScrew.F_z" if k == "Shaker.F" else k for k in SIGNALS]
+        try:
+            eco = run_ecos(args.ssp, ecos_signals)
+        except (ImportError, OSError) as e:  # ecospy missing, or its libtbb.so.12
+            eco = None
+            print(f"Ecos not run: {e}")
+        for key, ekey in zip(SIGNALS, ecos_signals):
+            d = np.max(np.abs(cos[key] - res[key][1:]))
+            line = f"{os.path.basename(args.ssp)}: libcosim vs fmpy {key:30s} max |diff| = {d:.3e}"
+            if eco is not None:
+                line += f", Ecos vs fmpy {np.max(np.abs(eco[ekey] - res[key][1:])):.3e}"
+            print(line)
     if args.out:
         os.makedirs(args.out, exist_ok=True)
         csv = os.path.join(args.out, "rig.csv")
