@@ -1,5 +1,7 @@
 """The shaker rig (systems/shaker_rig.ssd): Controller -> Shaker -> BallScrew, run from the SSP
-file in libcosim and in the fmpy master of tools/system_master.py.
+file in libcosim and in the fmpy master of tools/system_master.py, and from the package
+target/system/shaker_rig.ssp (`cargo xtask system`) in both; Ecos: test_ecos.py. The rig
+values that differ from the FMUs' defaults are checked in every master (rig_checks.py).
 
 Needs target/fmu/{Controller,Shaker,BallScrew}.fmu (`cargo xtask fmu --all`); a missing FMU
 is a test failure, not a skip.
@@ -13,6 +15,7 @@ import pytest
 from libcosimpy.CosimExecution import CosimExecution
 from libcosimpy.CosimObserver import CosimObserver
 
+import rig_checks as rc
 import system_master as sm
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
@@ -173,3 +176,103 @@ def test_coupling_error_is_first_order_in_the_step(system):
             order = np.log2(r) / np.log2(r1)
             assert 0.9 < order < 1.1, f"{name}: errors {e}, ratios {ratios} (first order: {expected})"
         assert e[0] < 0.1, f"{name}: coupling error at h = {h0} is {e[0]}"
+
+
+# ---------------------------------------------------------------------------------------------
+# Parameters that provably arrive, and the .ssp package
+
+
+@pytest.fixture(scope="module")
+def recorded(system):
+    """The fmpy run recording the compared signals and the rig values."""
+    return sm.run(SSD, record=rc.RECORDED)
+
+
+@pytest.fixture(scope="module")
+def default_preload(system):
+    """(F_preload's FMU default, the screw's axial compliance z/F in the rig run with it)."""
+    key = "BallScrew.F_preload"
+    default = rc.fmu_defaults(system)[key]
+    res = sm.run(SSD, record=rc.RECORDED, parameters={key: default})
+    return default, rc.consequences(res, system)["compliance"]
+
+
+@pytest.fixture(scope="module")
+def package():
+    rc.require_ssp()
+    return rc.SSP
+
+
+def test_the_rig_sets_values_that_differ_from_the_fmu_defaults(system):
+    """Exactly the values rig_checks.py checks differ from the defaults; the rest of the
+    .ssd restates them."""
+    defaults = rc.fmu_defaults(system)
+    changed = {
+        f"{c}.{n}": v
+        for c, comp in system.components.items()
+        for n, (_, v) in comp.parameters.items()
+        if v != defaults[f"{c}.{n}"]
+    }
+    assert changed == rc.RIG_VALUES
+    assert all(defaults[k] != v for k, v in rc.RIG_VALUES.items())
+
+
+def test_the_ssp_packs_the_ssd_and_the_fmus(system, package):
+    import zipfile
+
+    with zipfile.ZipFile(package) as z:
+        names = sorted(z.namelist())
+        assert names == ["SystemStructure.ssd", "resources/BallScrew.fmu", "resources/Controller.fmu", "resources/Shaker.fmu"]
+        for comp in system.components.values():
+            with open(comp.fmu, "rb") as fh:
+                assert z.read(f"resources/{os.path.basename(comp.fmu)}") == fh.read(), comp.fmu
+    packed = sm.read_ssd(package)
+    assert packed.connections == system.connections
+    assert (packed.start_time, packed.stop_time, packed.step) == (system.start_time, system.stop_time, system.step)
+    for name, comp in system.components.items():
+        p = packed.components[name]
+        assert p.fmu == os.path.join(os.path.abspath(package), "resources", os.path.basename(comp.fmu))
+        assert (p.connectors, p.parameters) == (comp.connectors, comp.parameters)
+
+
+@pytest.mark.parametrize("master", ["fmpy .ssd", "fmpy .ssp", "libcosim .ssd", "libcosim .ssp"])
+def test_rig_values_arrive(master, system, recorded, default_preload, request):
+    """Each master reads the rig values back as the .ssd sets them, and the rig behaves as
+    they make it (rig_checks.failures: one check per value)."""
+    if master == "fmpy .ssd":
+        res = {k: v[1:] for k, v in recorded.items()}
+    elif master == "fmpy .ssp":
+        res = {k: v[1:] for k, v in sm.run(request.getfixturevalue("package"), record=rc.RECORDED).items()}
+    else:
+        path = SSD if master.endswith(".ssd") else request.getfixturevalue("package")
+        res = sm.run_libcosim(path, rc.RECORDED)
+    rc.check_readback(res, system)
+    assert rc.failures(res, system, default_preload) == {}
+
+
+@pytest.mark.parametrize("key", list(rc.RIG_VALUES))
+def test_a_dropped_rig_value_fails_its_check(key, system, recorded, default_preload):
+    """A master that ran one rig value at the FMU's default would fail the readback and the
+    check of that value (so the checks above can fail)."""
+    default = rc.fmu_defaults(system)[key]
+    res = sm.run(SSD, record=rc.RECORDED, parameters={key: default})
+    res = {k: v[1:] for k, v in res.items()}
+    with pytest.raises(AssertionError, match=key):
+        rc.check_readback(res, system)
+    failed = rc.failures(res, system, default_preload)
+    assert rc.CHECK_OF[key] in failed, f"{key} = {default} passed every check: {failed}"
+    # And far outside the agreement between the masters (below: 1e-7 of the span).
+    assert max(rc.distance(res, {k: v[1:] for k, v in recorded.items()}).values()) > 1e-3
+
+
+def test_libcosim_runs_the_ssp_as_the_ssd_and_agrees_with_fmpy(system, recorded, package):
+    from_ssd = sm.run_libcosim(SSD, rc.RECORDED)
+    from_ssp = sm.run_libcosim(package, rc.RECORDED)
+    for k in rc.RECORDED:
+        assert np.array_equal(from_ssd[k], from_ssp[k]), k
+    # libcosim's clock counts integer nanoseconds, so its doStep sizes differ from fmpy's in
+    # the last bits, and the adaptive solver follows every bit (test_libcosim.py): not
+    # bit-identical, but within 1e-7 of each signal's span (measured: 3.4e-9 at most, v_z).
+    ours = {k: v[1:] for k, v in recorded.items()}
+    d = rc.distance(from_ssp, ours, keys=["Shaker.F"] + rc.COMPARED)
+    assert max(d.values()) < 1e-7, d
