@@ -57,6 +57,7 @@ commands:
         which picks the model by GUID) and write their modelDescription/<Identifier>.xml.
         With DIR, also ship DIR/win64/BallScrew.dll and DIR/darwin64/BallScrew.dylib
         (and DIR/linux64/BallScrew.so when not building on Linux) if present.
+        --all also packages the rig as target/system/shaker_rig.ssp.
   test  [--rust-only | --python-only] [-- PYTEST_ARGS...]
         Set up .venv from tests/python/requirements.txt, build and package all FMUs,
         run `cargo test --workspace --release`, then pytest on tests/python.
@@ -145,6 +146,10 @@ fn dispatch(args: &[String]) -> Result<()> {
             let mut fmus = Vec::new();
             for id in ids {
                 fmus.push(ws.package_fmu(id, opts.release_binaries.as_deref())?);
+            }
+            if opts.all {
+                // With all three FMUs fresh, the rig's package too (the system tests run it).
+                ssp::write_rig_ssp(&ws.root.join(RIG_SSD), &ws.target).map_err(Error)?;
             }
             ws.print_summary();
             for fmu in fmus {
@@ -480,10 +485,8 @@ impl Workspace {
         self.build_lib()?;
         self.package_all()?;
         let out = self.target.join("system");
-        let package = out.join("shaker_rig.ssp");
-        step(&format!("packaging {RIG_SSD} as {}", package.display()));
-        ssp::write_ssp(&self.root.join(RIG_SSD), &package).map_err(Error)?;
-        println!("wrote {}", package.display());
+        step(&format!("packaging {RIG_SSD} with its FMUs"));
+        let package = ssp::write_rig_ssp(&self.root.join(RIG_SSD), &self.target).map_err(Error)?;
         step(&format!("running {RIG_SSD} ({SYSTEM_MASTER_PY})"));
         run(Command::new(self.venv_python())
             .current_dir(&self.root)
@@ -534,8 +537,7 @@ impl Workspace {
         // All three: the system tests run the ball screw next to the companions.
         let fmu = self.package_all()?.remove(0);
         // The rig's .ssp, for the Ecos and libcosim tests of the package.
-        let package = self.target.join("system").join("shaker_rig.ssp");
-        ssp::write_ssp(&self.root.join(RIG_SSD), &package).map_err(Error)?;
+        ssp::write_rig_ssp(&self.root.join(RIG_SSD), &self.target).map_err(Error)?;
 
         if opts.rust {
             step("cargo test --workspace --release");

@@ -25,6 +25,20 @@ pub const SSD_IN_SSP: &str = "SystemStructure.ssd";
 /// Folder of the FMUs inside an `.ssp`.
 pub const RESOURCES: &str = "resources";
 
+/// The rig's package, relative to the target directory.
+pub const RIG_SSP: &str = "system/shaker_rig.ssp";
+
+/// Packages the rig's `ssd` as `<target>/system/shaker_rig.ssp` and says so; returns its path.
+pub fn write_rig_ssp(ssd: &Path, target: &Path) -> Result<PathBuf, String> {
+    let out = target.join(RIG_SSP);
+    let package = write_ssp(ssd, &out)?;
+    println!("wrote {}", out.display());
+    for (name, from) in &package.resources {
+        println!("  {RESOURCES}/{name}  <- {}", from.display());
+    }
+    Ok(out)
+}
+
 /// Result of [`write_ssp`]: what went into the package.
 #[derive(Debug)]
 pub struct Package {
