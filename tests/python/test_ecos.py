@@ -88,7 +88,7 @@ def test_ecos_agrees_with_libcosim_on_the_ssp(ecos_rig):
     cosim = sm.run_libcosim(rc.SSP, rc.RECORDED)
     d = rc.distance(ecos_rig, cosim, keys=["BallScrew.F_z"] + rc.COMPARED, b_keys=["Shaker.F"] + rc.COMPARED)
     # As libcosim against fmpy (test_system.py): measured 3.4e-9 of the span at most (v_z).
-    assert max(d.values()) < 1e-7, d
+    assert max(d.values()) < 1e-8, d
 
 
 # ---------------------------------------------------------------------------------------------
@@ -174,8 +174,9 @@ def test_ecos_runs_a_single_ball_screw_like_fmpy_and_libcosim(system, ecospy):
         assert np.array_equal(ecos[:, i], ref[:, i]), f"{v}: Ecos vs fmpy max |diff| {np.max(np.abs(ecos[:, i] - ref[:, i])):.3e}"
     err = np.max(np.abs(ecos[:, :n] - cosim[:, :n]), axis=0)[moving] / span[moving]
     # libcosim's nanosecond clock: step sizes that differ in the last bits, the adaptive
-    # solver's step sequence follows (rel_tol 1e-8 over the run).
-    assert np.max(err) < 1e-6, dict(zip(np.array(SINGLE)[moving], err))
+    # solver's step sequence follows (rel_tol 1e-8 over the run). Measured: 2.0e-7 of the
+    # span at most (v_x), 1.7e-9 at least (phi_x).
+    assert np.max(err) < 5e-7, dict(zip(np.array(SINGLE)[moving], err))
     default = fmpy_single(fmu, {**FORCED, "F_preload": rc.fmu_defaults(system)["BallScrew.F_preload"]})
     dropped = np.max(np.abs(default[:, :n] - ref[:, :n]), axis=0)[moving] / span[moving]
     assert np.max(dropped) > 1e-2, dict(zip(np.array(SINGLE)[moving], dropped))

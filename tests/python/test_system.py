@@ -261,7 +261,7 @@ def test_a_dropped_rig_value_fails_its_check(key, system, recorded, default_prel
         rc.check_readback(res, system)
     failed = rc.failures(res, system, default_preload)
     assert rc.CHECK_OF[key] in failed, f"{key} = {default} passed every check: {failed}"
-    # And far outside the agreement between the masters (below: 1e-7 of the span).
+    # And far outside the agreement between the masters (below: 1e-8 of the span).
     assert max(rc.distance(res, {k: v[1:] for k, v in recorded.items()}).values()) > 1e-3
 
 
@@ -272,7 +272,8 @@ def test_libcosim_runs_the_ssp_as_the_ssd_and_agrees_with_fmpy(system, recorded,
         assert np.array_equal(from_ssd[k], from_ssp[k]), k
     # libcosim's clock counts integer nanoseconds, so its doStep sizes differ from fmpy's in
     # the last bits, and the adaptive solver follows every bit (test_libcosim.py): not
-    # bit-identical, but within 1e-7 of each signal's span (measured: 3.4e-9 at most, v_z).
+    # bit-identical, but within 1e-8 of each signal's span (measured: 3.4e-9 at most, v_z;
+    # 2.3e-13 for the force).
     ours = {k: v[1:] for k, v in recorded.items()}
     d = rc.distance(from_ssp, ours, keys=["Shaker.F"] + rc.COMPARED)
-    assert max(d.values()) < 1e-7, d
+    assert max(d.values()) < 1e-8, d
