@@ -81,7 +81,8 @@ pub fn write_ssp(ssd: &Path, out: &Path) -> Result<Package, String> {
 /// Rewrites every `Component`'s `source` to `resources/<file name>` and inserts `note` as a
 /// comment after the XML declaration. Returns the new text and the resources (name inside
 /// the package -> file on disk, resolved against `base`). Errors: unreadable XML, a source
-/// that is a URI rather than a path, a missing FMU, two different FMUs with one file name.
+/// that is a URI rather than a path or not an .fmu, a missing FMU, two different FMUs with
+/// one file name.
 fn rewrite_sources(
     ssd: &str,
     base: &Path,
@@ -170,6 +171,12 @@ fn add_resource(
                 "source `{source}` is a URI; only file paths can be packaged"
             ));
         }
+    }
+    if !source.to_ascii_lowercase().ends_with(".fmu") {
+        // A nested .ssd or .ssp would need its own references packaged too.
+        return Err(format!(
+            "source `{source}` is not an .fmu; only FMU components can be packaged"
+        ));
     }
     let file = base.join(source);
     if !file.is_file() {
@@ -325,6 +332,11 @@ mod tests {
         fs::write(dir.join("c.ssd"), clash).unwrap();
         let e = write_ssp(&dir.join("c.ssd"), &out).unwrap_err();
         assert!(e.contains("two different FMUs are both named A.fmu"), "{e}");
+
+        let nested = SSD.replace("fmu/A.fmu", "sub/inner.ssd");
+        fs::write(dir.join("s2.ssd"), nested).unwrap();
+        let e = write_ssp(&dir.join("s2.ssd"), &out).unwrap_err();
+        assert!(e.contains("is not an .fmu"), "{e}");
 
         fs::write(dir.join("n.ssd"), "<a><b/></a>").unwrap();
         let e = write_ssp(&dir.join("n.ssd"), &out).unwrap_err();
