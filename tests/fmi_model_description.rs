@@ -175,7 +175,11 @@ fn every_params_field_has_a_variable() {
         .count();
     assert_eq!(parameters, fields.len());
     assert!(START_NAMES.iter().all(|n| fields.iter().any(|f| f == n)));
-    assert_eq!(Params::DECLS.len(), fields.len(), "one declaration per field");
+    assert_eq!(
+        Params::DECLS.len(),
+        fields.len(),
+        "one declaration per field"
+    );
 }
 
 #[test]

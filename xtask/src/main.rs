@@ -4,7 +4,8 @@
 //! cargo xtask fmu   [--all] [--release-binaries DIR]   build the cdylib and package target/fmu/BallScrew.fmu
 //!                                                    (--all: also Shaker.fmu and Controller.fmu)
 //! cargo xtask test  [--rust-only|--python-only] [-- PYTEST_ARGS...]
-//! cargo xtask system                              run the shaker rig, write target/system/rig.{csv,svg}
+//! cargo xtask system                              package the rig as target/system/shaker_rig.ssp, run it,
+//!                                                    write target/system/rig.{csv,svg}
 //! cargo xtask bench [-- CARGO_BENCH_ARGS...]
 //! cargo xtask figures [-- FIGURES_ARGS...]   regenerate docs/figures/ and docs/paper-comparison.md
 //! ```
@@ -14,6 +15,7 @@
 
 mod descriptions;
 mod package;
+mod ssp;
 mod tasks;
 mod util;
 mod venv;
@@ -36,7 +38,7 @@ pub(crate) const MODEL_DESCRIPTION_DIR: &str = "modelDescription";
 /// The shaker rig's SSP system structure, relative to the workspace root.
 pub(crate) const RIG_SSD: &str = "systems/shaker_rig.ssd";
 /// The Python co-simulation master, relative to the workspace root.
-pub(crate) const SYSTEM_MASTER_PY: &str = "tests/python/system_master.py";
+pub(crate) const SYSTEM_MASTER_PY: &str = "tools/system_master.py";
 /// Python test requirements, relative to the workspace root.
 pub(crate) const REQUIREMENTS: &str = "tests/python/requirements.txt";
 /// Python test directory, relative to the workspace root.
@@ -63,14 +65,16 @@ commands:
         from the code (the only command that changes them; review and commit the diff).
         With DIR, also ship DIR/win64/BallScrew.dll and DIR/darwin64/BallScrew.dylib
         (and DIR/linux64/BallScrew.so when not building on Linux) if present.
+        --all also packages the rig as target/system/shaker_rig.ssp.
   test  [--rust-only | --python-only] [-- PYTEST_ARGS...]
         Fail, showing the diff, if modelDescription/*.xml differs from the code; set up
         .venv from tests/python/requirements.txt, build and package all FMUs, run
         `cargo test --workspace --release`, then pytest on tests/python.
   system
-        Package all FMUs and run the shaker rig (systems/shaker_rig.ssd) in libcosim and in
-        the fmpy master; write target/system/rig.csv and target/system/rig.svg (force
-        amplitude and the screw's axial response over time).
+        Package all FMUs and the rig as target/system/shaker_rig.ssp (SystemStructure.ssd
+        and resources/*.fmu), run the shaker rig (systems/shaker_rig.ssd) in libcosim and in
+        the fmpy master, and the .ssp in libcosim and Ecos; write target/system/rig.csv and
+        target/system/rig.svg (force amplitude and the screw's axial response over time).
   bench [-- CARGO_BENCH_ARGS...]
         Run `cargo bench -p ballscrew`, then tests/python/bench_fmu.py if it exists.
   figures [-- FIGURES_ARGS...]
@@ -125,6 +129,10 @@ fn dispatch(args: &[String]) -> Result<()> {
             let mut fmus = Vec::new();
             for id in ids {
                 fmus.push(ws.package_fmu(id, opts.release_binaries.as_deref())?);
+            }
+            if opts.all {
+                // With all three FMUs fresh, the rig's package too (the system tests run it).
+                ssp::write_rig_ssp(&ws.root.join(RIG_SSD), &ws.target).map_err(util::Error)?;
             }
             ws.print_summary();
             for fmu in fmus {

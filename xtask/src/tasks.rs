@@ -1,5 +1,6 @@
 //! The composite tasks: the test suite, the rig, the benches and the summary.
 
+use crate::ssp;
 use crate::util::{describe, err, run, status_of, step, Error, Result};
 use crate::workspace::Workspace;
 use crate::{
@@ -16,6 +17,8 @@ impl Workspace {
         self.build_lib()?;
         self.package_all()?;
         let out = self.target.join("system");
+        step(&format!("packaging {RIG_SSD} with its FMUs"));
+        let package = ssp::write_rig_ssp(&self.root.join(RIG_SSD), &self.target).map_err(Error)?;
         step(&format!("running {RIG_SSD} ({SYSTEM_MASTER_PY})"));
         run(Command::new(self.venv_python())
             .current_dir(&self.root)
@@ -23,7 +26,9 @@ impl Workspace {
             .arg(RIG_SSD)
             .arg("--out")
             .arg(&out)
-            .arg("--libcosim"))?;
+            .arg("--libcosim")
+            .arg("--ssp")
+            .arg(&package))?;
         println!("\nwrote {0}/rig.csv and {0}/rig.svg", out.display());
         Ok(())
     }
@@ -65,6 +70,8 @@ impl Workspace {
         self.build_lib_and_bin()?;
         // All three: the system tests run the ball screw next to the companions.
         let fmu = self.package_all()?.remove(0);
+        // The rig's .ssp, for the Ecos and libcosim tests of the package.
+        ssp::write_rig_ssp(&self.root.join(RIG_SSD), &self.target).map_err(Error)?;
 
         if opts.rust {
             step("cargo test --workspace --release");
