@@ -1,0 +1,88 @@
+//! Why an FMI call was refused: one typed error per cause, each with its message.
+
+use super::{Api, Phase, Status};
+use crate::fmi::variables::{Causality, Kind};
+use crate::model::ParamError;
+use crate::solver::SolverError;
+use thiserror::Error;
+
+/// Why an FMI call was refused.
+#[derive(Clone, Debug, PartialEq, Error)]
+pub enum FmiError {
+    /// The call is not allowed in the current phase.
+    #[error("Illegal call sequence: {} called in state {phase}", api.name())]
+    IllegalCall {
+        /// The function called.
+        api: Api,
+        /// The phase it was called in.
+        phase: Phase,
+    },
+    /// No variable has this value reference.
+    #[error("unknown value reference {0}")]
+    BadValueReference(u32),
+    /// The variable exists but has another type.
+    #[error("variable `{name}` (value reference {vr}) is of type {actual:?}, not {expected:?}")]
+    WrongType {
+        /// Variable name.
+        name: &'static str,
+        /// Its value reference.
+        vr: u32,
+        /// Its type.
+        actual: Kind,
+        /// The type of the function called.
+        expected: Kind,
+    },
+    /// Outputs and calculated parameters cannot be set.
+    #[error("variable `{name}` is {causality:?} and cannot be set")]
+    NotSettable {
+        /// Variable name.
+        name: &'static str,
+        /// Its causality.
+        causality: Causality,
+    },
+    /// A fixed parameter set after initialisation.
+    #[error("parameter `{0}` is fixed and cannot be changed after initialization")]
+    Fixed(&'static str),
+    /// A NaN or infinite value.
+    #[error("`{name}` = {value} is not finite; nothing was changed")]
+    NonFinite {
+        /// Variable name.
+        name: &'static str,
+        /// The value given.
+        value: f64,
+    },
+    /// A parameter value out of range.
+    #[error("{0}; nothing was changed")]
+    Param(#[from] ParamError),
+    /// The model could not be built from the parameters.
+    #[error("cannot build the model: {0}")]
+    Model(String),
+    /// The integration failed; the instance stays at `t_last` (s).
+    #[error("integration failed: {error}; the FMU stays at its last successful time {t_last} s")]
+    Solver {
+        /// The solver's error.
+        error: SolverError,
+        /// Last successful time (s).
+        t_last: f64,
+    },
+    /// A NULL pointer where a value is needed.
+    #[error("argument `{0}` must not be NULL")]
+    Null(&'static str),
+    /// Any other refused argument, explained.
+    #[error("{0}")]
+    Invalid(String),
+}
+
+impl FmiError {
+    /// The status this error is reported with.
+    pub fn status(&self) -> Status {
+        match self {
+            FmiError::Solver { .. } => Status::Discard,
+            _ => Status::Error,
+        }
+    }
+}
+
+pub(crate) fn invalid<T>(message: String) -> Result<T, FmiError> {
+    Err(FmiError::Invalid(message))
+}
