@@ -24,11 +24,9 @@ fn main() {
     // Rerun when HEAD moves (a commit, a checkout).
     if let Some(git_dir) = git(&["rev-parse", "--git-dir"]) {
         let git_dir = Path::new(&git_dir);
-        for f in ["HEAD"] {
-            let p = git_dir.join(f);
-            if p.exists() {
-                println!("cargo:rerun-if-changed={}", p.display());
-            }
+        let head = git_dir.join("HEAD");
+        if head.exists() {
+            println!("cargo:rerun-if-changed={}", head.display());
         }
         if let Some(head_ref) = git(&["symbolic-ref", "-q", "HEAD"]) {
             let p = git_dir.join(head_ref);

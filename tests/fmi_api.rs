@@ -696,3 +696,57 @@ fn instances_run_in_parallel_threads_like_serially() {
     assert_eq!(serial, parallel);
     assert_ne!(serial[0], serial[1]);
 }
+
+#[test]
+fn freed_never_instantiated_and_foreign_components_are_refused_without_touching_memory() {
+    let (c, _log) = instantiate(ballscrew::fmus::guid(), fmi2CoSimulation);
+    assert!(ballscrew::fmi::export::is_live_instance(c));
+    unsafe { fmi2FreeInstance(c) };
+    assert!(!ballscrew::fmi::export::is_live_instance(c));
+    // The freed handle: every call is an error, a second free is a no-op.
+    assert_eq!(unsafe { fmi2EnterInitializationMode(c) }, ERROR);
+    let mut t = 0.0;
+    assert_eq!(
+        unsafe { fmi2GetRealStatus(c, fmi2LastSuccessfulTime, &mut t) },
+        ERROR
+    );
+    unsafe { fmi2FreeInstance(c) };
+    // Memory that was never an instance: a stack buffer full of a plausible pattern, and a
+    // dangling address; neither is dereferenced (valgrind and the fuzzers would see it).
+    let mut bogus = [0x4253_4655_494e_5354_u64; 8];
+    let foreign = bogus.as_mut_ptr() as fmi2Component;
+    assert_eq!(unsafe { fmi2Reset(foreign) }, ERROR);
+    assert_eq!(unsafe { fmi2Terminate(0x10 as fmi2Component) }, ERROR);
+    unsafe { fmi2FreeInstance(foreign) };
+    assert_eq!(
+        bogus, [0x4253_4655_494e_5354_u64; 8],
+        "foreign memory untouched"
+    );
+}
+
+#[test]
+fn free_instance_frees_the_states_the_host_forgot() {
+    let a = Fmu::new();
+    assert_eq!(a.setup(0.0, None), OK);
+    assert_eq!(a.enter(), OK);
+    assert_eq!(a.exit(), OK);
+    let mut s: fmi2FMUstate = ptr::null_mut();
+    assert_eq!(unsafe { fmi2GetFMUstate(a.c, &mut s) }, OK);
+    assert!(!s.is_null());
+    let b = Fmu::new();
+    // A state is usable from the instance that made it…
+    assert_eq!(unsafe { fmi2SetFMUstate(a.c, s) }, OK);
+    drop(a); // fmi2FreeInstance: frees `s` too.
+             // …and once its instance is freed it is gone: refused with a message, not used or freed
+             // twice.
+    assert_eq!(unsafe { fmi2SetFMUstate(b.c, s) }, ERROR);
+    assert!(b.logged(&["not a live state"]), "{:?}", b.messages());
+    let mut slot = s;
+    assert_eq!(unsafe { fmi2FreeFMUstate(b.c, &mut slot) }, ERROR);
+    // A state pointer that was never made is refused the same way.
+    let mut fake = [0u64; 4];
+    assert_eq!(
+        unsafe { fmi2SetFMUstate(b.c, fake.as_mut_ptr() as fmi2FMUstate) },
+        ERROR
+    );
+}

@@ -1,37 +1,62 @@
 //! The FMI 2.0 C API: every common and co-simulation function under its standard name.
 //!
 //! Each function is a short shim: the panic boundary ([`with_instance`]), the instance and
-//! pointer checks, one call of a safe [`Instance`] method, and the status. Errors become a
-//! status and a logger message in [`Instance::report`] only. This is the only module with
-//! `unsafe` code: the pointers come from the importer and are trusted as the FMI standard says,
-//! after the NULL checks.
+//! pointer checks, one call of a safe [`Instance`](super::instance::Instance) method, and the
+//! status. Errors become a status and a logger message in `Instance::report` only.
+//!
+//! This is the only module with `unsafe` code (the crate denies it elsewhere). Instances and
+//! FMU states are looked up in a registry of live handles before any pointer is used, so a
+//! freed, never-instantiated or foreign `fmi2Component` (or `fmi2FMUstate`) gets fmi2Error
+//! instead of touching memory; array and out-parameter pointers are trusted as the FMI
+//! standard says, after the NULL checks, and become references only in the small helpers
+//! [`slice`], [`slice_mut`] and [`out`]. Every unsafe block says why it is sound.
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 #![allow(unsafe_code)]
+#![deny(unsafe_op_in_unsafe_fn)]
+#![warn(clippy::undocumented_unsafe_blocks)]
 
 use super::instance::{Api, Component, FmiError, FmuState, Logger, Status};
 use super::types::*;
 use std::any::Any;
 use std::cell::Cell;
+use std::collections::HashMap;
 use std::ffi::{c_char, c_int, CStr, CString};
 use std::panic::{self, catch_unwind, AssertUnwindSafe};
 use std::ptr;
-use std::sync::Once;
-
-/// Marks a live instance, so a stale or foreign pointer is refused rather than used.
-const INSTANCE_TAG: u64 = 0x4253_4655_494e_5354;
-/// Marks a live FMU state.
-const STATE_TAG: u64 = 0x4253_4655_5354_4154;
+use std::sync::{LazyLock, Mutex, MutexGuard, Once};
 
 /// What an fmi2Component points to: an instance of any model.
 struct Handle {
-    tag: u64,
     instance: Box<dyn Component>,
 }
 
 /// What an fmi2FMUstate points to.
 struct SavedState {
-    tag: u64,
     state: FmuState,
+}
+
+/// The live handles this library gave out: every instance (by address) with the FMU states
+/// it created, so that only live handles are ever dereferenced and fmi2FreeInstance can free
+/// the states a host forgot.
+#[derive(Default)]
+struct Registry {
+    /// Live instance address → addresses of the live FMU states it created.
+    instances: HashMap<usize, Vec<usize>>,
+    /// Live FMU state address → the instance that created it.
+    states: HashMap<usize, usize>,
+}
+
+static REGISTRY: LazyLock<Mutex<Registry>> = LazyLock::new(Mutex::default);
+
+/// The registry; a panic while it was held cannot leave it inconsistent (every update is one
+/// insert or remove), so a poisoned lock is taken over.
+fn registry() -> MutexGuard<'static, Registry> {
+    REGISTRY.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+/// Whether `c` is a live instance of this library.
+pub fn is_live_instance(c: fmi2Component) -> bool {
+    registry().instances.contains_key(&(c as usize))
 }
 
 /// The importer's logger callback with its environment and the instance name.
@@ -114,10 +139,15 @@ fn guarded<T>(f: impl FnOnce() -> T) -> Result<T, String> {
     })
 }
 
-/// The instance behind `c`, if it is one.
-unsafe fn handle<'a>(c: fmi2Component) -> Option<&'a mut Handle> {
-    let h = (c as *mut Handle).as_mut()?;
-    (h.tag == INSTANCE_TAG).then_some(h)
+/// The instance behind `c`, if the registry knows it as live.
+fn handle<'a>(c: fmi2Component) -> Option<&'a mut Handle> {
+    if !is_live_instance(c) {
+        return None;
+    }
+    // SAFETY: the registry holds exactly the addresses of boxed Handles created by
+    // fmi2Instantiate and not yet freed; FMI forbids using an instance from two threads at
+    // once or freeing it during a call, so no other reference to it exists now.
+    Some(unsafe { &mut *(c as *mut Handle) })
 }
 
 /// The panic boundary and error mapping of every instance function: NULL or foreign instance →
@@ -127,13 +157,13 @@ fn with_instance(
     api: Api,
     body: impl FnOnce(&mut dyn Component) -> Result<Status, FmiError>,
 ) -> fmi2Status {
-    // SAFETY: a non-NULL component is a pointer returned by fmi2Instantiate (FMI contract).
-    let Some(h) = (unsafe { handle(c) }) else {
+    let Some(h) = handle(c) else {
         return fmi2Status::fmi2Error;
     };
     let instance: *mut dyn Component = &mut *h.instance;
-    // SAFETY: `instance` is valid for this call and only one reference is used at a time.
     let outcome = guarded(|| {
+        // SAFETY: `instance` points into the live handle above for the whole call, and this
+        // is the only reference to it in use.
         let instance = unsafe { &mut *instance };
         match body(instance) {
             Ok(status) => status,
@@ -143,6 +173,7 @@ fn with_instance(
     match outcome {
         Ok(status) => to_c(status),
         Err(why) => {
+            // SAFETY: as above; the reference of the panicked body is gone.
             let _ = guarded(|| unsafe { &mut *instance }.set_fatal(api, &why));
             fmi2Status::fmi2Fatal
         }
@@ -150,16 +181,28 @@ fn with_instance(
 }
 
 /// `n` elements at `p`; NULL is accepted only for `n == 0`.
-unsafe fn slice<'a, T>(p: *const T, n: usize, what: &'static str) -> Result<&'a [T], FmiError> {
+///
+/// # Safety
+/// A non-NULL `p` points to `n` initialised elements valid for the call (the importer's part
+/// of the FMI contract).
+pub(super) unsafe fn slice<'a, T>(
+    p: *const T,
+    n: usize,
+    what: &'static str,
+) -> Result<&'a [T], FmiError> {
     match n {
         0 => Ok(&[]),
         _ if p.is_null() => Err(FmiError::Null(what)),
-        _ => Ok(std::slice::from_raw_parts(p, n)),
+        // SAFETY: non-NULL, and valid for `n` elements by this function's contract.
+        _ => Ok(unsafe { std::slice::from_raw_parts(p, n) }),
     }
 }
 
 /// `n` writable elements at `p`; NULL is accepted only for `n == 0`.
-unsafe fn slice_mut<'a, T>(
+///
+/// # Safety
+/// A non-NULL `p` points to `n` writable elements valid for the call, not aliased.
+pub(super) unsafe fn slice_mut<'a, T>(
     p: *mut T,
     n: usize,
     what: &'static str,
@@ -167,31 +210,61 @@ unsafe fn slice_mut<'a, T>(
     match n {
         0 => Ok(&mut []),
         _ if p.is_null() => Err(FmiError::Null(what)),
-        _ => Ok(std::slice::from_raw_parts_mut(p, n)),
+        // SAFETY: non-NULL, and valid and unaliased for `n` elements by this function's
+        // contract.
+        _ => Ok(unsafe { std::slice::from_raw_parts_mut(p, n) }),
     }
 }
 
 /// A writable out-parameter.
-unsafe fn out<'a, T>(p: *mut T, what: &'static str) -> Result<&'a mut T, FmiError> {
-    p.as_mut().ok_or(FmiError::Null(what))
+///
+/// # Safety
+/// A non-NULL `p` points to one writable element valid for the call.
+pub(super) unsafe fn out<'a, T>(p: *mut T, what: &'static str) -> Result<&'a mut T, FmiError> {
+    // SAFETY: NULL is checked by `as_mut`; otherwise valid by this function's contract.
+    unsafe { p.as_mut() }.ok_or(FmiError::Null(what))
 }
 
-/// The saved state behind `s`, if it is one.
-unsafe fn saved<'a>(s: fmi2FMUstate) -> Result<&'a mut SavedState, FmiError> {
-    match (s as *mut SavedState).as_mut() {
-        None => Err(FmiError::Null("FMUstate")),
-        Some(st) if st.tag == STATE_TAG => Ok(st),
-        Some(_) => Err(FmiError::Invalid(
-            "FMUstate is not a state of this FMU".into(),
-        )),
+/// The saved state behind `s`, if the registry knows it as live.
+fn saved<'a>(s: fmi2FMUstate) -> Result<&'a mut SavedState, FmiError> {
+    if s.is_null() {
+        return Err(FmiError::Null("FMUstate"));
     }
+    if !registry().states.contains_key(&(s as usize)) {
+        return Err(FmiError::Invalid(
+            "FMUstate is not a live state of this FMU (never created, freed, or foreign)".into(),
+        ));
+    }
+    // SAFETY: the registry holds exactly the addresses of boxed SavedStates created by
+    // new_state and not yet freed; the importer does not use one state from two threads.
+    Ok(unsafe { &mut *(s as *mut SavedState) })
 }
 
-fn new_state(state: FmuState) -> fmi2FMUstate {
-    Box::into_raw(Box::new(SavedState {
-        tag: STATE_TAG,
-        state,
-    })) as fmi2FMUstate
+/// A new FMU state owned by instance `owner`, registered as live.
+fn new_state(owner: fmi2Component, state: FmuState) -> fmi2FMUstate {
+    let s = Box::into_raw(Box::new(SavedState { state })) as fmi2FMUstate;
+    let mut reg = registry();
+    reg.states.insert(s as usize, owner as usize);
+    if let Some(owned) = reg.instances.get_mut(&(owner as usize)) {
+        owned.push(s as usize);
+    }
+    s
+}
+
+/// Frees FMU state `s` if it is live (unregistering it first); `false` if it was not.
+fn free_state(s: fmi2FMUstate) -> bool {
+    let mut reg = registry();
+    let Some(owner) = reg.states.remove(&(s as usize)) else {
+        return false;
+    };
+    if let Some(owned) = reg.instances.get_mut(&owner) {
+        owned.retain(|&x| x != s as usize);
+    }
+    drop(reg);
+    // SAFETY: `s` was live (just unregistered, so no later call can reach it) and was made by
+    // Box::into_raw in new_state.
+    drop(unsafe { Box::from_raw(s as *mut SavedState) });
+    true
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -218,15 +291,17 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     categories: *const fmi2String,
 ) -> fmi2Status {
     with_instance(c, Api::SetDebugLogging, |inst| {
-        let ptrs = slice(categories, nCategories, "categories")?;
+        // SAFETY: the importer passes nCategories category pointers (FMI contract).
+        let ptrs = unsafe { slice(categories, nCategories, "categories") }?;
         let mut names = Vec::with_capacity(ptrs.len());
         for &p in ptrs {
             if p.is_null() {
                 return Err(FmiError::Null("categories[i]"));
             }
+            // SAFETY: non-NULL and NUL-terminated (FMI contract).
+            let name = unsafe { CStr::from_ptr(p) };
             names.push(
-                CStr::from_ptr(p)
-                    .to_str()
+                name.to_str()
                     .map_err(|_| FmiError::Invalid("category is not UTF-8".into()))?,
             );
         }
@@ -249,9 +324,14 @@ pub unsafe extern "C" fn fmi2Instantiate(
     install_panic_hook();
     guarded(|| {
         // Without a logger nothing could ever be reported: refuse.
-        let Some(functions) = functions.as_ref() else { return ptr::null_mut() };
+        // SAFETY: a non-NULL `functions` points to the importer's callback table, valid for the
+        // call (FMI 2.0: the table itself need not outlive fmi2Instantiate; its entries do).
+        let Some(functions) = (unsafe { functions.as_ref() }) else { return ptr::null_mut() };
         let Some(logger) = functions.logger else { return ptr::null_mut() };
-        let name = instanceName.as_ref().map(|_| CStr::from_ptr(instanceName).to_string_lossy().into_owned());
+        let name = (!instanceName.is_null()).then(|| {
+            // SAFETY: a non-NULL instanceName is a NUL-terminated C string (FMI contract).
+            unsafe { CStr::from_ptr(instanceName) }.to_string_lossy().into_owned()
+        });
         let logger = CallbackLogger {
             logger,
             environment: functions.componentEnvironment,
@@ -280,7 +360,8 @@ pub unsafe extern "C" fn fmi2Instantiate(
         if fmuGUID.is_null() {
             return refuse(format!("fmuGUID must not be NULL (expected one of: {})", known()));
         }
-        let given = CStr::from_ptr(fmuGUID).to_string_lossy();
+        // SAFETY: non-NULL (checked above) and NUL-terminated (FMI contract).
+        let given = unsafe { CStr::from_ptr(fmuGUID) }.to_string_lossy();
         let Some(entry) = crate::fmus::model_by_guid(&given) else {
             return refuse(format!(
                 "fmuGUID {given} does not match any model of this binary ({}): the modelDescription.xml belongs to another build",
@@ -288,19 +369,27 @@ pub unsafe extern "C" fn fmi2Instantiate(
             ));
         };
         let instance = (entry.instantiate)(&name, Box::new(logger), loggingOn != fmi2False);
-        Box::into_raw(Box::new(Handle { tag: INSTANCE_TAG, instance })) as fmi2Component
+        let c = Box::into_raw(Box::new(Handle { instance })) as fmi2Component;
+        registry().instances.insert(c as usize, Vec::new());
+        c
     })
     .unwrap_or(ptr::null_mut())
 }
 
-/// fmi2FreeInstance: releases the instance (NULL is ignored).
+/// fmi2FreeInstance: releases the instance and every FMU state it created that the host has
+/// not freed (NULL, freed and foreign pointers are ignored: there is no status to return).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-    if let Some(h) = handle(c) {
-        h.tag = 0;
-        let boxed = Box::from_raw(h as *mut Handle);
-        let _ = guarded(move || drop(boxed));
+    let Some(states) = registry().instances.remove(&(c as usize)) else {
+        return;
+    };
+    for s in states {
+        free_state(s as fmi2FMUstate);
     }
+    // SAFETY: `c` was a live instance, made by Box::into_raw in fmi2Instantiate, and is now
+    // unregistered, so no later call can reach it.
+    let boxed = unsafe { Box::from_raw(c as *mut Handle) };
+    let _ = guarded(move || drop(boxed));
 }
 
 /// fmi2SetupExperiment: start and stop time (the tolerance is not used).
@@ -363,7 +452,10 @@ pub unsafe extern "C" fn fmi2GetReal(
     value: *mut fmi2Real,
 ) -> fmi2Status {
     with_instance(c, Api::GetReal, |inst| {
-        inst.get_real(slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?)
+        // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
+        inst.get_real(unsafe { slice(vr, nvr, "vr") }?, unsafe {
+            slice_mut(value, nvr, "value")
+        }?)
     })
 }
 
@@ -376,7 +468,10 @@ pub unsafe extern "C" fn fmi2GetInteger(
     value: *mut fmi2Integer,
 ) -> fmi2Status {
     with_instance(c, Api::GetInteger, |inst| {
-        inst.get_integer(slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?)
+        // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
+        inst.get_integer(unsafe { slice(vr, nvr, "vr") }?, unsafe {
+            slice_mut(value, nvr, "value")
+        }?)
     })
 }
 
@@ -389,7 +484,10 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
     with_instance(c, Api::GetBoolean, |inst| {
-        inst.get_boolean(slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?)
+        // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
+        inst.get_boolean(unsafe { slice(vr, nvr, "vr") }?, unsafe {
+            slice_mut(value, nvr, "value")
+        }?)
     })
 }
 
@@ -402,8 +500,10 @@ pub unsafe extern "C" fn fmi2GetString(
     value: *mut fmi2String,
 ) -> fmi2Status {
     with_instance(c, Api::GetString, |inst| {
-        slice_mut(value, nvr, "value")?;
-        inst.strings(Api::GetString, slice(vr, nvr, "vr")?)
+        // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
+        unsafe { slice_mut(value, nvr, "value") }?;
+        // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
+        inst.strings(Api::GetString, unsafe { slice(vr, nvr, "vr") }?)
     })
 }
 
@@ -416,7 +516,10 @@ pub unsafe extern "C" fn fmi2SetReal(
     value: *const fmi2Real,
 ) -> fmi2Status {
     with_instance(c, Api::SetReal, |inst| {
-        inst.set_real(slice(vr, nvr, "vr")?, slice(value, nvr, "value")?)
+        // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
+        inst.set_real(unsafe { slice(vr, nvr, "vr") }?, unsafe {
+            slice(value, nvr, "value")
+        }?)
     })
 }
 
@@ -429,7 +532,10 @@ pub unsafe extern "C" fn fmi2SetInteger(
     value: *const fmi2Integer,
 ) -> fmi2Status {
     with_instance(c, Api::SetInteger, |inst| {
-        inst.set_integer(slice(vr, nvr, "vr")?, slice(value, nvr, "value")?)
+        // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
+        inst.set_integer(unsafe { slice(vr, nvr, "vr") }?, unsafe {
+            slice(value, nvr, "value")
+        }?)
     })
 }
 
@@ -442,7 +548,10 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     value: *const fmi2Boolean,
 ) -> fmi2Status {
     with_instance(c, Api::SetBoolean, |inst| {
-        inst.set_boolean(slice(vr, nvr, "vr")?, slice(value, nvr, "value")?)
+        // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
+        inst.set_boolean(unsafe { slice(vr, nvr, "vr") }?, unsafe {
+            slice(value, nvr, "value")
+        }?)
     })
 }
 
@@ -455,8 +564,10 @@ pub unsafe extern "C" fn fmi2SetString(
     value: *const fmi2String,
 ) -> fmi2Status {
     with_instance(c, Api::SetString, |inst| {
-        slice(value, nvr, "value")?;
-        inst.strings(Api::SetString, slice(vr, nvr, "vr")?)
+        // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
+        unsafe { slice(value, nvr, "value") }?;
+        // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
+        inst.strings(Api::SetString, unsafe { slice(vr, nvr, "vr") }?)
     })
 }
 
@@ -470,12 +581,13 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
     with_instance(c, Api::GetFMUstate, |inst| {
-        let slot = out(FMUstate, "FMUstate")?;
-        let state = inst.get_fmu_state()?;
+        // SAFETY: FMUstate is the importer's pointer to one fmi2FMUstate (FMI contract).
+        let slot = unsafe { out(FMUstate, "FMUstate") }?;
         if slot.is_null() {
-            *slot = new_state(state);
+            *slot = new_state(c, inst.get_fmu_state()?);
         } else {
-            saved(*slot)?.state = state;
+            let target = saved(*slot)?;
+            target.state = inst.get_fmu_state()?;
         }
         Ok(Status::Ok)
     })
@@ -497,15 +609,19 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
 ) -> fmi2Status {
     with_instance(c, Api::FreeFMUstate, |inst| {
         inst.free_fmu_state()?;
-        let Some(slot) = FMUstate.as_mut() else {
+        // SAFETY: a non-NULL FMUstate is the importer's pointer to one fmi2FMUstate.
+        let Some(slot) = (unsafe { FMUstate.as_mut() }) else {
             return Ok(Status::Ok);
         };
         if slot.is_null() {
             return Ok(Status::Ok);
         }
-        let st = saved(*slot)?;
-        st.tag = 0;
-        drop(Box::from_raw(st as *mut SavedState));
+        if !free_state(*slot) {
+            return Err(FmiError::Invalid(
+                "FMUstate is not a live state of this FMU (never created, freed, or foreign)"
+                    .into(),
+            ));
+        }
         *slot = ptr::null_mut();
         Ok(Status::Ok)
     })
@@ -519,7 +635,8 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     size: *mut usize,
 ) -> fmi2Status {
     with_instance(c, Api::SerializedFMUstateSize, |inst| {
-        let size = out(size, "size")?;
+        // SAFETY: `size` points to one writable usize (FMI contract).
+        let size = unsafe { out(size, "size") }?;
         *size = inst
             .serialize_fmu_state(Api::SerializedFMUstateSize, &saved(FMUstate)?.state)?
             .len();
@@ -544,7 +661,9 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
                 bytes.len()
             )));
         }
-        let buffer = slice_mut(serializedState as *mut u8, bytes.len(), "serializedState")?;
+        // SAFETY: the importer's buffer holds `size` >= bytes.len() bytes (checked above).
+        let buffer =
+            unsafe { slice_mut(serializedState as *mut u8, bytes.len(), "serializedState") }?;
         buffer.copy_from_slice(&bytes);
         Ok(Status::Ok)
     })
@@ -559,9 +678,12 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
     with_instance(c, Api::DeSerializeFMUstate, |inst| {
-        let slot = out(FMUstate, "FMUstate")?;
-        let bytes = slice(serializedState as *const u8, size, "serializedState")?;
-        *slot = new_state(inst.deserialize_fmu_state(bytes)?);
+        // SAFETY: FMUstate points to one fmi2FMUstate; serializedState to `size` bytes (FMI
+        // contract).
+        let slot = unsafe { out(FMUstate, "FMUstate") }?;
+        // SAFETY: as above.
+        let bytes = unsafe { slice(serializedState as *const u8, size, "serializedState") }?;
+        *slot = new_state(c, inst.deserialize_fmu_state(bytes)?);
         Ok(Status::Ok)
     })
 }
@@ -596,9 +718,12 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
 ) -> fmi2Status {
     with_instance(c, Api::SetRealInputDerivatives, |inst| {
         inst.set_input_derivatives(
-            slice(vr, nvr, "vr")?,
-            slice(order, nvr, "order")?,
-            slice(value, nvr, "value")?,
+            // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
+            unsafe { slice(vr, nvr, "vr") }?,
+            // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
+            unsafe { slice(order, nvr, "order") }?,
+            // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
+            unsafe { slice(value, nvr, "value") }?,
         )
     })
 }
@@ -614,9 +739,12 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
 ) -> fmi2Status {
     with_instance(c, Api::GetRealOutputDerivatives, |inst| {
         inst.get_output_derivatives(
-            slice(vr, nvr, "vr")?,
-            slice(order, nvr, "order")?,
-            slice_mut(value, nvr, "value")?,
+            // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
+            unsafe { slice(vr, nvr, "vr") }?,
+            // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
+            unsafe { slice(order, nvr, "order") }?,
+            // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
+            unsafe { slice_mut(value, nvr, "value") }?,
         )
     })
 }
@@ -651,7 +779,8 @@ pub unsafe extern "C" fn fmi2GetStatus(
     value: *mut fmi2Status,
 ) -> fmi2Status {
     with_instance(c, Api::GetStatus, |inst| {
-        let value = out(value, "value")?;
+        // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
+        let value = unsafe { out(value, "value") }?;
         *value = to_c(inst.status(s)?);
         Ok(Status::Ok)
     })
@@ -665,7 +794,8 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
     value: *mut fmi2Real,
 ) -> fmi2Status {
     with_instance(c, Api::GetRealStatus, |inst| {
-        let value = out(value, "value")?;
+        // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
+        let value = unsafe { out(value, "value") }?;
         *value = inst.real_status(s)?;
         Ok(Status::Ok)
     })
@@ -679,7 +809,8 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
     value: *mut fmi2Integer,
 ) -> fmi2Status {
     with_instance(c, Api::GetIntegerStatus, |inst| {
-        out(value, "value")?;
+        // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
+        unsafe { out(value, "value") }?;
         inst.no_status(Api::GetIntegerStatus, s)
     })
 }
@@ -692,7 +823,8 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
     with_instance(c, Api::GetBooleanStatus, |inst| {
-        let value = out(value, "value")?;
+        // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
+        let value = unsafe { out(value, "value") }?;
         *value = inst.boolean_status(s)? as fmi2Boolean;
         Ok(Status::Ok)
     })
@@ -706,7 +838,8 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     value: *mut fmi2String,
 ) -> fmi2Status {
     with_instance(c, Api::GetStringStatus, |inst| {
-        out(value, "value")?;
+        // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
+        unsafe { out(value, "value") }?;
         inst.no_status(Api::GetStringStatus, s)
     })
 }
@@ -735,10 +868,8 @@ mod tests {
             >::new(
                 "p", Box::new(Recorder(messages.clone())), false
             ));
-        let c = Box::into_raw(Box::new(Handle {
-            tag: INSTANCE_TAG,
-            instance,
-        })) as fmi2Component;
+        let c = Box::into_raw(Box::new(Handle { instance })) as fmi2Component;
+        registry().instances.insert(c as usize, Vec::new());
         let status = with_instance(c, Api::DoStep, |_| panic!("boom in the model"));
         assert_eq!(status, fmi2Status::fmi2Fatal);
         let logged = messages.borrow().last().cloned().unwrap();
@@ -749,6 +880,7 @@ mod tests {
             "{logged:?}"
         );
         // Everything but FreeInstance is refused from now on.
+        // SAFETY: `c` is the live instance registered above.
         assert_eq!(
             unsafe { fmi2EnterInitializationMode(c) },
             fmi2Status::fmi2Error
@@ -759,6 +891,7 @@ mod tests {
             .unwrap()
             .1
             .contains("called in state Fatal"));
+        // SAFETY: as above; freed once.
         unsafe { fmi2FreeInstance(c) };
     }
 }
