@@ -10,6 +10,7 @@ pub mod rms;
 pub mod setter;
 pub mod spectrum;
 pub mod sweep;
+pub mod verdict;
 
 /// Names of the ten state components, in state order (the CSV column names).
 pub const STATE_NAMES: [&str; 10] = [

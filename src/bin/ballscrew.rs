@@ -1,7 +1,7 @@
 //! `ballscrew`: the analysis tool. Each of the paper's Section 3 studies is one subcommand on
 //! the same model core as the FMU. Parameter errors: one line on stderr, exit status 2.
 
-#[path = "ballscrew/figures.rs"]
+#[path = "ballscrew/figures/mod.rs"]
 mod figures;
 #[path = "ballscrew/plot.rs"]
 mod plot;
@@ -11,7 +11,8 @@ use ballscrew::analysis::poincare::{self, RunSpec};
 use ballscrew::analysis::spectrum::{amplitude_spectrum, Window};
 use ballscrew::analysis::sweep::{self, Mode, PointResult, SweepSpec};
 use ballscrew::analysis::{rms::rms, setter, state_index, STATE_NAMES};
-use ballscrew::identify::cli as identify_cli;
+#[path = "ballscrew/identify.rs"]
+mod identify_cli;
 use ballscrew::model::{Model, Params};
 use ballscrew::simulation::Simulation;
 use clap::{Args, Parser, Subcommand, ValueEnum};

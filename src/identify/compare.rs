@@ -11,7 +11,7 @@ use nalgebra::{Complex, Matrix5};
 use std::f64::consts::PI;
 
 /// What the FRF relates the force to.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Quantity {
     /// Displacement per force (m/N).
     Receptance,

@@ -33,7 +33,7 @@ use std::f64::consts::PI;
 use thiserror::Error;
 
 /// The coordinate the impact acts on and the response is measured in.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Axis {
     /// Radial x (force F_x, acceleration of x).
     X,
@@ -42,10 +42,8 @@ pub enum Axis {
     /// Axial z.
     Z,
     /// Rocking about x (moment M_x, angular acceleration).
-    #[value(name = "phi_x")]
     PhiX,
     /// Rocking about y.
-    #[value(name = "phi_y")]
     PhiY,
 }
 

@@ -4,7 +4,6 @@
 //! frequency, and a model-versus-measurement comparison. Pure: no I/O (the CSV reader works on text).
 
 pub mod calibrate;
-pub mod cli;
 pub mod compare;
 pub mod fft;
 pub mod frf_csv;
@@ -12,6 +11,7 @@ pub mod halfpower;
 pub mod impact;
 pub mod sdof_fit;
 pub mod svg;
+pub mod text;
 
 pub use frf_csv::{CsvError, Frf, FrfValues};
 

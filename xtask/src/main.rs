@@ -37,7 +37,7 @@ const REQUIREMENTS: &str = "tests/python/requirements.txt";
 /// Python test directory, relative to the workspace root.
 const PYTHON_TESTS: &str = "tests/python";
 /// Optional FMU benchmark script, relative to the workspace root.
-const BENCH_FMU_PY: &str = "tests/python/bench_fmu.py";
+const BENCH_FMU_PY: &str = "tools/bench_fmu.py";
 /// Virtual environment directory, relative to the workspace root.
 const VENV: &str = ".venv";
 /// Stamp file inside the venv recording what was installed.
@@ -62,7 +62,7 @@ commands:
         the fmpy master; write target/system/rig.csv and target/system/rig.svg (force
         amplitude and the screw's axial response over time).
   bench [-- CARGO_BENCH_ARGS...]
-        Run `cargo bench -p ballscrew`, then tests/python/bench_fmu.py if it exists.
+        Run `cargo bench -p ballscrew`, then tools/bench_fmu.py if it exists.
   figures [-- FIGURES_ARGS...]
         Regenerate docs/figures/ and docs/paper-comparison.md (`ballscrew figures`;
         about 10-15 min at the default resolution, `-- --full` for full resolution).

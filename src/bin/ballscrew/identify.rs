@@ -1,13 +1,16 @@
-//! Command-line glue of the identification tools: clap argument structs and one `run_*` function
-//! per subcommand. File I/O lives here; the computations are in the sibling modules. Every error
-//! is one line naming the file row or the parameter; the binary exits with status 2 on it.
+//! Command-line glue of the identification tools (`identify`, `impact`, `calibrate`,
+//! `compare`): clap argument structs and one `run_*` function per subcommand. File I/O and
+//! printing live here; the computations, the parsing of list arguments and the formatting of the
+//! tables are in the pure library `ballscrew::identify`. Every error is one line naming the file
+//! row or the parameter; the binary exits with status 2 on it.
 
-use super::calibrate::{calibrate, Limits, TargetMode};
-use super::compare::{compare, Quantity};
-use super::impact::{simulate, window_correction, Axis, ImpactConfig};
-use super::{frf_csv, halfpower, identify, svg, Frf, IdentifyOptions, ModeEstimate};
-use crate::model::Params;
-use clap::Args;
+use ballscrew::identify::calibrate::{calibrate, Limits, TargetMode};
+use ballscrew::identify::compare::{compare, Quantity};
+use ballscrew::identify::impact::{simulate, Axis, ImpactConfig};
+use ballscrew::identify::text;
+use ballscrew::identify::{frf_csv, halfpower, identify, svg, Frf, IdentifyOptions, ModeEstimate};
+use ballscrew::model::Params;
+use clap::{Args, ValueEnum};
 use std::path::{Path, PathBuf};
 
 /// A failed command: one line for stderr.
@@ -15,9 +18,54 @@ use std::path::{Path, PathBuf};
 #[error("{0}")]
 pub struct CliError(pub String);
 
-impl CliError {
-    /// Exit status for every error of these commands.
-    pub const EXIT_STATUS: i32 = 2;
+/// The coordinate hit and measured (the library's [`Axis`] on the command line).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum AxisArg {
+    /// Radial x (force F_x, acceleration of x).
+    X,
+    /// Radial y.
+    Y,
+    /// Axial z.
+    Z,
+    /// Rocking about x (moment M_x, angular acceleration).
+    #[value(name = "phi_x")]
+    PhiX,
+    /// Rocking about y.
+    #[value(name = "phi_y")]
+    PhiY,
+}
+
+impl From<AxisArg> for Axis {
+    fn from(a: AxisArg) -> Axis {
+        match a {
+            AxisArg::X => Axis::X,
+            AxisArg::Y => Axis::Y,
+            AxisArg::Z => Axis::Z,
+            AxisArg::PhiX => Axis::PhiX,
+            AxisArg::PhiY => Axis::PhiY,
+        }
+    }
+}
+
+/// What the FRF relates the force to (the library's [`Quantity`] on the command line).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum QuantityArg {
+    /// Displacement per force (m/N).
+    Receptance,
+    /// Velocity per force (m/s/N).
+    Mobility,
+    /// Acceleration per force (m/s²/N), what an accelerometer and `impact` give.
+    Accelerance,
+}
+
+impl From<QuantityArg> for Quantity {
+    fn from(q: QuantityArg) -> Quantity {
+        match q {
+            QuantityArg::Receptance => Quantity::Receptance,
+            QuantityArg::Mobility => Quantity::Mobility,
+            QuantityArg::Accelerance => Quantity::Accelerance,
+        }
+    }
 }
 
 /// Model parameters on the command line (defaults are the contract's).
@@ -36,7 +84,7 @@ impl ModelArgs {
     pub fn params(&self) -> Result<Params, CliError> {
         let mut p = Params::default();
         for item in &self.set {
-            crate::analysis::setter::apply_assignment(&mut p, item)
+            ballscrew::analysis::setter::apply_assignment(&mut p, item)
                 .map_err(|e| CliError(e.to_string()))?;
         }
         if let Some(s) = self.stiffness_factor {
@@ -78,48 +126,10 @@ pub struct IdentifyArgs {
     pub min_band_samples: usize,
 }
 
-fn print_modes(modes: &[ModeEstimate]) {
-    println!(
-        "{:>14} {:>12} {:>14} {:>12}  (half-power | SDOF fit)",
-        "f_n [Hz]", "zeta", "fit f_n [Hz]", "fit zeta"
-    );
-    for m in modes {
-        let z = m
-            .damping_ratio
-            .map_or("-".to_string(), |z| format!("{z:.4e}"));
-        let (ff, fz) = m.fit.map_or(("-".to_string(), "-".to_string()), |f| {
-            (
-                format!("{:.6}", f.natural_frequency_hz),
-                format!("{:.4e}", f.damping_ratio),
-            )
-        });
-        println!(
-            "{:>14.6} {:>12} {:>14} {:>12}",
-            m.natural_frequency_hz, z, ff, fz
-        );
-        for w in &m.warnings {
-            println!("    warning: {w}");
-        }
-    }
-}
-
 /// Runs `identify`.
 pub fn run_identify(args: &IdentifyArgs) -> Result<(), CliError> {
     if let Some(points) = &args.half_power {
-        let v: Vec<f64> = points
-            .split(',')
-            .map(|s| s.trim().parse::<f64>())
-            .collect::<Result<_, _>>()
-            .map_err(|_| {
-                CliError(format!(
-                    "--half-power `{points}`: expected three numbers F1,FN,F2"
-                ))
-            })?;
-        if v.len() != 3 || v.iter().any(|x| !x.is_finite() || *x <= 0.0) {
-            return Err(CliError(format!(
-                "--half-power `{points}`: expected three positive numbers F1,FN,F2"
-            )));
-        }
+        let v = text::parse_half_power(points).map_err(CliError)?;
         let (zeta, warning) = halfpower::from_points(v[0], v[1], v[2]);
         let mode = ModeEstimate {
             natural_frequency_hz: v[1],
@@ -151,7 +161,7 @@ pub fn run_identify(args: &IdentifyArgs) -> Result<(), CliError> {
 
 fn output(json: bool, modes: &[ModeEstimate]) -> Result<(), CliError> {
     if json {
-        let doc = super::Identification {
+        let doc = ballscrew::identify::Identification {
             modes: modes.to_vec(),
         };
         println!(
@@ -159,7 +169,7 @@ fn output(json: bool, modes: &[ModeEstimate]) -> Result<(), CliError> {
             serde_json::to_string(&doc).map_err(|e| CliError(e.to_string()))?
         );
     } else {
-        print_modes(modes);
+        print!("{}", text::modes_table(modes));
     }
     Ok(())
 }
@@ -169,7 +179,7 @@ fn output(json: bool, modes: &[ModeEstimate]) -> Result<(), CliError> {
 pub struct ImpactArgs {
     /// Coordinate hit and measured (driving point).
     #[arg(long, value_enum, default_value = "z")]
-    pub axis: Axis,
+    pub axis: AxisArg,
     /// Peak of the half-sine pulse (N, or N·m for phi_x/phi_y).
     #[arg(long, default_value_t = 10.0)]
     pub peak_force: f64,
@@ -208,8 +218,9 @@ pub struct ImpactArgs {
 /// Runs `impact`: simulates, writes CSV and plot, identifies the FRF and prints it against the model.
 pub fn run_impact(args: &ImpactArgs) -> Result<(), CliError> {
     let params = args.model.params()?;
+    let axis = Axis::from(args.axis);
     let cfg = ImpactConfig {
-        axis: args.axis,
+        axis,
         peak_force: args.peak_force,
         pulse_duration: args.pulse_duration,
         sample_rate: args.sample_rate,
@@ -222,7 +233,7 @@ pub fn run_impact(args: &ImpactArgs) -> Result<(), CliError> {
     };
     let rec = simulate(&params, &cfg).map_err(|e| CliError(e.to_string()))?;
     let mut comments = vec![
-        format!("ballscrew impact: driving-point accelerance on {} (m/s^2/N or rad/s^2/(N m)), H1, {} average(s)", args.axis.name(), cfg.averages),
+        format!("ballscrew impact: driving-point accelerance on {} (m/s^2/N or rad/s^2/(N m)), H1, {} average(s)", axis.name(), cfg.averages),
         format!("half-sine pulse {} (N or N m) for {} s; {} samples at {} Hz", cfg.peak_force, cfg.pulse_duration, rec.force.len(), cfg.sample_rate),
         match cfg.exp_window_tau {
             Some(t) => format!("exponential window on the response, tau = {t} s: identified damping includes 1/(omega tau)"),
@@ -254,7 +265,7 @@ pub fn run_impact(args: &ImpactArgs) -> Result<(), CliError> {
     }];
     let title = format!(
         "Simulated impact test, driving point {} (dashed: linear natural frequencies)",
-        args.axis.name()
+        axis.name()
     );
     write_file(
         &plot_path,
@@ -270,57 +281,12 @@ pub fn run_impact(args: &ImpactArgs) -> Result<(), CliError> {
         println!("warning: {w}");
     }
     println!("wrote {} and {}", args.out.display(), plot_path.display());
-    println!(
-        "{:>12} {:>12} {:>10} | {:>12} {:>12} {:>9} {:>9}",
-        "model f [Hz]",
-        "model zeta",
-        "visible",
-        "ident f [Hz]",
-        "ident zeta",
-        "df [%]",
-        "dzeta [%]"
-    );
     let ident = identify(&rec.frf, &IdentifyOptions::default());
-    for e in &rec.expected {
-        let near = ident.modes.iter().min_by(|a, b| {
-            (a.natural_frequency_hz - e.natural_frequency_hz)
-                .abs()
-                .total_cmp(&(b.natural_frequency_hz - e.natural_frequency_hz).abs())
-        });
-        // Only the model mode nearest to a peak owns it; the others merged into it.
-        let owner = near.and_then(|m| {
-            rec.expected.iter().min_by(|a, b| {
-                (a.natural_frequency_hz - m.natural_frequency_hz)
-                    .abs()
-                    .total_cmp(&(b.natural_frequency_hz - m.natural_frequency_hz).abs())
-            })
-        });
-        match near {
-            Some(m) if owner != Some(e) && (m.natural_frequency_hz / e.natural_frequency_hz - 1.0).abs() < 0.01 => println!(
-                "{:>12.4} {:>12.4e} {:>10.1e} | not resolved (nearest peak {:.4} Hz belongs to another mode)",
-                e.natural_frequency_hz, e.damping_ratio, e.visibility, m.natural_frequency_hz
-            ),
-            Some(m) if owner == Some(e) && (m.natural_frequency_hz / e.natural_frequency_hz - 1.0).abs() < 0.01 => {
-                let (f, z) = corrected(m, cfg.exp_window_tau);
-                println!(
-                    "{:>12.4} {:>12.4e} {:>10.1e} | {:>12.4} {:>12.4e} {:>9.4} {:>9.2}",
-                    e.natural_frequency_hz, e.damping_ratio, e.visibility, f, z,
-                    100.0 * (f / e.natural_frequency_hz - 1.0), 100.0 * (z / e.damping_ratio - 1.0)
-                );
-            }
-            _ => println!("{:>12.4} {:>12.4e} {:>10.1e} | not identified", e.natural_frequency_hz, e.damping_ratio, e.visibility),
-        }
-    }
+    print!(
+        "{}",
+        text::impact_table(&rec.expected, &ident, cfg.exp_window_tau)
+    );
     Ok(())
-}
-
-/// Half-power (f_n, ζ) of an identified mode, corrected for an exponential window if one was used.
-pub fn corrected(m: &ModeEstimate, tau: Option<f64>) -> (f64, f64) {
-    let z = m.damping_ratio.unwrap_or(f64::NAN);
-    match tau {
-        Some(t) => window_correction(m.natural_frequency_hz, z, t),
-        None => (m.natural_frequency_hz, z),
-    }
 }
 
 /// `calibrate`: the stiffness factor that puts a linearised mode at a measured frequency.
@@ -377,18 +343,8 @@ pub fn run_calibrate(args: &CalibrateArgs) -> Result<(), CliError> {
             ))
         }
     };
-    let range: Vec<f64> = args
-        .contact_angle_range_deg
-        .split(',')
-        .filter_map(|s| s.trim().parse().ok())
-        .collect();
-    if range.len() != 2 || !(range[0] < range[1]) {
-        return Err(CliError(format!(
-            "--contact-angle-range-deg `{}`: expected MIN,MAX in degrees",
-            args.contact_angle_range_deg
-        )));
-    }
-    if !(args.max_deflection_ratio > 0.0) {
+    let range = text::parse_angle_range(&args.contact_angle_range_deg).map_err(CliError)?;
+    if args.max_deflection_ratio.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
         return Err(CliError(format!(
             "--max-deflection-ratio {}: must be > 0",
             args.max_deflection_ratio
@@ -396,8 +352,8 @@ pub fn run_calibrate(args: &CalibrateArgs) -> Result<(), CliError> {
     }
     let limits = Limits {
         max_deflection_ratio: args.max_deflection_ratio,
-        min_contact_angle: range[0].to_radians(),
-        max_contact_angle: range[1].to_radians(),
+        min_contact_angle: range.0.to_radians(),
+        max_contact_angle: range.1.to_radians(),
     };
     let cal = calibrate(&params, mode, target, &limits).map_err(|e| CliError(e.to_string()))?;
     if args.json {
@@ -406,18 +362,7 @@ pub fn run_calibrate(args: &CalibrateArgs) -> Result<(), CliError> {
             serde_json::to_string(&cal).map_err(|e| CliError(e.to_string()))?
         );
     } else {
-        println!(
-            "{} mode calibrated to {} Hz: reached {:.12} Hz (relative error {:.1e})",
-            cal.mode, cal.target_hz, cal.achieved_hz, cal.relative_error
-        );
-        println!("stiffness_factor = {:.15e}", cal.stiffness_factor);
-        println!("K = {:.6e} N/m^1.5, z_p = {:.6e} m, preload deflection delta_0 = {:.6e} m ({:.4} A), contact angle at preload {:.3} deg",
-            cal.K, cal.z_p, cal.delta_0, cal.deflection_ratio, cal.contact_angle_deg);
-        println!(
-            "natural frequencies [Hz]: {:?}",
-            cal.f_nat.map(|f| (f * 1e4).round() / 1e4)
-        );
-        println!("note: this scales the Hertz contact only; a factor far from 1 means the measured mode includes more than the ball-nut contact");
+        print!("{}", text::calibration_text(&cal));
     }
     Ok(())
 }
@@ -430,10 +375,10 @@ pub struct CompareArgs {
     pub frf: PathBuf,
     /// Driving-point coordinate the measurement was taken on.
     #[arg(long, value_enum, default_value = "z")]
-    pub axis: Axis,
+    pub axis: AxisArg,
     /// What the measured FRF is.
     #[arg(long, value_enum, default_value = "accelerance")]
-    pub quantity: Quantity,
+    pub quantity: QuantityArg,
     /// Output SVG plot; default: the FRF name with `.compare.svg`.
     #[arg(long)]
     pub plot: Option<PathBuf>,
@@ -448,13 +393,14 @@ pub struct CompareArgs {
 /// Runs `compare`.
 pub fn run_compare(args: &CompareArgs) -> Result<(), CliError> {
     let params = args.model.params()?;
-    let model = crate::model::Model::new(params).map_err(|e| CliError(e.to_string()))?;
+    let (axis, quantity) = (Axis::from(args.axis), Quantity::from(args.quantity));
+    let model = ballscrew::model::Model::new(params).map_err(|e| CliError(e.to_string()))?;
     let measured = read_frf(&args.frf)?;
     let cmp = compare(
         &model,
         &measured,
-        args.axis,
-        args.quantity,
+        axis,
+        quantity,
         &IdentifyOptions::default(),
     );
     let plot_path = args
@@ -478,8 +424,8 @@ pub fn run_compare(args: &CompareArgs) -> Result<(), CliError> {
     ];
     let title = format!(
         "Model vs measured FRF, {} on {}",
-        format!("{:?}", args.quantity).to_lowercase(),
-        args.axis.name()
+        format!("{quantity:?}").to_lowercase(),
+        axis.name()
     );
     write_file(
         &plot_path,
@@ -495,24 +441,7 @@ pub fn run_compare(args: &CompareArgs) -> Result<(), CliError> {
         println!("{}", serde_json::json!({ "pairs": cmp.pairs }));
     } else {
         println!("wrote {}", plot_path.display());
-        println!(
-            "{:>14} {:>14} {:>6} {:>10}",
-            "measured [Hz]", "model [Hz]", "mode", "diff [%]"
-        );
-        for p in &cmp.pairs {
-            println!(
-                "{:>14.4} {:>14.4} {:>6} {:>10.3}",
-                p.measured_hz,
-                p.model_hz,
-                p.model_mode + 1,
-                p.difference_percent
-            );
-        }
-        for m in &cmp.measured.modes {
-            for w in &m.warnings {
-                println!("warning: {w}");
-            }
-        }
+        print!("{}", text::compare_table(&cmp));
     }
     Ok(())
 }

@@ -2,9 +2,9 @@
 """Benchmark: the cost of one fmi2DoStep of BallScrew.fmu driven from fmpy, side by side with
 the native integration of the same span and the floor of an (almost) empty FMI call.
 
-    BALLSCREW_FMU=target/fmu/BallScrew.fmu .venv/bin/python tests/python/bench_fmu.py [--steps N]
+    BALLSCREW_FMU=target/fmu/BallScrew.fmu .venv/bin/python tools/bench_fmu.py [--steps N]
 
-Not a test (pytest does not collect bench_*.py); `cargo xtask bench` runs it. It prints, for
+Not a test (it lives in tools/, outside pytest's tests/python); `cargo xtask bench` runs it. It prints, for
 communication steps of h = 1e-4 s over 0.2 s simulated (2000 doSteps):
 
   doStep via fmpy        FMU2Slave.doStep (fmpy's wrapper: argument logging hook, status check)
@@ -34,7 +34,11 @@ import subprocess
 import sys
 import time
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+# fmu_support (the fmpy wrapper the tests use) lives in tests/python.
+sys.path.insert(
+    0,
+    os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "tests", "python"),
+)
 
 from fmpy.fmi2 import fmi2LastSuccessfulTime, fmi2Real  # noqa: E402
 

@@ -2,7 +2,7 @@
 """Sweep benchmark: the Rust `ballscrew bifurcation` sweep against SciPy solve_ivp (DOP853) on an
 independent NumPy implementation of the MODEL.md equations. Not part of the test suite.
 
-    python tests/python/bench_sweep.py [--points 500] [--scipy-periods 10]
+    python tools/bench_sweep.py [--points 500] [--scipy-periods 10]
 
 1. Times the full Rust sweep: 500 ω points over [500, 12000] rad/s at exc_F0 = 6000 N,
    300 transient + 100 sampled periods per point, adaptive solver, rel_tol 1e-8.
@@ -18,7 +18,7 @@ from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 from scipy.special import ellipk, ellipe
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BIN = os.path.join(ROOT, "target", "release", "ballscrew")
 
 # MODEL.md defaults

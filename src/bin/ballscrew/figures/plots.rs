@@ -1,0 +1,254 @@
+//! The plots of `ballscrew figures`: per study and ω range a grid of bifurcation diagrams, RMS
+//! curves and spectrum waterfalls; the RMS curves of the ball-number study; the parameter sweeps
+//! at fixed ω; the four-panel figure of each single operating point.
+
+use super::jobs::{ParamJob, Runs};
+use super::{find, OmegaSweep, Point, Range, Study, FP};
+use crate::plot::{self, Panel, Series};
+use crate::{response_plot, run_err, CliResult};
+use ballscrew::model::Params;
+use rayon::prelude::*;
+use std::f64::consts::TAU;
+
+/// Writes every figure into the directory `out`.
+pub(super) fn write_all(out: &str, studies: &[Study], runs: &Runs) -> CliResult {
+    runs.points
+        .par_iter()
+        .map(|p| {
+            let path = format!("{out}/{}.png", p.name);
+            response_plot(
+                &path,
+                (960, 680),
+                &p.model,
+                &p.trajectory,
+                2,
+                "z",
+                p.samples_per_period,
+            )
+        })
+        .collect::<CliResult<Vec<()>>>()?;
+    // Plots.
+    for s in studies {
+        for range in [Range::Paper, Range::Own] {
+            let rows: Vec<&OmegaSweep> = s
+                .configs
+                .iter()
+                .map(|(_, c)| find(&runs.sweeps, c, range))
+                .collect();
+            overview_plot(&format!("{}/{}_{}.png", out, s.key, range.name()), s, &rows)?;
+        }
+    }
+    let balls_rows = |range: Range| -> Vec<(&str, &OmegaSweep)> {
+        studies[2]
+            .configs
+            .iter()
+            .map(|(l, c)| (l.as_str(), find(&runs.sweeps, c, range)))
+            .collect()
+    };
+    rms_plot(
+        &format!("{}/fig15_rms_balls.png", out),
+        &balls_rows(Range::Paper),
+        &balls_rows(Range::Own),
+    )?;
+    param_plot(
+        &format!("{}/fig11_tilt_sweeps.png", out),
+        &runs.param_jobs[..2],
+        &runs.param_sweeps[..2],
+        "deflection angle (°)",
+        180.0 / std::f64::consts::PI,
+    )?;
+    param_plot(
+        &format!("{}/fig20_preload_sweeps.png", out),
+        &runs.param_jobs[2..],
+        &runs.param_sweeps[2..],
+        "preload / F_p",
+        1.0 / FP,
+    )?;
+    Ok(())
+}
+
+fn class_series(points: &[Point], x: impl Fn(f64) -> f64, scale: f64) -> Vec<Series> {
+    let mut groups: Vec<(usize, &'static str, Vec<(f64, f64)>)> = Vec::new();
+    for p in points {
+        let (c, label) = p.class.group();
+        let i = match groups.iter().position(|g| g.0 == c) {
+            Some(i) => i,
+            None => {
+                groups.push((c, label, Vec::new()));
+                groups.len() - 1
+            }
+        };
+        groups[i]
+            .2
+            .extend(p.pc_z.iter().map(|z| (x(p.value), z * scale)));
+    }
+    groups.sort_by_key(|g| g.0);
+    groups
+        .into_iter()
+        .map(|(color, label, points)| Series {
+            label: label.into(),
+            points,
+            dots: true,
+            color,
+        })
+        .collect()
+}
+
+fn waterfall(points: &[Point], x_of: impl Fn(f64) -> f64) -> Vec<Series> {
+    let amax = points
+        .iter()
+        .flat_map(|p| p.spectrum_z.iter().map(|q| q.1))
+        .fold(0.0, f64::max)
+        .max(1e-300);
+    let spacing = if points.len() > 1 {
+        (x_of(points[1].value) - x_of(points[0].value)).abs()
+    } else {
+        1.0
+    };
+    points
+        .iter()
+        .map(|p| Series {
+            label: String::new(),
+            points: p
+                .spectrum_z
+                .iter()
+                .map(|(f, a)| (*f, x_of(p.value) + 4.0 * spacing * a / amax))
+                .collect(),
+            dots: false,
+            color: 0,
+        })
+        .collect()
+}
+
+/// Rows: the study's configurations; columns: bifurcation diagram of z (up, down, points
+/// coloured by motion type), RMS curves up and down, z spectrum waterfall (up).
+fn overview_plot(path: &str, s: &Study, rows: &[&OmegaSweep]) -> CliResult {
+    let mut panels: Vec<Panel> = Vec::new();
+    for (sw, (label, _)) in rows.iter().zip(&s.configs) {
+        let w_a = TAU * sw.f_axial;
+        let (x, xl): (Box<dyn Fn(f64) -> f64>, String) = match sw.range {
+            Range::Own => (
+                Box::new(move |w| w / w_a),
+                format!("ω / ω_axial (ω_axial = {:.0} rad/s)", w_a),
+            ),
+            Range::Paper => (Box::new(|w| w), "ω (rad/s)".into()),
+        };
+        for (dir, pts) in [("up", &sw.up), ("down", &sw.down)] {
+            panels.push((
+                format!("{label}: Poincaré z, sweep {dir}"),
+                xl.clone(),
+                "z (µm)".into(),
+                class_series(pts, &x, 1e6),
+            ));
+        }
+        let rot = 0.5 * Params::default().d_m;
+        let mut rms_series = Vec::new();
+        for (dir, pts, c) in [("up", &sw.up, 0), ("down", &sw.down, 1)] {
+            rms_series.push(Series {
+                label: format!("z {dir}"),
+                points: pts.iter().map(|p| (x(p.value), 1e6 * p.rms[2])).collect(),
+                dots: false,
+                color: c,
+            });
+            rms_series.push(Series {
+                label: format!("φ_y·d_m/2 {dir}"),
+                points: pts
+                    .iter()
+                    .map(|p| (x(p.value), 1e6 * rot * p.rms[4]))
+                    .collect(),
+                dots: false,
+                color: c + 2,
+            });
+        }
+        panels.push((
+            format!("{label}: RMS (eq. 25)"),
+            xl.clone(),
+            "RMS (µm)".into(),
+            rms_series,
+        ));
+        panels.push((
+            format!("{label}: z spectrum (up), height = amplitude"),
+            "frequency / forcing frequency".into(),
+            xl,
+            waterfall(&sw.up, &x),
+        ));
+    }
+    plot::grid(path, 4, (440, 310), &panels).map_err(|e| run_err(format!("plotting {path}: {e}")))
+}
+
+fn rms_plot(path: &str, paper: &[(&str, &OmegaSweep)], own: &[(&str, &OmegaSweep)]) -> CliResult {
+    let series = |rows: &[(&str, &OmegaSweep)], normalise: bool, coord: usize| -> Vec<Series> {
+        let mut out = Vec::new();
+        for (i, (label, sw)) in rows.iter().enumerate() {
+            let w_a = TAU * sw.f_axial;
+            for (dir, pts) in [("up", &sw.up), ("down", &sw.down)] {
+                out.push(Series {
+                    label: format!("{label} {dir}"),
+                    points: pts
+                        .iter()
+                        .map(|p| {
+                            let x = if normalise { p.value / w_a } else { p.value };
+                            (x, 1e6 * p.rms[coord] * if coord >= 3 { 0.021 } else { 1.0 })
+                        })
+                        .collect(),
+                    dots: dir == "down",
+                    color: i,
+                });
+            }
+        }
+        out
+    };
+    let panels: Vec<Panel> = vec![
+        (
+            "RMS z, paper's range (lines up, dots down)".into(),
+            "ω (rad/s)".into(),
+            "RMS z (µm)".into(),
+            series(paper, false, 2),
+        ),
+        (
+            "RMS φ_y·d_m/2, paper's range".into(),
+            "ω (rad/s)".into(),
+            "RMS (µm)".into(),
+            series(paper, false, 4),
+        ),
+        (
+            "RMS z, our model's range".into(),
+            "ω (rad/s)".into(),
+            "RMS z (µm)".into(),
+            series(own, false, 2),
+        ),
+        (
+            "RMS z against ω / ω_axial of each N".into(),
+            "ω / ω_axial".into(),
+            "RMS z (µm)".into(),
+            series(own, true, 2),
+        ),
+    ];
+    plot::grid(path, 2, (600, 420), &panels).map_err(|e| run_err(format!("plotting {path}: {e}")))
+}
+
+fn param_plot(
+    path: &str,
+    jobs: &[ParamJob],
+    results: &[Vec<Point>],
+    xl: &str,
+    scale: f64,
+) -> CliResult {
+    let mut panels: Vec<Panel> = Vec::new();
+    for ((_, omega, c, _), pts) in jobs.iter().zip(results) {
+        let x = |v: f64| v * scale;
+        panels.push((
+            format!("{} at ω = {omega} rad/s: Poincaré z", c.label()),
+            xl.into(),
+            "z (µm)".into(),
+            class_series(pts, x, 1e6),
+        ));
+        panels.push((
+            format!("ω = {omega} rad/s: z spectrum"),
+            "frequency / forcing frequency".into(),
+            xl.into(),
+            waterfall(pts, x),
+        ));
+    }
+    plot::grid(path, 2, (600, 420), &panels).map_err(|e| run_err(format!("plotting {path}: {e}")))
+}
