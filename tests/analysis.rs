@@ -263,6 +263,14 @@ fn parameter_errors_exit_2_with_one_line_naming_the_parameter() {
             vec!["bifurcation", "--from", "1", "--to", "2", "--shard", "4/3"],
             "--shard",
         ),
+        (
+            vec!["simulate", "--coord", "v_z", "--plot", "never_written.png"],
+            "--coord",
+        ),
+        (
+            vec!["figures", "--quick", "--omega-points", "1"],
+            "--omega-points",
+        ),
     ] {
         let out = ballscrew(&args, None);
         let err = String::from_utf8_lossy(&out.stderr);

@@ -131,9 +131,13 @@ struct SimulateArgs {
     /// CSV of time, states and outputs over the sampled periods.
     #[arg(long)]
     out: Option<String>,
-    /// Four-panel plot (PNG or SVG).
+    /// Four-panel plot (PNG or SVG), in µm, mm/s, deg; its phase diagram is sampled at least
+    /// 256 times per period (a second run of the same point when --samples-per-period is lower).
     #[arg(long)]
     plot: Option<String>,
+    /// Plot the spectrum in dB (re 1 µm, 1 deg, …) instead of linear amplitude.
+    #[arg(long)]
+    db: bool,
 }
 
 #[derive(Args)]
@@ -173,6 +177,10 @@ struct Spectrum3dArgs {
     /// Waterfall plot (PNG or SVG).
     #[arg(long)]
     plot: Option<String>,
+    /// Waterfall heights in dB (re 1 µm, 1 deg, …; 100 dB shown) instead of linear amplitude:
+    /// sub-harmonics and other weak lines show.
+    #[arg(long)]
+    db: bool,
 }
 
 #[derive(Args)]
@@ -499,27 +507,24 @@ fn bifurcation(a: BifurcationArgs) -> CliResult {
         None => {}
     }
     if let Some(path) = &a.plot {
+        let (kp, pl) = plot::param_axis(&spec.param);
+        let (k, unit) = plot::state_unit(&a.coord);
         let pts = results
             .iter()
             .flat_map(|r| {
                 r.trajectory
                     .poincare
                     .iter()
-                    .map(move |y| (r.value, y[coord]))
+                    .map(move |y| (kp * r.value, k * y[coord]))
             })
             .collect();
-        let s = [Series {
-            label: String::new(),
-            points: pts,
-            dots: true,
-            color: 0,
-        }];
+        let s = [Series::dots("", pts, 0)];
         plot_result(
             plot::chart(
                 path,
                 &format!("Bifurcation diagram, Poincaré samples of {}", a.coord),
-                &spec.param,
-                &a.coord,
+                &pl,
+                &format!("{} ({unit})", a.coord),
                 &s,
             ),
             path,
@@ -530,6 +535,9 @@ fn bifurcation(a: BifurcationArgs) -> CliResult {
 
 fn simulate(a: SimulateArgs) -> CliResult {
     let coord = coord_index(&a.coord, "--coord")?;
+    if a.plot.is_some() && coord >= 5 {
+        return param("--coord for --plot must be a displacement (x, y, z, phi_x, phi_y)");
+    }
     let p = params_from(&a.model)?;
     if !(p.exc_omega > 0.0) {
         return param(format!("parameter `exc_omega` = {} is invalid: simulate needs exc_omega > 0 (--set exc_omega=…)", p.exc_omega));
@@ -587,21 +595,42 @@ fn simulate(a: SimulateArgs) -> CliResult {
         write_file(path, &s)?;
     }
     if let Some(path) = &a.plot {
+        let (dense, spp) = if a.samples_per_period >= PHASE_SAMPLES {
+            (traj, a.samples_per_period)
+        } else {
+            // The same point again, sampled densely for a smooth phase diagram.
+            let spec = RunSpec {
+                samples_per_period: PHASE_SAMPLES,
+                ..spec
+            };
+            let mut sim = Simulation::new(model.clone(), 0.0);
+            let t = poincare::run(&mut sim, &spec).map_err(run_err)?;
+            (t, PHASE_SAMPLES)
+        };
         response_plot(
             path,
             (1400, 1000),
             &model,
-            &traj,
+            &dense,
             coord,
             &a.coord,
-            a.samples_per_period,
+            spp,
+            a.db,
         )?;
     }
     Ok(())
 }
 
+/// Dense samples per forcing period behind a phase diagram: enough for a smooth curve.
+const PHASE_SAMPLES: u32 = 256;
+
+/// Spectra in dB show this many dB below their largest amplitude.
+const DB_RANGE: f64 = 100.0;
+
 /// The four panels of the paper's single-point figures (waveform, spectrum, phase diagram with
-/// the Poincaré points, Poincaré section) of coordinate `coord` from a run with dense samples.
+/// the Poincaré points, Poincaré section) of coordinate `coord` from a run with dense samples,
+/// in display units (µm, mm/s, deg, deg/s); the spectrum in dB re 1 display unit when `db`.
+#[allow(clippy::too_many_arguments)]
 fn response_plot(
     path: &str,
     size: (u32, u32),
@@ -610,93 +639,85 @@ fn response_plot(
     coord: usize,
     coord_name: &str,
     samples_per_period: u32,
+    db: bool,
 ) -> CliResult {
+    let (k, unit) = plot::state_unit(coord_name);
+    let vname = STATE_NAMES[coord + 5];
+    let (kv, vunit) = plot::state_unit(vname);
     let x: Vec<f64> = traj.dense.iter().map(|y| y[coord]).collect();
     let dt = TAU / traj.omega / samples_per_period as f64;
     let spec_ = amplitude_spectrum(&x, dt, Window::Rectangular);
-    let wave: Vec<(f64, f64)> = traj
+    let wave_short: Vec<(f64, f64)> = traj
         .dense_times
         .iter()
         .zip(&x)
-        .map(|(t, v)| (*t, *v))
-        .collect();
-    let wave_short: Vec<(f64, f64)> = wave
-        .iter()
-        .copied()
+        .map(|(t, v)| (*t, k * v))
         .take((20 * samples_per_period) as usize)
         .collect();
     let fmax = 3.0 * model.derived().f_nat[4].max(traj.omega / TAU);
-    let spectrum_pts: Vec<(f64, f64)> = spec_
+    let amp: Vec<(f64, f64)> = spec_
         .freq_hz
         .iter()
         .zip(&spec_.amplitude)
         .skip(1)
         .filter(|(f, _)| **f <= fmax)
-        .map(|(f, a)| (*f, *a))
+        .map(|(f, a)| (*f, k * a))
         .collect();
+    let (spectrum_pts, spectrum_label) = if db {
+        let top = amp.iter().map(|p| p.1).fold(0.0, f64::max);
+        let floor = plot::to_db(top, 1.0, -300.0) - DB_RANGE;
+        (
+            amp.iter()
+                .map(|(f, a)| (*f, plot::to_db(*a, 1.0, floor)))
+                .collect(),
+            format!("{coord_name} amplitude (dB re 1 {unit})"),
+        )
+    } else {
+        (amp, format!("{coord_name} amplitude ({unit})"))
+    };
     let phase: Vec<(f64, f64)> = traj
         .dense
         .iter()
-        .map(|y| (y[coord], y[coord + 5]))
+        .map(|y| (k * y[coord], kv * y[coord + 5]))
         .collect();
     let pc: Vec<(f64, f64)> = traj
         .poincare
         .iter()
-        .map(|y| (y[coord], y[coord + 5]))
+        .map(|y| (k * y[coord], kv * y[coord + 5]))
         .collect();
-    let vname = STATE_NAMES[coord + 5];
+    let xl = format!("{coord_name} ({unit})");
+    let vl = format!("{vname} ({vunit})");
     let panels = [
         (
             "Waveform (first 20 sampled periods)",
             "t (s)",
-            coord_name,
-            vec![Series {
-                label: String::new(),
-                points: wave_short,
-                dots: false,
-                color: 0,
-            }],
+            xl.as_str(),
+            vec![Series::line("", wave_short, 0)],
         ),
         (
             "Amplitude spectrum",
             "f (Hz)",
-            coord_name,
-            vec![Series {
-                label: String::new(),
-                points: spectrum_pts,
-                dots: false,
-                color: 0,
-            }],
+            spectrum_label.as_str(),
+            vec![Series::line("", spectrum_pts, 0)],
         ),
         (
             "Phase diagram with Poincaré points",
-            coord_name,
-            vname,
+            xl.as_str(),
+            vl.as_str(),
             vec![
-                Series {
-                    label: String::new(),
-                    points: phase,
-                    dots: false,
-                    color: 0,
-                },
-                Series {
-                    label: "Poincaré".into(),
-                    points: pc.clone(),
-                    dots: true,
-                    color: 1,
-                },
+                Series::line(
+                    format!("trajectory ({samples_per_period} samples per period)"),
+                    phase,
+                    0,
+                ),
+                Series::markers("Poincaré points", pc.clone(), plot::RED),
             ],
         ),
         (
             "Poincaré section",
-            coord_name,
-            vname,
-            vec![Series {
-                label: String::new(),
-                points: pc,
-                dots: true,
-                color: 1,
-            }],
+            xl.as_str(),
+            vl.as_str(),
+            vec![Series::markers("", pc, plot::RED)],
         ),
     ];
     plot_result(plot::four_panels(path, size, panels), path)
@@ -738,38 +759,19 @@ fn spectrum3d(a: Spectrum3dArgs) -> CliResult {
         None => {}
     }
     if let Some(path) = &a.plot {
-        // Waterfall: each spectrum drawn at its swept value, heights scaled to ~3 point spacings.
-        let amax = spectra
+        // Waterfall: each spectrum drawn at its swept value, heights up to 3 point spacings.
+        let (kp, pl) = plot::param_axis(&spec.param);
+        let (k, unit) = plot::state_unit(&a.coord);
+        let shown: Vec<(f64, Vec<(f64, f64)>)> = spectra
             .iter()
-            .flat_map(|(_, p)| p.iter().skip(1).map(|q| q.1))
-            .fold(0.0, f64::max)
-            .max(1e-300);
-        let spacing = if spectra.len() > 1 {
-            (spectra[1].0 - spectra[0].0).abs()
-        } else {
-            1.0
-        };
-        let series: Vec<Series> = spectra
-            .iter()
-            .map(|(v, pts)| Series {
-                label: String::new(),
-                points: pts
-                    .iter()
-                    .skip(1)
-                    .map(|(f, amp)| (*f, v + 3.0 * spacing * amp / amax))
-                    .collect(),
-                dots: false,
-                color: 0,
+            .map(|(v, pts)| {
+                let p = pts.iter().skip(1).map(|(f, amp)| (*f, k * amp)).collect();
+                (kp * v, p)
             })
             .collect();
-        let title = format!(
-            "3-D spectrum of {} (height: amplitude, peak {:.3e})",
-            a.coord, amax
-        );
-        plot_result(
-            plot::chart(path, &title, "f (Hz)", &spec.param, &series),
-            path,
-        )?;
+        let (series, height) = plot::waterfall(&shown, 3.0, a.db.then_some(DB_RANGE), unit);
+        let title = format!("3-D spectrum of {} ({height})", a.coord);
+        plot_result(plot::chart(path, &title, "f (Hz)", &pl, &series), path)?;
     }
     Ok(())
 }
@@ -818,15 +820,10 @@ fn frf(a: FrfArgs) -> CliResult {
                 r.value, v[0], v[1], v[2], v[3], v[4]
             );
             if coord < 5 {
-                pts.push((r.value, v[coord]));
+                pts.push((r.value, plot::state_unit(&a.coord).0 * v[coord]));
             }
         }
-        series.push(Series {
-            label: format!("sweep {name}"),
-            points: pts,
-            dots: false,
-            color,
-        });
+        series.push(Series::line(format!("sweep {name}"), pts, color));
     }
     match &a.out {
         Some(path) => write_file(path, &csv)?,
@@ -841,8 +838,8 @@ fn frf(a: FrfArgs) -> CliResult {
             plot::chart(
                 path,
                 &format!("RMS amplitude-frequency curve of {}", a.coord),
-                "omega (rad/s)",
-                &format!("RMS {}", a.coord),
+                "ω (rad/s)",
+                &format!("RMS {} ({})", a.coord, plot::state_unit(&a.coord).1),
                 &series,
             ),
             path,

@@ -265,7 +265,8 @@ pub(super) fn run_all(res: &Resolution, studies: &[Study], started: &Instant) ->
             let mut sim = Simulation::new(model.clone(), 0.0);
             let spec = RunSpec {
                 periods: 2 * res.periods,
-                samples_per_period: 4 * res.samples_per_period,
+                // Dense enough for a smooth phase diagram.
+                samples_per_period: (4 * res.samples_per_period).max(crate::PHASE_SAMPLES),
                 ..run_spec(res)
             };
             let traj = poincare::run(&mut sim, &spec).map_err(|e| e.to_string())?;

@@ -34,6 +34,10 @@ pub struct FiguresArgs {
     /// Tiny resolution for tests (seconds; the numbers mean nothing).
     #[arg(long)]
     quick: bool,
+    /// Points of every ω sweep (both ranges, up and down), instead of the resolution's
+    /// (default 44 / 33); 2 to 2000. The cost grows about linearly with it.
+    #[arg(long, value_name = "N")]
+    omega_points: Option<usize>,
 }
 
 /// How finely the studies are run.
@@ -55,6 +59,8 @@ struct Resolution {
     rel_tol: f64,
     /// Poincaré-point tolerance of the period test, relative to the response amplitude.
     tol: f64,
+    /// The ω points were set by `--omega-points`.
+    custom_omega: bool,
 }
 
 const QUICK: Resolution = Resolution {
@@ -70,6 +76,7 @@ const QUICK: Resolution = Resolution {
     lyapunov_min_periods: 6,
     rel_tol: 1e-5,
     tol: 1e-3,
+    custom_omega: false,
 };
 
 const DEFAULT: Resolution = Resolution {
@@ -85,6 +92,7 @@ const DEFAULT: Resolution = Resolution {
     lyapunov_min_periods: 20,
     rel_tol: 1e-6,
     tol: 1e-3,
+    custom_omega: false,
 };
 
 const FULL: Resolution = Resolution {
@@ -100,6 +108,7 @@ const FULL: Resolution = Resolution {
     lyapunov_min_periods: 200,
     rel_tol: 1e-8,
     tol: 1e-4,
+    custom_omega: false,
 };
 
 /// Our model's ω range (rad/s): past the axial resonance (≈ 9930 rad/s).
@@ -301,13 +310,21 @@ fn progress(started: &Instant, what: &str) {
 
 /// Runs `ballscrew figures`.
 pub fn run(a: FiguresArgs) -> CliResult {
-    let res = if a.quick {
+    let mut res = if a.quick {
         QUICK
     } else if a.full {
         FULL
     } else {
         DEFAULT
     };
+    if let Some(n) = a.omega_points {
+        if !(2..=2000).contains(&n) {
+            return super::param(format!("--omega-points {n} must be between 2 and 2000"));
+        }
+        res.own_points = n;
+        res.paper_points = n;
+        res.custom_omega = true;
+    }
     let started = Instant::now();
     std::fs::create_dir_all(&a.out).map_err(|e| run_err(format!("creating {}: {e}", a.out)))?;
     let studies = studies();

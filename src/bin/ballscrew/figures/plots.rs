@@ -24,6 +24,7 @@ pub(super) fn write_all(out: &str, studies: &[Study], runs: &Runs) -> CliResult 
                 2,
                 "z",
                 p.samples_per_period,
+                true,
             )
         })
         .collect::<CliResult<Vec<()>>>()?;
@@ -88,36 +89,35 @@ fn class_series(points: &[Point], x: impl Fn(f64) -> f64, scale: f64) -> Vec<Ser
         .map(|(color, label, points)| Series {
             label: label.into(),
             points,
-            dots: true,
+            style: plot::Style::Dots,
             color,
         })
         .collect()
 }
 
-fn waterfall(points: &[Point], x_of: impl Fn(f64) -> f64) -> Vec<Series> {
-    let amax = points
+/// The z spectra of a sweep as a waterfall in dB (100 dB up to the largest amplitude, rising
+/// four point spacings), against frequency / forcing frequency; and the title's height note.
+fn waterfall(points: &[Point], x_of: impl Fn(f64) -> f64) -> (Vec<Series>, String) {
+    let spectra: Vec<(f64, Vec<(f64, f64)>)> = points
         .iter()
-        .flat_map(|p| p.spectrum_z.iter().map(|q| q.1))
-        .fold(0.0, f64::max)
-        .max(1e-300);
-    let spacing = if points.len() > 1 {
-        (x_of(points[1].value) - x_of(points[0].value)).abs()
-    } else {
-        1.0
-    };
-    points
-        .iter()
-        .map(|p| Series {
-            label: String::new(),
-            points: p
-                .spectrum_z
-                .iter()
-                .map(|(f, a)| (*f, x_of(p.value) + 4.0 * spacing * a / amax))
-                .collect(),
-            dots: false,
-            color: 0,
+        .map(|p| {
+            let s = p.spectrum_z.iter().map(|(f, a)| (*f, 1e6 * a)).collect();
+            (x_of(p.value), s)
         })
-        .collect()
+        .collect();
+    let (series, _) = plot::waterfall(&spectra, 4.0, Some(crate::DB_RANGE), "µm");
+    let top = spectra
+        .iter()
+        .flat_map(|(_, p)| p.iter().map(|q| q.1))
+        .fold(0.0, f64::max);
+    (
+        series,
+        format!(
+            "f / forcing f (height: {:.0} dB up to {} µm)",
+            crate::DB_RANGE,
+            plot::sig3(top)
+        ),
+    )
 }
 
 /// Rows: the study's configurations; columns: bifurcation diagram of z (up, down, points
@@ -147,7 +147,7 @@ fn overview_plot(path: &str, s: &Study, rows: &[&OmegaSweep]) -> CliResult {
             rms_series.push(Series {
                 label: format!("z {dir}"),
                 points: pts.iter().map(|p| (x(p.value), 1e6 * p.rms[2])).collect(),
-                dots: false,
+                style: plot::Style::Line,
                 color: c,
             });
             rms_series.push(Series {
@@ -156,7 +156,7 @@ fn overview_plot(path: &str, s: &Study, rows: &[&OmegaSweep]) -> CliResult {
                     .iter()
                     .map(|p| (x(p.value), 1e6 * rot * p.rms[4]))
                     .collect(),
-                dots: false,
+                style: plot::Style::Line,
                 color: c + 2,
             });
         }
@@ -166,12 +166,8 @@ fn overview_plot(path: &str, s: &Study, rows: &[&OmegaSweep]) -> CliResult {
             "RMS (µm)".into(),
             rms_series,
         ));
-        panels.push((
-            format!("{label}: z spectrum (up), height = amplitude"),
-            "frequency / forcing frequency".into(),
-            xl,
-            waterfall(&sw.up, &x),
-        ));
+        let (series, xlabel) = waterfall(&sw.up, &x);
+        panels.push((format!("{label}: z spectrum (up), dB"), xlabel, xl, series));
     }
     plot::grid(path, 4, (440, 310), &panels).map_err(|e| run_err(format!("plotting {path}: {e}")))
 }
@@ -191,7 +187,11 @@ fn rms_plot(path: &str, paper: &[(&str, &OmegaSweep)], own: &[(&str, &OmegaSweep
                             (x, 1e6 * p.rms[coord] * if coord >= 3 { 0.021 } else { 1.0 })
                         })
                         .collect(),
-                    dots: dir == "down",
+                    style: if dir == "down" {
+                        plot::Style::Dots
+                    } else {
+                        plot::Style::Line
+                    },
                     color: i,
                 });
             }
@@ -243,11 +243,12 @@ fn param_plot(
             "z (µm)".into(),
             class_series(pts, x, 1e6),
         ));
+        let (series, xlabel) = waterfall(pts, x);
         panels.push((
-            format!("ω = {omega} rad/s: z spectrum"),
-            "frequency / forcing frequency".into(),
+            format!("ω = {omega} rad/s: z spectrum, dB"),
+            xlabel,
             xl.into(),
-            waterfall(pts, x),
+            series,
         ));
     }
     plot::grid(path, 2, (600, 420), &panels).map_err(|e| run_err(format!("plotting {path}: {e}")))

@@ -188,7 +188,11 @@ pub(super) fn report(
          periods and {} s (the slowest linear decay time is 2m/c_r ≈ 0.19 s, so 1 s leaves e^(−5) of a start \
          error); then {} sampled periods, {} samples per period. Adaptive solver, rel_tol = {:e} \
          (the model default is 1e-8). Wall time of this run: **{:.0} s** ({:.1} min).",
-        res.name,
+        if res.custom_omega {
+            format!("{}, ω points set by --omega-points", res.name)
+        } else {
+            res.name.to_string()
+        },
         res.own_points,
         OWN.0,
         OWN.1,
