@@ -325,6 +325,7 @@ pub fn run(a: FiguresArgs) -> CliResult {
         res.paper_points = n;
         res.custom_omega = true;
     }
+    let machine = machine();
     let started = Instant::now();
     std::fs::create_dir_all(&a.out).map_err(|e| run_err(format!("creating {}: {e}", a.out)))?;
     let studies = studies();
@@ -335,8 +336,29 @@ pub fn run(a: FiguresArgs) -> CliResult {
         &report::sweeps_csv(&runs.sweeps),
     )?;
     let elapsed = started.elapsed().as_secs_f64();
-    let text = report::report(&res, &studies, &runs, elapsed, &a);
+    let text = report::report(&res, &studies, &runs, elapsed, &machine, &a);
     write_file(&a.report, &text)?;
     progress(&started, &format!("wrote {} and {}", a.out, a.report));
     Ok(())
+}
+
+/// Where the run's wall time was measured: threads, CPU model and the load average at the start
+/// (Linux `/proc`; left out where unavailable), as ", 2 threads on …, load average 3.1 at start".
+fn machine() -> String {
+    let mut s = format!(", {} threads", rayon::current_num_threads());
+    if let Ok(info) = std::fs::read_to_string("/proc/cpuinfo") {
+        if let Some(model) = info
+            .lines()
+            .find(|l| l.starts_with("model name"))
+            .and_then(|l| l.split(':').nth(1))
+        {
+            let _ = write!(s, " on {}", model.trim());
+        }
+    }
+    if let Ok(load) = std::fs::read_to_string("/proc/loadavg") {
+        if let Some(one) = load.split_whitespace().next() {
+            let _ = write!(s, ", load average {one} when it started (a shared machine)");
+        }
+    }
+    s
 }
