@@ -44,7 +44,7 @@ pub(crate) const REQUIREMENTS: &str = "tests/python/requirements.txt";
 /// Python test directory, relative to the workspace root.
 pub(crate) const PYTHON_TESTS: &str = "tests/python";
 /// Optional FMU benchmark script, relative to the workspace root.
-pub(crate) const BENCH_FMU_PY: &str = "tests/python/bench_fmu.py";
+pub(crate) const BENCH_FMU_PY: &str = "tools/bench_fmu.py";
 /// Virtual environment directory, relative to the workspace root.
 pub(crate) const VENV: &str = ".venv";
 /// Stamp file inside the venv recording what was installed.
@@ -76,7 +76,7 @@ commands:
         the fmpy master, and the .ssp in libcosim and Ecos; write target/system/rig.csv and
         target/system/rig.svg (force amplitude and the screw's axial response over time).
   bench [-- CARGO_BENCH_ARGS...]
-        Run `cargo bench -p ballscrew`, then tests/python/bench_fmu.py if it exists.
+        Run `cargo bench -p ballscrew`, then tools/bench_fmu.py if it exists.
   figures [-- FIGURES_ARGS...]
         Regenerate docs/figures/ and docs/paper-comparison.md (`ballscrew figures`;
         about 10-15 min at the default resolution, `-- --full` for full resolution).
