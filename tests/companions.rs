@@ -737,15 +737,16 @@ fn rig_coupling_error_is_first_order_in_the_step() {
 }
 
 #[test]
-fn the_rig_ssd_uses_the_tables_names_and_the_defaults_of_the_rust_rig() {
-    // systems/shaker_rig.ssd is what libcosim and the Python master run; the Rust rig tests
-    // above run the defaults. Both are the same system only if the .ssd's values are those.
+fn the_rig_ssd_uses_the_tables_names_and_valid_values_that_differ_from_the_defaults() {
+    // systems/shaker_rig.ssd is what libcosim, Ecos and the Python master run. Its names and
+    // causalities must be the tables', every value must pass the parameter's declared range,
+    // and several must differ from the defaults, so a master that drops them shows it.
     use quick_xml::events::Event;
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/systems/shaker_rig.ssd");
     let text = std::fs::read_to_string(path).unwrap();
     let mut reader = quick_xml::Reader::from_str(&text);
     let (mut component, mut parameter) = (String::new(), String::new());
-    let mut seen = 0;
+    let (mut seen, mut differing) = (0, 0);
     loop {
         match reader.read_event().unwrap() {
             Event::Eof => break,
@@ -781,7 +782,14 @@ fn the_rig_ssd_uses_the_tables_names_and_the_defaults_of_the_rust_rig() {
                         });
                         assert_eq!(causality, Causality::Parameter, "{component}.{parameter}");
                         let value: f64 = attr("value").unwrap().parse().unwrap();
-                        assert_eq!(Some(value), start, "{component}.{parameter} in the .ssd");
+                        let valid = match component.as_str() {
+                            "Shaker" => ShakerParams::default().set(&parameter, value).is_ok(),
+                            _ => ControllerParams::default().set(&parameter, value).is_ok(),
+                        };
+                        assert!(valid, "{component}.{parameter} = {value} is out of range");
+                        if Some(value) != start {
+                            differing += 1;
+                        }
                         seen += 1;
                     }
                     _ => {}
@@ -793,5 +801,9 @@ fn the_rig_ssd_uses_the_tables_names_and_the_defaults_of_the_rust_rig() {
     assert!(
         seen >= 20,
         "only {seen} companion parameters found in the .ssd"
+    );
+    assert!(
+        differing >= 3,
+        "only {differing} companion parameters differ from their defaults"
     );
 }
