@@ -57,7 +57,7 @@
     <Category name="logStatusFatal" description="internal failures (fmi2Fatal); always logged"/>
     <Category name="logAll" description="all of the above"/>
   </LogCategories>
-  <DefaultExperiment startTime="0" stopTime="0.1" stepSize="0.0001"/>
+  <DefaultExperiment startTime="0" stopTime="0.4" stepSize="0.0001"/>
   <ModelVariables>
     <ScalarVariable name="Bl" valueReference="0" description="force constant (also the back-EMF constant, V·s/m)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/A" min="0" max="10000" start="13"/>

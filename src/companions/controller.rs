@@ -110,9 +110,9 @@ crate::declare_params! {
     /// period, a small proportional part, no derivative.
     pub struct ControllerParams;
     code mode: ControllerMode = ControllerMode::SineAmplitude, vr 0, "", "", Fixed, Range::closed(1.0, 2.0), "1 = PID on setpoint, 2 = sine amplitude";
-    real k_p: f64 = 0.005, vr 1, "", "", Tunable, Range::closed(-1e12, 1e12), "proportional gain (e.g. V/N)";
-    real k_i: f64 = 1.5, vr 2, "", "", Tunable, Range::closed(-1e12, 1e12), "integral gain (e.g. V/(N.s))";
-    real k_d: f64 = 0.0, vr 3, "", "", Tunable, Range::closed(-1e12, 1e12), "derivative gain (e.g. V.s/N)";
+    real k_p: f64 = 0.005, vr 1, "V/N", "", Tunable, Range::closed(-1e12, 1e12), "proportional gain";
+    real k_i: f64 = 1.5, vr 2, "V/(N.s)", "", Tunable, Range::closed(-1e12, 1e12), "integral gain";
+    real k_d: f64 = 0.0, vr 3, "V.s/N", "", Tunable, Range::closed(-1e12, 1e12), "derivative gain";
     real T_f: f64 = 1e-3, vr 4, "s", "", Fixed, Range::closed(0.0, 1e6), "derivative filter time constant";
     real Ts: f64 = 1e-4, vr 5, "s", "", Fixed, Range::closed(1e-9, 1e6), "sample time";
     real u_min: f64 = -10.0, vr 6, "V", "", Fixed, Range::closed(-1e9, 1e9), "lower command limit";
@@ -120,7 +120,7 @@ crate::declare_params! {
     code anti_windup: AntiWindup = AntiWindup::BackCalculation, vr 8, "", "", Fixed, Range::closed(0.0, 2.0), "0 = off, 1 = back-calculation, 2 = clamping";
     real T_t: f64 = 1e-3, vr 9, "s", "", Fixed, Range::left_open(0.0, 1e6), "back-calculation tracking time constant";
     real f_sine: f64 = 100.0, vr 10, "Hz", "", Fixed, Range::closed(0.0, 1e9), "reference sine frequency (mode 2)";
-    real amplitude_target: f64 = 50.0, vr 11, "", "", Tunable, Range::closed(-1e12, 1e12), "target amplitude of the measurement (mode 2, e.g. N)";
+    real amplitude_target: f64 = 50.0, vr 11, "N", "", Tunable, Range::closed(-1e12, 1e12), "target amplitude of the measurement (mode 2)";
 }
 
 impl ControllerParams {

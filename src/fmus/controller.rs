@@ -63,14 +63,15 @@ pub type ControllerVar = Variable<ControllerParams, ControllerOut>;
 use crate::fmi::variables::Causality::{Input as In, Output as Out};
 use crate::fmi::variables::Variability::{Continuous as Cont, Discrete as Disc};
 
-/// The controller's FMI variables: the single source of truth for names, value references,
-/// causality, start values (= [`ControllerParams::default`]), units and descriptions.
+/// The controller's inputs and outputs (its parameter rows come from the declarations). Units
+/// are those of the force loop the controller ships for: command in V, measurement in N; the
+/// law itself is unit-free, so another loop just reads the gains in its own units.
 #[rustfmt::skip]
 const OTHERS: &[ControllerVar] = &[
-    variable("setpoint", 20, In, Cont, None, None, "setpoint (mode 1, measurement unit)", Access::Input(0)),
-    variable("measurement", 21, In, Cont, None, None, "measured signal (e.g. force, N)", Access::Input(1)),
+    variable("setpoint", 20, In, Cont, Some("N"), None, "setpoint (mode 1), in the measurement's unit: N for the force loop", Access::Input(0)),
+    variable("measurement", 21, In, Cont, Some("N"), None, "measured signal: the force sensor (N) in the rig", Access::Input(1)),
     variable("u", 30, Out, Disc, Some("V"), None, "command, held between samples", Access::Output(Kind::Real, ControllerOut::U)),
-    variable("amplitude_measured", 31, Out, Disc, None, None, "measured amplitude over the last reference period (mode 2)",
+    variable("amplitude_measured", 31, Out, Disc, Some("N"), None, "measured amplitude over the last reference period (mode 2)",
         Access::Output(Kind::Real, ControllerOut::AmplitudeMeasured)),
     variable("amplitude_command", 32, Out, Disc, Some("V"), None, "amplitude of the reference sine (mode 2)",
         Access::Output(Kind::Real, ControllerOut::AmplitudeCommand)),
@@ -80,6 +81,22 @@ const OTHERS: &[ControllerVar] = &[
 pub const UNITS: &[Unit] = &[
     si::S,
     si::V,
+    si::N,
+    Unit {
+        name: "V/N",
+        base: base(0, 1, -1, -1, 0),
+        display: &[],
+    },
+    Unit {
+        name: "V/(N.s)",
+        base: base(0, 1, -2, -1, 0),
+        display: &[],
+    },
+    Unit {
+        name: "V.s/N",
+        base: base(0, 1, 0, -1, 0),
+        display: &[],
+    },
     Unit {
         name: "Hz",
         base: base(0, 0, -1, 0, 0),
@@ -98,7 +115,7 @@ impl FmuModel for Controller {
         description: "Discrete PID controller with anti-windup and output limits, and a sine-amplitude mode for force-controlled sine tests",
         summary: "Discrete PID controller with anti-windup, output limits and a sine-amplitude mode",
         units: UNITS,
-        default_experiment: [0.0, 0.1, 1e-4],
+        default_experiment: [0.0, 0.4, 1e-4],
         max_output_derivative_order: 0,
         warnings: "warnings (none are issued by this model)",
         limits: &[],

@@ -192,7 +192,7 @@ impl FmuModel for Shaker {
         description: "Electrodynamic shaker (RL coil with back-EMF, armature on a suspension, stinger to the load)",
         summary: "Electrodynamic shaker: voltage in; coil current, armature motion and the force on the load out",
         units: UNITS,
-        default_experiment: [0.0, 0.1, 1e-4],
+        default_experiment: [0.0, 0.4, 1e-4],
         max_output_derivative_order: 1,
         warnings: "warnings: coil current above i_max, armature stroke above x_max",
         limits: &["|i| > i_max", "|x_a| > x_max"],
