@@ -383,3 +383,22 @@ fn shaker_current_limit_is_warned_once() {
         .count();
     assert_eq!(current_warnings, 1, "warned once per run");
 }
+
+#[test]
+fn every_unit_a_variable_names_is_defined_by_its_model() {
+    for e in MODELS {
+        let xml = model_description_xml_for(e.identifier).unwrap();
+        let defined: Vec<&str> = xml
+            .split("<Unit name=\"")
+            .skip(1)
+            .map(|s| &s[..s.find('"').unwrap()])
+            .collect();
+        for used in xml.split(" unit=\"").skip(1).map(|s| &s[..s.find('"').unwrap()]) {
+            assert!(
+                defined.contains(&used),
+                "{}: unit `{used}` is not in its UnitDefinitions {defined:?}",
+                e.identifier
+            );
+        }
+    }
+}
