@@ -5,6 +5,7 @@
 
 pub mod classify;
 pub mod lyapunov;
+pub mod map;
 pub mod poincare;
 pub mod rms;
 pub mod setter;

@@ -3,6 +3,8 @@
 
 #[path = "ballscrew/figures.rs"]
 mod figures;
+#[path = "ballscrew/map.rs"]
+mod map;
 #[path = "ballscrew/plot.rs"]
 mod plot;
 
@@ -46,6 +48,8 @@ enum Command {
     Modes(ModesArgs),
     /// Motion type (period-n, quasi-periodic, chaotic) at each point of a sweep.
     Classify(ClassifyArgs),
+    /// Motion type and amplitude on a grid of two parameters: CSV and colour chart.
+    Map(map::MapArgs),
     /// Join shard CSVs of one sweep into the file the unsharded sweep writes.
     Merge(MergeArgs),
     /// A short summary of the default model and a 0.05 s run.
@@ -274,6 +278,7 @@ fn main() -> ExitCode {
         Command::Frf(a) => frf(a),
         Command::Modes(a) => modes(a),
         Command::Classify(a) => classify_cmd(a),
+        Command::Map(a) => map::run(a),
         Command::Merge(a) => merge(a),
         Command::Summary => summary(),
         Command::Figures(a) => figures::run(a),

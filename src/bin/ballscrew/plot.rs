@@ -43,7 +43,7 @@ macro_rules! render {
 /// Writes RGB pixels as an 8-bit indexed PNG: a 6×6×6 colour cube plus a 40-step grey ramp
 /// for near-grey pixels (text, axes, antialiasing on white). Plots hold few colours, so this
 /// looks the same and is several times smaller than the 24-bit PNG plotters writes.
-fn write_indexed_png(path: &str, size: (u32, u32), rgb: &[u8]) -> PlotResult {
+pub fn write_indexed_png(path: &str, size: (u32, u32), rgb: &[u8]) -> PlotResult {
     let mut palette = Vec::with_capacity(3 * 256);
     for r in 0..6u8 {
         for g in 0..6u8 {
