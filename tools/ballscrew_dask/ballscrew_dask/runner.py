@@ -26,6 +26,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import time
 from typing import Sequence
 
 #: Subcommands with ``--shard K/N`` whose shards ``ballscrew merge`` joins.
@@ -70,6 +71,8 @@ class ShardResult:
     csv: str | None
     command: tuple[str, ...]
     host: str
+    #: Wall time of the shard's ballscrew process (s), measured on the worker.
+    seconds: float = 0.0
 
 
 def check_sweep_args(args: Sequence[str]) -> None:
@@ -104,6 +107,7 @@ def run_shard(
     with tempfile.TemporaryDirectory(prefix="ballscrew-shard-") as d:
         out = os.path.join(d, f"shard_{shard}.csv")
         cmd = [binary, *args, "--shard", f"{shard}/{shards}", "--out", out]
+        t0 = time.perf_counter()
         try:
             p = subprocess.run(cmd, capture_output=True, text=True, env=env, stdin=subprocess.DEVNULL)
         except OSError as e:  # binary missing or not executable on this worker
@@ -117,7 +121,10 @@ def run_shard(
         if p.returncode == 0:
             with open(out, encoding="utf-8", newline="") as f:
                 csv = f.read()
-        return ShardResult(shard, shards, p.returncode, p.stderr, csv, tuple(cmd), os.uname().nodename)
+        seconds = time.perf_counter() - t0
+        return ShardResult(
+            shard, shards, p.returncode, p.stderr, csv, tuple(cmd), os.uname().nodename, seconds
+        )
 
 
 def merge(texts: Sequence[str], out: str, binary: str) -> None:
