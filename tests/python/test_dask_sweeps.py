@@ -60,6 +60,12 @@ def test_cluster_is_two_processes_on_loopback(client):
     assert client.scheduler.address.startswith("tcp://127.0.0.1:")
     pids = client.run(os.getpid)
     assert len(set(pids.values())) == 2 and os.getpid() not in pids.values()
+    # Every socket the scheduler (in this process), the nannies and the workers listen on is
+    # on loopback.
+    me = psutil.Process()
+    listening = [c.laddr for p in [me, *me.children(recursive=True)]
+                 for c in p.net_connections(kind="inet") if c.status == psutil.CONN_LISTEN]
+    assert len(listening) >= 5 and all(a.ip == "127.0.0.1" for a in listening), listening
 
 
 @pytest.mark.parametrize("shards", [1, 5, 13])

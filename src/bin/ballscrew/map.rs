@@ -377,7 +377,7 @@ fn chart(
     cells: &[Cell],
 ) -> Result<(), Box<dyn std::error::Error>> {
     plot::init_font();
-    let size = (1500u32, 720u32);
+    let size = (1580u32, 720u32);
     if path.to_ascii_lowercase().ends_with(".svg") {
         let root = SVGBackend::new(path, size).into_drawing_area();
         draw(&root, xname, yname, cells)?;
@@ -426,7 +426,8 @@ where
         ye[0].0.max(ye[ye.len() - 1].1),
     );
 
-    let (left, right) = root.split_horizontally(760);
+    let (left, right) = root.split_horizontally(820);
+    let (left, legend_area) = left.split_horizontally(620);
     // Motion type.
     let mut chart = ChartBuilder::on(&left)
         .caption(
@@ -456,20 +457,22 @@ where
         let (a, b) = rect(c);
         Rectangle::new([a, b], category(&c.motion).2.filled())
     }))?;
-    for (_, name, color) in &present {
-        let color = *color;
-        chart
-            .draw_series(std::iter::empty::<Rectangle<(f64, f64)>>())?
-            .label(*name)
-            .legend(move |(x, y)| Rectangle::new([(x, y - 6), (x + 14, y + 6)], color.filled()));
+    // Legend of the motion types present, in its own column beside the chart.
+    legend_area.draw(&Text::new(
+        "motion type",
+        (8, 52),
+        ("sans-serif", 16).into_font(),
+    ))?;
+    for (i, (_, name, color)) in present.iter().enumerate() {
+        let y = 84 + 28 * i as i32;
+        legend_area.draw(&Rectangle::new([(8, y - 9), (26, y + 9)], color.filled()))?;
+        legend_area.draw(&Rectangle::new([(8, y - 9), (26, y + 9)], BLACK))?;
+        legend_area.draw(&Text::new(
+            *name,
+            (34, y - 8),
+            ("sans-serif", 15).into_font(),
+        ))?;
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .label_font(("sans-serif", 14))
-        .background_style(WHITE.mix(0.9))
-        .border_style(BLACK)
-        .draw()?;
 
     // Amplitude, log scale, with a colour bar.
     let (amp_area, bar_area) = right.split_horizontally(620);
@@ -526,8 +529,9 @@ where
     let mut bar = ChartBuilder::on(&bar_area)
         .margin_top(44)
         .margin_bottom(60)
-        .margin_right(8)
-        .y_label_area_size(70)
+        .margin_left(16)
+        .margin_right(4)
+        .right_y_label_area_size(72)
         .build_cartesian_2d(0.0..1.0, lo..hi)?;
     bar.configure_mesh()
         .disable_mesh()
