@@ -233,7 +233,7 @@ fn grid_indices_and_shards_cover_every_point_once() {
     // Integer parameters take integer values.
     assert_eq!(spec.point_params(20).unwrap().N_balls, 22);
     assert_eq!(spec.point_params(20).unwrap().exc_omega, 2000.0);
-    let mut seen = vec![0; 21];
+    let mut seen = [0; 21];
     for k in 1..=4 {
         for i in shard_range(21, k, 4) {
             seen[i] += 1;
@@ -338,5 +338,61 @@ fn errors_exit_2_with_one_line_naming_the_culprit() {
             !std::path::Path::new(&out).exists(),
             "{args:?} wrote a file"
         );
+    }
+}
+
+#[test]
+fn a_one_row_map_classifies_exactly_as_classify() {
+    let run = [
+        "--transient-periods",
+        "20",
+        "--periods",
+        "8",
+        "--lyapunov-periods",
+        "20",
+    ];
+    let c = tmp("classify.csv");
+    let mut a = vec![
+        "classify",
+        "--param",
+        "exc_omega",
+        "--from",
+        "2000",
+        "--to",
+        "5000",
+        "--points",
+        "4",
+        "--set",
+        "exc_F0=2500",
+        "--out",
+        c.as_str(),
+    ];
+    a.extend(run);
+    assert!(ballscrew(&a, None).status.success());
+    let m = tmp("row.csv");
+    let mut a = vec![
+        "map",
+        "--x",
+        "exc_omega:2000:5000:4",
+        "--y",
+        "exc_F0:2500:2500:1",
+        "--out",
+        m.as_str(),
+    ];
+    a.extend(run);
+    assert!(ballscrew(&a, None).status.success());
+    let ct = std::fs::read_to_string(&c).unwrap();
+    let mt = std::fs::read_to_string(&m).unwrap();
+    let (cl, ml): (Vec<&str>, Vec<&str>) =
+        (ct.lines().skip(1).collect(), mt.lines().skip(1).collect());
+    assert_eq!(cl.len(), 4);
+    assert_eq!(ml.len(), 4);
+    for (c, m) in cl.iter().zip(&ml) {
+        // classify: param,motion,period,lyapunov_per_s,amplitude_m,drift
+        // map:      point,ix,iy,x,y,motion,period,lyapunov_per_s,amplitude_m,drift
+        let c: Vec<&str> = c.split(',').collect();
+        let m: Vec<&str> = m.split(',').collect();
+        assert_eq!(c[0], m[3]);
+        assert_eq!(&c[1..], &m[5..], "classify {c:?} vs map {m:?}");
     }
 }

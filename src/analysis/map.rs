@@ -214,7 +214,7 @@ impl MapSpec {
             at: self.at(k),
             source,
         })?;
-        if !(omega > 0.0) {
+        if omega.is_nan() || omega <= 0.0 {
             return Err(MapError::NoPeriod {
                 at: self.at(k),
                 omega,

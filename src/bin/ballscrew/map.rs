@@ -128,12 +128,12 @@ fn spec_from(a: &MapArgs) -> CliResult<MapSpec> {
             "--x and --y are both `{xn}`: map two different parameters"
         ));
     }
-    if nx.checked_mul(ny).is_none_or(|n| n > MAX_POINTS) {
+    if !matches!(nx.checked_mul(ny), Some(n) if n <= MAX_POINTS) {
         return param(format!(
             "--x and --y: {nx} × {ny} points is more than {MAX_POINTS}; split the map into several runs"
         ));
     }
-    if !(a.tol > 0.0) {
+    if a.tol.is_nan() || a.tol <= 0.0 {
         return param(format!("--tol {} must be > 0", a.tol));
     }
     if !a.lyapunov_threshold.is_finite() {
