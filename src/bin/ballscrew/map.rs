@@ -376,6 +376,9 @@ fn chart(
     yname: &str,
     cells: &[Cell],
 ) -> Result<(), Box<dyn std::error::Error>> {
+    if cells.is_empty() {
+        return Err("no points to draw (an empty shard?)".into());
+    }
     plot::init_font();
     let size = (1580u32, 720u32);
     if path.to_ascii_lowercase().ends_with(".svg") {
