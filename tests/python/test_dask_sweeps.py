@@ -81,10 +81,14 @@ def test_sharded_map_merges_to_the_unsharded_bytes(client, bin_path, tmp_path, s
     assert out.read_bytes() == ref
 
 
-def test_sharded_bifurcation_merges_to_the_unsharded_bytes(client, bin_path, tmp_path):
-    args = ["bifurcation", "--from", "2000", "--to", "4000", "--points", "7",
+@pytest.mark.parametrize("sweep", ["bifurcation", "classify", "spectrum3d"])
+def test_other_sharded_sweeps_merge_to_the_unsharded_bytes(client, bin_path, tmp_path, sweep):
+    args = [sweep, "--from", "2000", "--to", "4000", "--points", "7",
             "--transient-periods", "30", "--periods", "5", "--set", "exc_F0=3000"]
+    if sweep == "classify":
+        args += ["--lyapunov-periods", "20"]
     ref = unsharded(bin_path, args, tmp_path, "ref.csv")
+    assert ref.count(b"\n") > 7
     out = tmp_path / "merged.csv"
     run_sweep(client, args, str(out), shards=3, binary=bin_path, progress=True)
     assert out.read_bytes() == ref
