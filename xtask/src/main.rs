@@ -661,20 +661,6 @@ impl Workspace {
             ])
             .arg(&requirements))
         .map_err(|e| Error(format!("installing the Python requirements failed: {e}")))?;
-        // The Dask runner of sharded sweeps (its dependencies are pinned in REQUIREMENTS).
-        run(Command::new(&python)
-            .current_dir(&self.root)
-            .args([
-                "-m",
-                "pip",
-                "install",
-                "-q",
-                "--no-input",
-                "--no-deps",
-                "-e",
-            ])
-            .arg(self.root.join("tools").join("ballscrew_dask")))
-        .map_err(|e| Error(format!("installing tools/ballscrew_dask failed: {e}")))?;
         fs::write(&stamp_path, stamp).context(|| format!("writing {}", stamp_path.display()))?;
         println!(
             "installed Python requirements in {:.0} s",
