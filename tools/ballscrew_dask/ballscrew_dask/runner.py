@@ -143,7 +143,10 @@ def merge(texts: Sequence[str], out: str, binary: str) -> None:
             raise SweepError(f"cannot run {binary} for the merge: {e}") from None
         if p.returncode != 0:
             raise SweepError(f"ballscrew merge failed (exit status {p.returncode}): {p.stderr.strip()}")
-        shutil.move(tmp_out, out)
+        try:
+            shutil.move(tmp_out, out)
+        except OSError as e:
+            raise SweepError(f"writing {out}: {e}") from None
 
 
 def run_sweep(
@@ -205,6 +208,8 @@ def run_sweep(
                     f"shard {k}/{shards}: the workers running it died repeatedly ({e}); "
                     "check the workers' memory and logs"
                 ) from None
+            except Exception as e:  # e.g. this package missing on a worker
+                raise SweepError(f"shard {k}/{shards}: {type(e).__name__}: {e}") from e
     finally:
         for f in futures:
             f.release()
