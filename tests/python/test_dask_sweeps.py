@@ -175,3 +175,15 @@ def test_command_line_runs_a_local_cluster_and_reports_errors(bin_path, tmp_path
     assert p.returncode == 2
     err = [l for l in p.stderr.splitlines() if l.startswith("error:")]
     assert len(err) == 1 and "no_such" in err[0], p.stderr
+
+
+def test_command_line_with_a_scheduler_address(client, bin_path, tmp_path):
+    out = tmp_path / "sched.csv"
+    addr = client.scheduler.address
+    assert addr.startswith("tcp://127.0.0.1:")
+    p = subprocess.run([sys.executable, "-m", "ballscrew_dask", "--scheduler", addr, "--shards", "4",
+                        "--ballscrew", bin_path, "--no-progress", "--out", str(out), "--"] + SMALL_MAP,
+                       capture_output=True, text=True, timeout=300)
+    assert p.returncode == 0, p.stderr
+    assert out.read_bytes() == unsharded(bin_path, SMALL_MAP, tmp_path, "ref.csv")
+    assert "(4 shards)" in p.stderr
