@@ -322,7 +322,17 @@ fn errors_exit_2_with_one_line_naming_the_culprit() {
                 "--y",
                 "exc_F0:1:2:1000",
             ],
-            "more than",
+            "in shards (--shard",
+        ),
+        (
+            vec![
+                "map",
+                "--x",
+                "exc_omega:1:2:100000",
+                "--y",
+                "exc_F0:1:2:100000",
+            ],
+            "more than 1000000000",
         ),
         (vec!["map", "--y", "exc_F0:1:2:2"], "--x"),
         (vec!["map", "--from-csv", "x.csv"], "--plot"),

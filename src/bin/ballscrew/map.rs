@@ -13,8 +13,10 @@ use clap::Args;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-/// Largest number of grid points one command accepts (the results are held in memory).
-const MAX_POINTS: usize = 10_000_000;
+/// Largest number of points one command runs (its results and CSV are held in memory).
+const MAX_POINTS: usize = 1_000_000;
+/// Largest grid (a larger one runs in shards of at most `MAX_POINTS`).
+const MAX_GRID: usize = 1_000_000_000;
 
 #[derive(Args)]
 pub struct MapArgs {
@@ -128,9 +130,9 @@ fn spec_from(a: &MapArgs) -> CliResult<MapSpec> {
             "--x and --y are both `{xn}`: map two different parameters"
         ));
     }
-    if !matches!(nx.checked_mul(ny), Some(n) if n <= MAX_POINTS) {
+    if !matches!(nx.checked_mul(ny), Some(n) if n <= MAX_GRID) {
         return param(format!(
-            "--x and --y: {nx} × {ny} points is more than {MAX_POINTS}; split the map into several runs"
+            "--x and --y: {nx} × {ny} points is more than {MAX_GRID}"
         ));
     }
     if a.tol.is_nan() || a.tol <= 0.0 {
@@ -178,6 +180,12 @@ pub fn run(a: MapArgs) -> CliResult {
         Some(s) => parse_shard(s, spec.len())?,
         None => 0..spec.len(),
     };
+    if range.len() > MAX_POINTS {
+        return param(format!(
+            "--x and --y: {} points in one run is more than {MAX_POINTS}; run the map in shards (--shard K/N)",
+            range.len()
+        ));
+    }
     let bar = progress_bar(range.len() as u64);
     let points = spec.run(range, &|| bar.inc(1)).map_err(run_err)?;
     bar.finish_and_clear();
@@ -260,7 +268,7 @@ fn parse_csv(text: &str) -> Result<(String, String, Vec<Cell>), String> {
     if cells.is_empty() {
         return Err("no points".into());
     }
-    if cells.iter().any(|c| c.ix > MAX_POINTS || c.iy > MAX_POINTS) {
+    if cells.iter().any(|c| c.ix > MAX_GRID || c.iy > MAX_GRID) {
         return Err("grid index out of range".into());
     }
     Ok((h[3].to_string(), h[4].to_string(), cells))
