@@ -2,9 +2,9 @@
 //! with the ball screw in a fixed-step co-simulation written in Rust.
 
 use ballscrew::companions::controller::{
-    self, AntiWindup, Controller, ControllerInput, ControllerMode, ControllerParams,
+    AntiWindup, Controller, ControllerInput, ControllerMode, ControllerParams,
 };
-use ballscrew::companions::shaker::{self, Shaker, ShakerInput, ShakerParams};
+use ballscrew::companions::shaker::{Shaker, ShakerInput, ShakerParams};
 use ballscrew::fmi::variables::Value;
 use ballscrew::fmi::variables::{find_by_name as find_var_by_name, Causality, Initial, Variable};
 use ballscrew::fmus::{controller as controller_fmu, shaker as shaker_fmu};

@@ -187,7 +187,7 @@ fn foreign_and_null_state_pointers() {
     let mut not_a_state = [0u64; 16];
     let p = not_a_state.as_mut_ptr() as *mut std::ffi::c_void;
     assert_eq!(unsafe { fmi2SetFMUstate(fmu.c, p) }, ERROR);
-    assert!(fmu.logged(&["not a state of this FMU"]));
+    assert!(fmu.logged(&["not a live state of this FMU"]));
     let mut null: *mut std::ffi::c_void = std::ptr::null_mut();
     assert_eq!(
         unsafe { fmi2FreeFMUstate(fmu.c, &mut null) },
