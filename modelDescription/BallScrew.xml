@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BallScrew" guid="{37f06272-37bc-4c54-65d5-8e27d444669f}" description="Nonlinear 5-DOF dynamic model of a preloaded single-nut ball screw (exact Hertz contact of every ball, held deflection angle, harmonic excitation)" version="0.1.0" generationTool="ballscrew 0.1.0 (Rust, quick-xml)" variableNamingConvention="flat" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="BallScrew" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="BallScrew" guid="{88995a57-91ac-b67d-733c-81909b4b5f19}" description="Nonlinear 5-DOF dynamic model of a preloaded single-nut ball screw (exact Hertz contact of every ball, held deflection angle, harmonic excitation)" version="0.1.0" generationTool="ballscrew 0.1.0 (Rust, quick-xml)" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="BallScrew" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="BallScrew" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="m">
       <BaseUnit m="1"/>
@@ -53,6 +54,9 @@
     <Unit name="m/s2">
       <BaseUnit m="1" s="-2"/>
     </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="lifecycle events: instantiation, initialization, termination, reset, state restore"/>
@@ -80,34 +84,34 @@
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="x" valueReference="5" description="radial displacement of the shaft along x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
+      <Real unit="m" displayUnit="um" nominal="6.334312529708967e-6"/>
     </ScalarVariable>
     <ScalarVariable name="y" valueReference="6" description="radial displacement of the shaft along y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
+      <Real unit="m" displayUnit="um" nominal="6.334312529708967e-6"/>
     </ScalarVariable>
     <ScalarVariable name="z" valueReference="7" description="axial displacement of the shaft" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
+      <Real unit="m" displayUnit="um" nominal="6.334312529708967e-6"/>
     </ScalarVariable>
     <ScalarVariable name="phi_x" valueReference="8" description="rotation of the shaft about x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real unit="rad" displayUnit="deg" nominal="0.00030163392998614125"/>
     </ScalarVariable>
     <ScalarVariable name="phi_y" valueReference="9" description="rotation of the shaft about y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real unit="rad" displayUnit="deg" nominal="0.00030163392998614125"/>
     </ScalarVariable>
     <ScalarVariable name="v_x" valueReference="10" description="velocity along x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real unit="m/s" nominal="0.06291468151763897"/>
     </ScalarVariable>
     <ScalarVariable name="v_y" valueReference="11" description="velocity along y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real unit="m/s" nominal="0.06291468151763897"/>
     </ScalarVariable>
     <ScalarVariable name="v_z" valueReference="12" description="velocity along z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real unit="m/s" nominal="0.06291468151763897"/>
     </ScalarVariable>
     <ScalarVariable name="w_x" valueReference="13" description="angular velocity about x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" nominal="2.9959372151256654"/>
     </ScalarVariable>
     <ScalarVariable name="w_y" valueReference="14" description="angular velocity about y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" nominal="2.9959372151256654"/>
     </ScalarVariable>
     <ScalarVariable name="F_Nx" valueReference="15" description="restoring force of the nut on the shaft along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
@@ -301,28 +305,77 @@
     <ScalarVariable name="f_nat_5" valueReference="78" description="5th undamped natural frequency at the static equilibrium" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
+    <ScalarVariable name="exc_phase" valueReference="79" description="phase of the built-in excitation F0 sin(exc_phase), d(exc_phase)/dt = exc_omega" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad" nominal="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x)" valueReference="80" description="time derivative of x" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="6"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(y)" valueReference="81" description="time derivative of y" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="7"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(z)" valueReference="82" description="time derivative of z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="8"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(phi_x)" valueReference="83" description="time derivative of phi_x" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="9"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(phi_y)" valueReference="84" description="time derivative of phi_y" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="10"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(v_x)" valueReference="85" description="time derivative of v_x" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="11"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(v_y)" valueReference="86" description="time derivative of v_y" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="12"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(v_z)" valueReference="87" description="time derivative of v_z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="13"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(w_x)" valueReference="88" description="time derivative of w_x" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="14"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(w_y)" valueReference="89" description="time derivative of w_y" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="15"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(exc_phase)" valueReference="90" description="time derivative of exc_phase (= exc_omega)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="80"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="6" dependencies=""/>
-      <Unknown index="7" dependencies=""/>
-      <Unknown index="8" dependencies=""/>
-      <Unknown index="9" dependencies=""/>
-      <Unknown index="10" dependencies=""/>
-      <Unknown index="11" dependencies=""/>
-      <Unknown index="12" dependencies=""/>
-      <Unknown index="13" dependencies=""/>
-      <Unknown index="14" dependencies=""/>
-      <Unknown index="15" dependencies=""/>
-      <Unknown index="16" dependencies=""/>
-      <Unknown index="17" dependencies=""/>
-      <Unknown index="18" dependencies=""/>
-      <Unknown index="19" dependencies=""/>
-      <Unknown index="20" dependencies=""/>
-      <Unknown index="21" dependencies=""/>
-      <Unknown index="22" dependencies=""/>
-      <Unknown index="23" dependencies=""/>
+      <Unknown index="6" dependencies="6"/>
+      <Unknown index="7" dependencies="7"/>
+      <Unknown index="8" dependencies="8"/>
+      <Unknown index="9" dependencies="9"/>
+      <Unknown index="10" dependencies="10"/>
+      <Unknown index="11" dependencies="11"/>
+      <Unknown index="12" dependencies="12"/>
+      <Unknown index="13" dependencies="13"/>
+      <Unknown index="14" dependencies="14"/>
+      <Unknown index="15" dependencies="15"/>
+      <Unknown index="16" dependencies="6 7 8 9 10"/>
+      <Unknown index="17" dependencies="6 7 8 9 10"/>
+      <Unknown index="18" dependencies="6 7 8 9 10"/>
+      <Unknown index="19" dependencies="6 7 8 9 10"/>
+      <Unknown index="20" dependencies="6 7 8 9 10"/>
+      <Unknown index="21" dependencies="6 7 8 9 10"/>
+      <Unknown index="22" dependencies="6 7 8 9 10"/>
+      <Unknown index="23" dependencies="6 7 8 9 10"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="81" dependencies="11"/>
+      <Unknown index="82" dependencies="12"/>
+      <Unknown index="83" dependencies="13"/>
+      <Unknown index="84" dependencies="14"/>
+      <Unknown index="85" dependencies="15"/>
+      <Unknown index="86" dependencies="1 6 7 8 9 10 11 80"/>
+      <Unknown index="87" dependencies="2 6 7 8 9 10 12 80"/>
+      <Unknown index="88" dependencies="3 6 7 8 9 10 13 80"/>
+      <Unknown index="89" dependencies="4 6 7 8 9 10 14 80"/>
+      <Unknown index="90" dependencies="5 6 7 8 9 10 15 80"/>
+      <Unknown index="91" dependencies=""/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="6"/>
       <Unknown index="7"/>
@@ -355,6 +408,18 @@
       <Unknown index="77"/>
       <Unknown index="78"/>
       <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

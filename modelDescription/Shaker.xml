@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Shaker" guid="{f8e692b7-dcfd-8017-8d93-44fc9a2e7587}" description="Electrodynamic shaker (RL coil with back-EMF, armature on a suspension, stinger to the load)" version="0.1.0" generationTool="ballscrew 0.1.0 (Rust, quick-xml)" variableNamingConvention="flat" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="Shaker" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="Shaker" guid="{2dba6d2a-0a7a-1491-30fa-c0b78ad13f50}" description="Electrodynamic shaker (RL coil with back-EMF, armature on a suspension, stinger to the load)" version="0.1.0" generationTool="ballscrew 0.1.0 (Rust, quick-xml)" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="Shaker" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="Shaker" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="N/A">
       <BaseUnit kg="1" m="1" s="-2" A="-1"/>
@@ -47,6 +48,12 @@
     </Unit>
     <Unit name="W">
       <BaseUnit kg="1" m="2" s="-3"/>
+    </Unit>
+    <Unit name="A/s">
+      <BaseUnit s="-1" A="1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -126,13 +133,13 @@
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="i" valueReference="40" description="coil current" causality="output" variability="continuous" initial="calculated">
-      <Real unit="A"/>
+      <Real unit="A" nominal="1.6666666666666667"/>
     </ScalarVariable>
     <ScalarVariable name="x_a" valueReference="41" description="armature displacement" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+      <Real unit="m" nominal="2.126372669123868e-5"/>
     </ScalarVariable>
     <ScalarVariable name="v_a" valueReference="42" description="armature velocity" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real unit="m/s" nominal="0.0195940909100629"/>
     </ScalarVariable>
     <ScalarVariable name="F" valueReference="43" description="force on the screw along +z (force sensor reading)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
@@ -140,15 +147,29 @@
     <ScalarVariable name="P_el" valueReference="44" description="electrical power into the coil u·i" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
+    <ScalarVariable name="der(i)" valueReference="45" description="time derivative of i" causality="local" variability="continuous" initial="calculated">
+      <Real unit="A/s" derivative="23"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_a)" valueReference="46" description="time derivative of x_a" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="24"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(v_a)" valueReference="47" description="time derivative of v_a" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="25"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="23" dependencies=""/>
-      <Unknown index="24" dependencies=""/>
-      <Unknown index="25" dependencies=""/>
-      <Unknown index="26" dependencies="21 22"/>
-      <Unknown index="27" dependencies="20"/>
+      <Unknown index="23" dependencies="23"/>
+      <Unknown index="24" dependencies="24"/>
+      <Unknown index="25" dependencies="25"/>
+      <Unknown index="26" dependencies="21 22 24 25"/>
+      <Unknown index="27" dependencies="20 23"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="28" dependencies="20 23 25"/>
+      <Unknown index="29" dependencies="25"/>
+      <Unknown index="30" dependencies="21 22 23 24 25"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="16"/>
       <Unknown index="17"/>
@@ -159,6 +180,9 @@
       <Unknown index="25"/>
       <Unknown index="26"/>
       <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

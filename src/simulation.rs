@@ -145,6 +145,11 @@ impl Simulation {
         self.snap.phase
     }
 
+    /// Sets the excitation phase ϑ (rad): Model Exchange integrates it as a state.
+    pub fn set_phase(&mut self, phase: f64) {
+        self.snap.phase = phase;
+    }
+
     /// The evolving part of the run.
     pub fn snapshot(&self) -> Snapshot {
         self.snap

@@ -3,6 +3,7 @@
 mod common;
 
 use ballscrew::fmi::export::*;
+use ballscrew::fmi::export_me::fmi2GetDirectionalDerivative;
 use ballscrew::fmi::types::*;
 use ballscrew::model::{Model, Params};
 use ballscrew::simulation::Simulation;
@@ -224,7 +225,9 @@ fn wrong_guid_and_model_exchange_are_refused() {
             .any(|m| m.contains("does not match") && m.contains(ballscrew::fmus::guid())),
         "{messages:?}"
     );
-    let (c, log) = instantiate(ballscrew::fmus::guid(), fmi2ModelExchange);
+    // The controller has no continuous states: co-simulation only.
+    let controller = ballscrew::fmus::model("Controller").unwrap();
+    let (c, log) = instantiate((controller.guid)(), fmi2ModelExchange);
     assert!(c.is_null());
     assert!(log
         .0
@@ -232,6 +235,14 @@ fn wrong_guid_and_model_exchange_are_refused() {
         .unwrap()
         .iter()
         .any(|m| m.0 == ERROR && m.2.contains("co-simulation FMU only")));
+    let (c, log) = instantiate(ballscrew::fmus::guid(), 7);
+    assert!(c.is_null());
+    assert!(log
+        .0
+        .lock()
+        .unwrap()
+        .iter()
+        .any(|m| m.0 == ERROR && m.2.contains("fmuType 7 is not supported")));
 }
 
 #[test]
@@ -549,14 +560,19 @@ fn output_derivatives_of_order_one() {
 }
 
 #[test]
-fn directional_derivatives_are_not_provided() {
+fn co_simulation_directional_derivatives_are_outputs_by_inputs() {
     let fmu = Fmu::new();
     fmu.init();
-    let mut d = 0.0;
+    // No output of the ball screw feeds an input through directly.
+    let mut d = f64::NAN;
     let status =
         unsafe { fmi2GetDirectionalDerivative(fmu.c, &vr("x"), 1, &vr("F_x"), 1, &1.0, &mut d) };
+    assert_eq!((status, d), (OK, 0.0));
+    // States are no knowns in co-simulation.
+    let status =
+        unsafe { fmi2GetDirectionalDerivative(fmu.c, &vr("F_Nx"), 1, &vr("x"), 1, &1.0, &mut d) };
     assert_eq!(status, ERROR);
-    assert!(fmu.logged(&["directional derivatives are not provided"]));
+    assert!(fmu.logged(&["`x`", "not a known", "inputs (co-simulation)"]));
 }
 
 #[test]

@@ -344,7 +344,26 @@ impl Shaker {
             ShakerOut::VA => self.v_a(),
             ShakerOut::F => self.force(),
             ShakerOut::PEl => self.power_in(),
+            ShakerOut::Der(k) => self.state_derivative()[k],
         }
+    }
+
+    /// d/dt of the state [i, x_a, v_a] now, inputs extrapolated with their rates.
+    pub fn state_derivative(&self) -> [f64; N_SHAKER] {
+        let system = Driven {
+            p: &self.params,
+            d: &self.derived,
+            s: &self.snap,
+        };
+        let mut dy = [0.0; N_SHAKER];
+        system.rhs(self.snap.time, &self.snap.state, &mut dy);
+        dy
+    }
+
+    /// Sets the time and the state (Model Exchange: the host integrates them).
+    pub fn set_time_and_state(&mut self, time: f64, state: [f64; N_SHAKER]) {
+        self.snap.time = time;
+        self.snap.state = state;
     }
 
     /// Time derivative of an output now (inputs extrapolated with their rates); `None` for
@@ -396,4 +415,6 @@ pub enum ShakerOut {
     F,
     /// Electrical power (W).
     PEl,
+    /// The time derivative of state k (0 i, 1 x_a, 2 v_a), for Model Exchange.
+    Der(usize),
 }

@@ -122,7 +122,7 @@ unsafe fn handle<'a>(c: fmi2Component) -> Option<&'a mut Handle> {
 
 /// The panic boundary and error mapping of every instance function: NULL or foreign instance →
 /// fmi2Error; `Err` → [`Instance::report`]; panic → fmi2Fatal and the instance unusable.
-fn with_instance(
+pub(super) fn with_instance(
     c: fmi2Component,
     api: Api,
     body: impl FnOnce(&mut dyn Component) -> Result<Status, FmiError>,
@@ -150,7 +150,11 @@ fn with_instance(
 }
 
 /// `n` elements at `p`; NULL is accepted only for `n == 0`.
-unsafe fn slice<'a, T>(p: *const T, n: usize, what: &'static str) -> Result<&'a [T], FmiError> {
+pub(super) unsafe fn slice<'a, T>(
+    p: *const T,
+    n: usize,
+    what: &'static str,
+) -> Result<&'a [T], FmiError> {
     match n {
         0 => Ok(&[]),
         _ if p.is_null() => Err(FmiError::Null(what)),
@@ -159,7 +163,7 @@ unsafe fn slice<'a, T>(p: *const T, n: usize, what: &'static str) -> Result<&'a 
 }
 
 /// `n` writable elements at `p`; NULL is accepted only for `n == 0`.
-unsafe fn slice_mut<'a, T>(
+pub(super) unsafe fn slice_mut<'a, T>(
     p: *mut T,
     n: usize,
     what: &'static str,
@@ -172,7 +176,7 @@ unsafe fn slice_mut<'a, T>(
 }
 
 /// A writable out-parameter.
-unsafe fn out<'a, T>(p: *mut T, what: &'static str) -> Result<&'a mut T, FmiError> {
+pub(super) unsafe fn out<'a, T>(p: *mut T, what: &'static str) -> Result<&'a mut T, FmiError> {
     p.as_mut().ok_or(FmiError::Null(what))
 }
 
@@ -265,9 +269,9 @@ pub unsafe extern "C" fn fmi2Instantiate(
             Some(n) if !n.is_empty() => n,
             _ => return refuse("instanceName must be a non-empty string".into()),
         };
-        if fmuType != fmi2CoSimulation {
+        if fmuType != fmi2CoSimulation && fmuType != fmi2ModelExchange {
             return refuse(format!(
-                "fmuType {fmuType} is not supported: every model of this binary is a co-simulation FMU only (fmi2CoSimulation = 1)"
+                "fmuType {fmuType} is not supported (fmi2ModelExchange = 0, fmi2CoSimulation = 1)"
             ));
         }
         let known = || {
@@ -287,7 +291,18 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 known()
             ));
         };
-        let instance = (entry.instantiate)(&name, Box::new(logger), loggingOn != fmi2False);
+        if fmuType == fmi2ModelExchange && !entry.model_exchange {
+            return refuse(format!(
+                "{} is a co-simulation FMU only: fmuType fmi2ModelExchange is not supported",
+                entry.identifier
+            ));
+        }
+        let mut instance = (entry.instantiate)(&name, Box::new(logger), loggingOn != fmi2False);
+        if fmuType == fmi2ModelExchange
+            && super::instance::ModelExchange::use_model_exchange(&mut *instance).is_err()
+        {
+            return ptr::null_mut();
+        }
         Box::into_raw(Box::new(Handle { tag: INSTANCE_TAG, instance })) as fmi2Component
     })
     .unwrap_or(ptr::null_mut())
@@ -568,22 +583,6 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
 
 // ---------------------------------------------------------------------------------------------
 // Derivatives.
-
-/// fmi2GetDirectionalDerivative: not provided (providesDirectionalDerivative = false).
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
-    c: fmi2Component,
-    _vUnknown_ref: *const fmi2ValueReference,
-    _nUnknown: usize,
-    _vKnown_ref: *const fmi2ValueReference,
-    _nKnown: usize,
-    _dvKnown: *const fmi2Real,
-    _dvUnknown: *mut fmi2Real,
-) -> fmi2Status {
-    with_instance(c, Api::GetDirectionalDerivative, |inst| {
-        inst.directional_derivative()
-    })
-}
 
 /// fmi2SetRealInputDerivatives: first derivatives of inputs.
 #[no_mangle]

@@ -16,6 +16,7 @@
 //! one line to [`crate::fmus::MODELS`].
 
 pub mod export;
+pub mod export_me;
 pub mod instance;
 pub mod model;
 pub mod state;
@@ -45,6 +46,8 @@ pub struct Entry {
     pub model_description: fn() -> String,
     /// documentation/index.html.
     pub documentation: fn() -> String,
+    /// The model can be instantiated for Model Exchange too (it has continuous states).
+    pub model_exchange: bool,
 }
 
 fn new_instance<M: FmuModel>(
@@ -64,6 +67,7 @@ impl Entry {
             instantiate: new_instance::<M>,
             model_description: xml::model_description::<M>,
             documentation: documentation_html_of::<M>,
+            model_exchange: M::N_STATES > 0,
         }
     }
 }
@@ -168,7 +172,7 @@ pub fn documentation_html_of<M: FmuModel>() -> String {
 <style>body{{font-family:sans-serif;max-width:60em;margin:auto}} table{{border-collapse:collapse}} td,th{{border:1px solid #ccc;padding:2px 6px}} pre{{background:#f6f6f6;padding:6px}}</style>
 </head>
 <body>
-<h1>{id} &mdash; FMI 2.0 co-simulation FMU</h1>
+<h1>{id} &mdash; FMI 2.0 {interfaces} FMU</h1>
 <p>{description}. Version {version} (commit <code>{commit}</code>), GUID <code>{guid}</code>.</p>
 
 {body}<h2>Variables</h2>
@@ -179,6 +183,11 @@ pub fn documentation_html_of<M: FmuModel>() -> String {
 </html>
 "#,
         id = info.identifier,
+        interfaces = if M::N_STATES > 0 {
+            "co-simulation and Model Exchange"
+        } else {
+            "co-simulation"
+        },
         description = escape_html(info.summary),
         version = env!("CARGO_PKG_VERSION"),
         commit = crate::GIT_COMMIT,

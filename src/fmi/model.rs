@@ -104,4 +104,76 @@ pub trait FmuModel: Sized + Clone + fmt::Debug + 'static {
     /// Reads what [`write_run`](FmuModel::write_run) wrote and rebuilds the run with `params`
     /// (already validated).
     fn read_run(params: &Self::Params, r: &mut Reader) -> Result<Self, StateError>;
+    // -----------------------------------------------------------------------------------------
+    // Model Exchange and directional derivatives. The defaults mean "co-simulation only, no
+    // partial derivatives".
+
+    /// Number of continuous states for Model Exchange; 0: the model is co-simulation only.
+    const N_STATES: usize = 0;
+
+    /// The value references of the continuous states and of their derivatives, in state
+    /// order (`N_STATES` pairs).
+    fn state_refs() -> &'static [(u32, u32)] {
+        &[]
+    }
+
+    /// The structural dependencies of the derivative of state `k`: the indices of the states
+    /// and of the inputs it depends on (for the ModelStructure's `Derivatives`).
+    fn derivative_dependencies(_k: usize) -> (Vec<usize>, Vec<usize>) {
+        (Vec::new(), Vec::new())
+    }
+
+    /// The indices of the states output `name` depends on (besides the inputs of
+    /// [`output_dependencies`](FmuModel::output_dependencies)).
+    fn output_state_dependencies(_name: &str) -> Vec<usize> {
+        Vec::new()
+    }
+
+    /// Writes the `N_STATES` continuous states.
+    fn me_states(&self, _x: &mut [f64]) {}
+
+    /// Writes the nominal values of the states (for the host's error control).
+    fn me_nominals(&self, x: &mut [f64]) {
+        x.fill(1.0);
+    }
+
+    /// Takes states from the host's integrator; refuses states the equations cannot be
+    /// evaluated at (the run is then unchanged).
+    fn me_set_states(&mut self, _x: &[f64]) -> Result<(), String> {
+        Err(format!(
+            "{} has no continuous states",
+            Self::INFO.identifier
+        ))
+    }
+
+    /// Takes the time from the host's integrator.
+    fn me_set_time(&mut self, _t: f64) {}
+
+    /// Writes the derivatives of the states at the current time, states and inputs; an error
+    /// rather than a non-finite value.
+    fn me_derivatives(&mut self, _dx: &mut [f64]) -> Result<(), String> {
+        Err(format!(
+            "{} has no continuous states",
+            Self::INFO.identifier
+        ))
+    }
+
+    /// The partial derivatives of the state derivatives now: ∂ẋ/∂x (`N_STATES`², row-major)
+    /// and ∂ẋ/∂u (`N_STATES` × `N_INPUTS`, row-major); `None` if not provided.
+    fn me_jacobian(&mut self) -> Option<(Vec<f64>, Vec<f64>)> {
+        None
+    }
+
+    /// The partial derivatives of output (or local) `o` now with respect to the states
+    /// (`N_STATES` values, empty without states) and the inputs (`N_INPUTS`); `None` if `o`
+    /// is not differentiable.
+    fn output_partials(&mut self, _o: Self::Output) -> Option<(Vec<f64>, Vec<f64>)> {
+        None
+    }
+
+    /// The name of the Real parameter that fmi2SetupExperiment's tolerance sets, unless the
+    /// parameter was set explicitly; `None`: the tolerance is not used.
+    fn tolerance_parameter() -> Option<&'static str> {
+        None
+    }
 }

@@ -29,6 +29,9 @@ pub enum Causality {
     Input,
     /// Computed by the FMU.
     Output,
+    /// Computed by the FMU, not an output: the state derivatives and further Model Exchange
+    /// states.
+    Local,
 }
 
 /// FMI 2.0 variability.
@@ -184,7 +187,9 @@ pub const fn variable<P, O>(
     let initial = match causality {
         Causality::Input => None,
         Causality::Parameter => Some(Initial::Exact),
-        Causality::CalculatedParameter | Causality::Output => Some(Initial::Calculated),
+        Causality::CalculatedParameter | Causality::Output | Causality::Local => {
+            Some(Initial::Calculated)
+        }
     };
     Variable {
         name,

@@ -2,7 +2,7 @@
 
 use super::instance::log_categories;
 use super::model::FmuModel;
-use super::variables::{find, Causality, Initial, Kind, Value, Variability, Variable};
+use super::variables::{find, Access, Causality, Initial, Kind, Value, Variability, Variable};
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 use std::io;
@@ -32,6 +32,7 @@ pub fn causality_name(c: Causality) -> &'static str {
         Causality::CalculatedParameter => "calculatedParameter",
         Causality::Input => "input",
         Causality::Output => "output",
+        Causality::Local => "local",
     }
 }
 
@@ -62,9 +63,51 @@ pub fn kind_name(k: Kind) -> &'static str {
     }
 }
 
+/// Model Exchange attributes of one variable: the `derivative` attribute (1-based index of
+/// the state it is the derivative of) and the `nominal` of a state.
+#[derive(Default)]
+struct MeAttributes {
+    derivative: Option<String>,
+    nominal: Option<String>,
+}
+
+/// The Model Exchange attributes of every variable of model `M`, in table order.
+fn me_attributes<M: FmuModel>() -> Vec<MeAttributes> {
+    let table = M::variables();
+    let refs = M::state_refs();
+    let mut nominals = vec![1.0; M::N_STATES];
+    if M::N_STATES > 0 {
+        if let Ok(run) = M::instantiate(&M::Params::default(), 0.0) {
+            run.me_nominals(&mut nominals);
+        }
+    }
+    table
+        .iter()
+        .map(|v| {
+            let derivative = refs.iter().find(|r| r.1 == v.vr).map(|&(state, _)| {
+                (table
+                    .iter()
+                    .position(|u| u.vr == state)
+                    .expect("state in the table")
+                    + 1)
+                .to_string()
+            });
+            let nominal = refs
+                .iter()
+                .position(|r| r.0 == v.vr)
+                .map(|k| format_real(nominals[k]));
+            MeAttributes {
+                derivative,
+                nominal,
+            }
+        })
+        .collect()
+}
+
 fn scalar_variable<P: Default, O: Copy>(
     w: &mut Writer<Vec<u8>>,
     v: &Variable<P, O>,
+    me: &MeAttributes,
 ) -> io::Result<()> {
     let vr = v.vr.to_string();
     let mut el = w
@@ -84,6 +127,12 @@ fn scalar_variable<P: Default, O: Copy>(
         }
         if let Some(display) = v.display_unit {
             t = t.with_attribute(("displayUnit", display));
+        }
+        if let Some(derivative) = &me.derivative {
+            t = t.with_attribute(("derivative", derivative.as_str()));
+        }
+        if let Some(nominal) = &me.nominal {
+            t = t.with_attribute(("nominal", nominal.as_str()));
         }
         let (min, max) = range_attributes(v);
         if let Some(min) = &min {
@@ -156,23 +205,62 @@ fn unit_definitions<M: FmuModel>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
 }
 
 /// The ModelStructure's `dependencies` of output `vr`: 1-based indices of the inputs it
-/// depends on directly, space-separated ("" for none).
+/// depends on directly and (with Model Exchange) of the states, ascending, space-separated
+/// ("" for none).
 pub fn output_dependencies<M: FmuModel>(vr: u32) -> String {
     let table = M::variables();
     let Some(output) = find(table, vr) else {
         return String::new();
     };
-    M::output_dependencies(output.name)
+    let mut positions: Vec<usize> = M::output_dependencies(output.name)
         .iter()
         .map(|&input| {
-            let position = table
+            table
                 .iter()
                 .position(|v| v.name == input && v.causality == Causality::Input)
-                .unwrap_or_else(|| panic!("dependency `{input}` is not an input of the table"));
-            (position + 1).to_string()
+                .unwrap_or_else(|| panic!("dependency `{input}` is not an input of the table"))
         })
+        .collect();
+    positions.extend(
+        M::output_state_dependencies(output.name)
+            .into_iter()
+            .map(|k| state_position::<M>(k)),
+    );
+    join_positions(positions)
+}
+
+/// 0-based table position of state `k` of model `M`.
+fn state_position<M: FmuModel>(k: usize) -> usize {
+    let vr = M::state_refs()[k].0;
+    M::variables()
+        .iter()
+        .position(|v| v.vr == vr)
+        .expect("state in the table")
+}
+
+fn join_positions(mut positions: Vec<usize>) -> String {
+    positions.sort_unstable();
+    positions.dedup();
+    positions
+        .iter()
+        .map(|p| (p + 1).to_string())
         .collect::<Vec<_>>()
         .join(" ")
+}
+
+/// The ModelStructure's `dependencies` of the derivative of state `k`: the states and inputs
+/// it depends on.
+pub fn derivative_dependencies<M: FmuModel>(k: usize) -> String {
+    let table = M::variables();
+    let (states, inputs) = M::derivative_dependencies(k);
+    let mut positions: Vec<usize> = states.into_iter().map(state_position::<M>).collect();
+    positions.extend(inputs.into_iter().map(|i| {
+        table
+            .iter()
+            .position(|v| matches!(v.access, Access::Input(j) if j == i))
+            .expect("input in the table")
+    }));
+    join_positions(positions)
 }
 
 fn model_structure<M: FmuModel>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
@@ -201,13 +289,36 @@ fn model_structure<M: FmuModel>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
                 }
                 Ok(())
             })?;
+            if M::N_STATES > 0 {
+                w.create_element("Derivatives").write_inner_content(|w| {
+                    let mut rows: Vec<(usize, String)> = (0..M::N_STATES)
+                        .map(|k| {
+                            let vr = M::state_refs()[k].1;
+                            let position = table
+                                .iter()
+                                .position(|v| v.vr == vr)
+                                .expect("derivative in the table");
+                            (position, derivative_dependencies::<M>(k))
+                        })
+                        .collect();
+                    rows.sort_by_key(|r| r.0);
+                    for (position, dependencies) in rows {
+                        let i = (position + 1).to_string();
+                        w.create_element("Unknown")
+                            .with_attribute(("index", i.as_str()))
+                            .with_attribute(("dependencies", dependencies.as_str()))
+                            .write_empty()?;
+                    }
+                    Ok(())
+                })?;
+            }
             w.create_element("InitialUnknowns")
                 .write_inner_content(|w| {
                     // Dependencies left out: each may depend on every parameter.
                     for v in table.iter().filter(|v| {
                         matches!(
                             v.causality,
-                            Causality::Output | Causality::CalculatedParameter
+                            Causality::Output | Causality::CalculatedParameter | Causality::Local
                         ) && v.initial == Some(Initial::Calculated)
                     }) {
                         let i = index(v);
@@ -264,6 +375,19 @@ fn write<M: FmuModel>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
         .with_attribute(("variableNamingConvention", "flat"))
         .with_attribute(("numberOfEventIndicators", "0"))
         .write_inner_content(|w| {
+            let directional = if M::N_STATES > 0 { "true" } else { "false" };
+            if M::N_STATES > 0 {
+                w.create_element("ModelExchange")
+                    .with_attribute(("modelIdentifier", info.identifier))
+                    .with_attribute(("needsExecutionTool", "false"))
+                    .with_attribute(("completedIntegratorStepNotNeeded", "false"))
+                    .with_attribute(("canBeInstantiatedOnlyOncePerProcess", "false"))
+                    .with_attribute(("canNotUseMemoryManagementFunctions", "true"))
+                    .with_attribute(("canGetAndSetFMUstate", "true"))
+                    .with_attribute(("canSerializeFMUstate", "true"))
+                    .with_attribute(("providesDirectionalDerivative", "true"))
+                    .write_empty()?;
+            }
             w.create_element("CoSimulation")
                 .with_attribute(("modelIdentifier", info.identifier))
                 .with_attribute(("needsExecutionTool", "false"))
@@ -275,7 +399,7 @@ fn write<M: FmuModel>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
                 .with_attribute(("canNotUseMemoryManagementFunctions", "true"))
                 .with_attribute(("canGetAndSetFMUstate", "true"))
                 .with_attribute(("canSerializeFMUstate", "true"))
-                .with_attribute(("providesDirectionalDerivative", "false"))
+                .with_attribute(("providesDirectionalDerivative", directional))
                 .write_empty()?;
             unit_definitions::<M>(w)?;
             w.create_element("LogCategories").write_inner_content(|w| {
@@ -295,8 +419,8 @@ fn write<M: FmuModel>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
                 .write_empty()?;
             w.create_element("ModelVariables")
                 .write_inner_content(|w| {
-                    for v in M::variables().iter() {
-                        scalar_variable(w, v)?;
+                    for (v, me) in M::variables().iter().zip(me_attributes::<M>()) {
+                        scalar_variable(w, v, &me)?;
                     }
                     Ok(())
                 })?;

@@ -25,6 +25,38 @@ pub enum Out {
     PMax,
     /// A derived quantity of the model.
     Derived(fn(&Derived) -> f64),
+    /// The excitation phase ϑ (the 11th Model Exchange state).
+    Phase,
+    /// The time derivative of Model Exchange state k (0 … 10: x … w_y, ϑ).
+    Deriv(usize),
+}
+
+/// Number of Model Exchange states: the ten of the equations of motion and the phase ϑ.
+pub const N_ME: usize = N_STATE + 1;
+
+/// Value references of the Model Exchange states x … w_y, exc_phase and of their derivatives.
+const ME_REFS: [(u32, u32); N_ME] = [
+    (5, 80),
+    (6, 81),
+    (7, 82),
+    (8, 83),
+    (9, 84),
+    (10, 85),
+    (11, 86),
+    (12, 87),
+    (13, 88),
+    (14, 89),
+    (79, 90),
+];
+
+/// Value references of the Model Exchange states, in state order.
+pub fn state_refs() -> [u32; N_ME] {
+    ME_REFS.map(|r| r.0)
+}
+
+/// Value references of the derivatives of the Model Exchange states, in state order.
+pub fn derivative_refs() -> [u32; N_ME] {
+    ME_REFS.map(|r| r.1)
 }
 
 /// A row of the ball screw's table.
@@ -79,7 +111,7 @@ pub static VARIABLES: LazyLock<Vec<Var>> =
 
 /// The rows that are not parameters: inputs, outputs and calculated parameters.
 #[rustfmt::skip]
-const OTHERS: [Var; 36] = [
+const OTHERS: [Var; 48] = [
     // Inputs.
     variable("F_x", 0, Input, Continuous, N, NONE, "external force on the shaft along x (radial, gravity direction)", Access::Input(0)),
     variable("F_y", 1, Input, Continuous, N, NONE, "external force on the shaft along y (radial)", Access::Input(1)),
@@ -120,7 +152,23 @@ const OTHERS: [Var; 36] = [
     derived!(76, "f_nat_3", Fixed, HZ, NONE, "3rd undamped natural frequency at the static equilibrium", |d| d.f_nat[2]),
     derived!(77, "f_nat_4", Fixed, HZ, NONE, "4th undamped natural frequency at the static equilibrium", |d| d.f_nat[3]),
     derived!(78, "f_nat_5", Fixed, HZ, NONE, "5th undamped natural frequency at the static equilibrium", |d| d.f_nat[4]),
+    // Model Exchange: the excitation phase as a state, and the derivatives of the states.
+    variable("exc_phase", 79, Local, Continuous, RAD, NONE, "phase of the built-in excitation F0 sin(exc_phase), d(exc_phase)/dt = exc_omega", Access::Output(Kind::Real, Out::Phase)),
+    variable("der(x)", 80, Local, Continuous, MPS, NONE, "time derivative of x", Access::Output(Kind::Real, Out::Deriv(0))),
+    variable("der(y)", 81, Local, Continuous, MPS, NONE, "time derivative of y", Access::Output(Kind::Real, Out::Deriv(1))),
+    variable("der(z)", 82, Local, Continuous, MPS, NONE, "time derivative of z", Access::Output(Kind::Real, Out::Deriv(2))),
+    variable("der(phi_x)", 83, Local, Continuous, RADPS, NONE, "time derivative of phi_x", Access::Output(Kind::Real, Out::Deriv(3))),
+    variable("der(phi_y)", 84, Local, Continuous, RADPS, NONE, "time derivative of phi_y", Access::Output(Kind::Real, Out::Deriv(4))),
+    variable("der(v_x)", 85, Local, Continuous, MPS2, NONE, "time derivative of v_x", Access::Output(Kind::Real, Out::Deriv(5))),
+    variable("der(v_y)", 86, Local, Continuous, MPS2, NONE, "time derivative of v_y", Access::Output(Kind::Real, Out::Deriv(6))),
+    variable("der(v_z)", 87, Local, Continuous, MPS2, NONE, "time derivative of v_z", Access::Output(Kind::Real, Out::Deriv(7))),
+    variable("der(w_x)", 88, Local, Continuous, RADPS2, NONE, "time derivative of w_x", Access::Output(Kind::Real, Out::Deriv(8))),
+    variable("der(w_y)", 89, Local, Continuous, RADPS2, NONE, "time derivative of w_y", Access::Output(Kind::Real, Out::Deriv(9))),
+    variable("der(exc_phase)", 90, Local, Continuous, RADPS, NONE, "time derivative of exc_phase (= exc_omega)", Access::Output(Kind::Real, Out::Deriv(10))),
 ];
+
+const MPS2: Option<&str> = Some("m/s2");
+const RADPS2: Option<&str> = Some("rad/s2");
 
 /// Every unit the variables use.
 pub const UNITS: &[Unit] = &[
@@ -176,6 +224,11 @@ pub const UNITS: &[Unit] = &[
         base: base(0, 1, -2, 0, 0),
         display: &[],
     },
+    Unit {
+        name: "rad/s2",
+        base: base(0, 0, -2, 0, 1),
+        display: &[],
+    },
 ];
 
 /// The ball screw's documentation sections (equations, co-simulation behaviour, limits,
@@ -200,6 +253,16 @@ impl BallScrewFmu {
     fn outputs(&mut self) -> Outputs {
         let sim = &self.sim;
         *self.outputs.get_or_insert_with(|| sim.outputs())
+    }
+
+    /// The derivative of Model Exchange state k (0 … 9 the equations of motion, 10 the
+    /// phase's rate exc_omega).
+    fn me_derivative(&mut self, k: usize) -> f64 {
+        if k == N_STATE {
+            return self.sim.model().params().exc_omega;
+        }
+        let sim = &self.sim;
+        self.derivative.get_or_insert_with(|| sim.derivative())[k]
     }
 
     fn changed(&mut self) {
@@ -271,6 +334,8 @@ impl FmuModel for BallScrewFmu {
             Out::QMax => Value::Real(self.outputs().q_max),
             Out::PMax => Value::Real(self.outputs().p_max),
             Out::Derived(get) => Value::Real(get(self.sim.model().derived())),
+            Out::Phase => Value::Real(self.sim.phase()),
+            Out::Deriv(k) => Value::Real(self.me_derivative(k)),
         }
     }
 
@@ -303,7 +368,8 @@ impl FmuModel for BallScrewFmu {
                 };
                 (at(1.0) - at(-1.0)) / (2.0 * TAU)
             }
-            Out::NContact | Out::Derived(_) => return None,
+            Out::Phase => self.sim.model().params().exc_omega,
+            Out::NContact | Out::Derived(_) | Out::Deriv(_) => return None,
         })
     }
 
@@ -332,6 +398,168 @@ impl FmuModel for BallScrewFmu {
         w.f64s(&s.input_times);
         w.f64(s.next_step);
         w.f64(s.last_error);
+    }
+
+    const N_STATES: usize = N_ME;
+
+    fn state_refs() -> &'static [(u32, u32)] {
+        &ME_REFS
+    }
+
+    /// ẋ_i = v_i; v̇_i = (external_i(u_i, ϑ) − c_i·v_i − F_N,i(q))/m_i depends on every
+    /// position (the contact couples all five: the rotations reach the translations through
+    /// the balls' lever arms, see the test of the Jacobian's sparsity), on its own velocity
+    /// (diagonal damping), its own input and the phase; ϑ̇ = exc_omega on nothing.
+    fn derivative_dependencies(k: usize) -> (Vec<usize>, Vec<usize>) {
+        match k {
+            0..5 => (vec![k + 5], Vec::new()),
+            5..10 => {
+                let mut states: Vec<usize> = (0..5).collect();
+                states.extend([k, 10]);
+                (states, vec![k - 5])
+            }
+            _ => (Vec::new(), Vec::new()),
+        }
+    }
+
+    fn output_state_dependencies(name: &str) -> Vec<usize> {
+        match by_name(name).map(|v| v.access) {
+            Some(Access::Output(_, Out::State(i))) => vec![i],
+            Some(Access::Output(_, Out::Load(_) | Out::NContact | Out::QMax | Out::PMax)) => {
+                (0..5).collect()
+            }
+            _ => Vec::new(),
+        }
+    }
+
+    fn me_states(&self, x: &mut [f64]) {
+        x[..N_STATE].copy_from_slice(self.sim.state());
+        x[N_STATE] = self.sim.phase();
+    }
+
+    /// Nominal magnitudes, so that a host's tolerance `rtol·nominal` is meaningful for every
+    /// state: positions the preload deflection δ0 = (F_preload/(N_balls·K·sin α0))^(2/3) of
+    /// one ball (the scale of every elastic motion; A·1e-2 without preload), rotations
+    /// δ0/(d_m/2) (a tilt that moves a ball by δ0), velocities nominal position × 2π·f_nat_5
+    /// (the fastest mode at that amplitude), the phase 1 rad.
+    fn me_nominals(&self, x: &mut [f64]) {
+        let model = self.sim.model();
+        let (p, d) = (model.params(), model.derived());
+        let delta0 = if p.F_preload > 0.0 {
+            (p.F_preload / (p.N_balls as f64 * d.K * p.alpha_0.sin())).powf(2.0 / 3.0)
+        } else {
+            d.A * 1e-2
+        };
+        let rot = delta0 / (0.5 * p.d_m);
+        let omega = std::f64::consts::TAU * d.f_nat[4];
+        let q = [delta0, delta0, delta0, rot, rot];
+        for i in 0..5 {
+            x[i] = q[i];
+            x[i + 5] = q[i] * omega;
+        }
+        x[10] = 1.0;
+    }
+
+    /// Refuses positions beyond the contact law's geometry: a translation larger than A (the
+    /// distance between the raceway curvature centres) or a rotation moving a ball by more
+    /// than A would overlap ball and raceways by more than the ball's own clearance, far
+    /// outside the elastic Hertz law; a host's step that large is too large.
+    fn me_set_states(&mut self, x: &[f64]) -> Result<(), String> {
+        let model = self.sim.model();
+        let (a, half_dm) = (model.derived().A, 0.5 * model.params().d_m);
+        for i in 0..5 {
+            let reach = if i < 3 {
+                x[i].abs()
+            } else {
+                x[i].abs() * half_dm
+            };
+            if !(reach <= a) {
+                let name = OTHERS[5 + i].name;
+                let unit = if i < 3 { "m" } else { "rad" };
+                return Err(format!(
+                    "state `{name}` = {:e} {unit} moves the shaft by {reach:e} m, beyond the contact law's range A = {a:e} m: the host's step is too large (reduce the step or tighten the tolerance)",
+                    x[i]
+                ));
+            }
+        }
+        let mut y = [0.0; N_STATE];
+        y.copy_from_slice(&x[..N_STATE]);
+        self.sim.set_state(y);
+        self.sim.set_phase(x[N_STATE]);
+        self.changed();
+        Ok(())
+    }
+
+    fn me_set_time(&mut self, t: f64) {
+        self.sim.set_time(t);
+        self.derivative = None;
+    }
+
+    fn me_derivatives(&mut self, dx: &mut [f64]) -> Result<(), String> {
+        for (k, d) in dx.iter_mut().enumerate() {
+            *d = self.me_derivative(k);
+        }
+        Ok(())
+    }
+
+    /// ∂ẋ/∂x and ∂ẋ/∂u from the analytic contact Jacobian ∂F_N/∂q.
+    fn me_jacobian(&mut self) -> Option<(Vec<f64>, Vec<f64>)> {
+        let model = self.sim.model();
+        let (p, d) = (model.params(), model.derived());
+        let y = self.sim.state();
+        let jac = model.jacobian(&[y[0], y[1], y[2], y[3], y[4]]);
+        let mass = [p.m, p.m, p.m, p.I_x, p.I_y];
+        let damping = [d.c_r, d.c_r, d.c_a, d.c_phi_x, d.c_phi_y];
+        let arm = [1.0, 1.0, 1.0, p.exc_arm, p.exc_arm];
+        let exc_rate = p.exc_F0 * self.sim.phase().cos();
+        let n = N_ME;
+        let mut a = vec![0.0; n * n];
+        let mut b = vec![0.0; n * 5];
+        for i in 0..5 {
+            a[i * n + 5 + i] = 1.0;
+            let row = (5 + i) * n;
+            for j in 0..5 {
+                a[row + j] = -jac[(i, j)] / mass[i];
+            }
+            a[row + 5 + i] = -damping[i] / mass[i];
+            a[row + 10] = arm[i] * exc_rate / mass[i];
+            b[(5 + i) * 5 + i] = 1.0 / mass[i];
+        }
+        Some((a, b))
+    }
+
+    fn output_partials(&mut self, o: Out) -> Option<(Vec<f64>, Vec<f64>)> {
+        let unit = |k: usize| {
+            let mut e = vec![0.0; N_ME];
+            e[k] = 1.0;
+            (e, vec![0.0; 5])
+        };
+        match o {
+            Out::State(i) => Some(unit(i)),
+            Out::Phase => Some(unit(10)),
+            Out::Load(i) => {
+                let y = self.sim.state();
+                let jac = self.sim.model().jacobian(&[y[0], y[1], y[2], y[3], y[4]]);
+                let mut dx = vec![0.0; N_ME];
+                for j in 0..5 {
+                    dx[j] = jac[(i, j)];
+                }
+                Some((dx, vec![0.0; 5]))
+            }
+            Out::Deriv(k) => {
+                let (a, b) = self.me_jacobian()?;
+                Some((
+                    a[k * N_ME..(k + 1) * N_ME].to_vec(),
+                    b[k * 5..(k + 1) * 5].to_vec(),
+                ))
+            }
+            // Maxima over the balls and a count: not differentiable.
+            Out::NContact | Out::QMax | Out::PMax | Out::Derived(_) => None,
+        }
+    }
+
+    fn tolerance_parameter() -> Option<&'static str> {
+        Some("rel_tol")
     }
 
     fn read_run(params: &Params, r: &mut Reader) -> Result<Self, StateError> {

@@ -133,7 +133,33 @@ const OTHERS: &[ShakerVar] = &[
     output("v_a", 42, "m/s", "armature velocity", ShakerOut::VA),
     output("F", 43, "N", "force on the screw along +z (force sensor reading)", ShakerOut::F),
     output("P_el", 44, "W", "electrical power into the coil u·i", ShakerOut::PEl),
+    // Model Exchange: the derivatives of the states i, x_a, v_a.
+    local("der(i)", 45, "A/s", "time derivative of i", 0),
+    local("der(x_a)", 46, "m/s", "time derivative of x_a", 1),
+    local("der(v_a)", 47, "m/s2", "time derivative of v_a", 2),
 ];
+
+const fn local(
+    name: &'static str,
+    vr: u32,
+    unit: &'static str,
+    description: &'static str,
+    k: usize,
+) -> ShakerVar {
+    variable(
+        name,
+        vr,
+        crate::fmi::variables::Causality::Local,
+        Continuous,
+        Some(unit),
+        None,
+        description,
+        Access::Output(Kind::Real, ShakerOut::Der(k)),
+    )
+}
+
+/// Value references of the Model Exchange states i, x_a, v_a and of their derivatives.
+const ME_REFS: [(u32, u32); 3] = [(40, 45), (41, 46), (42, 47)];
 
 /// Every unit of the shaker's variables.
 pub const UNITS: &[Unit] = &[
@@ -177,6 +203,16 @@ pub const UNITS: &[Unit] = &[
     Unit {
         name: "W",
         base: base(1, 2, -3, 0, 0),
+        display: &[],
+    },
+    Unit {
+        name: "A/s",
+        base: base(0, 0, -1, 1, 0),
+        display: &[],
+    },
+    Unit {
+        name: "m/s2",
+        base: base(0, 1, -2, 0, 0),
         display: &[],
     },
 ];
@@ -274,6 +310,109 @@ impl FmuModel for Shaker {
         w.f64s(&s.inputs);
         w.f64s(&s.input_rates);
         w.f64s(&s.input_times);
+    }
+
+    const N_STATES: usize = 3;
+
+    fn state_refs() -> &'static [(u32, u32)] {
+        &ME_REFS
+    }
+
+    /// L·di/dt = u − R·i − Bl·v_a; dx_a/dt = v_a; m_a·dv_a/dt = Bl·i − k_susp·x_a −
+    /// c_susp·v_a − F(x_a, v_a, z_load, v_load).
+    fn derivative_dependencies(k: usize) -> (Vec<usize>, Vec<usize>) {
+        match k {
+            0 => (vec![0, 2], vec![0]),
+            1 => (vec![2], Vec::new()),
+            _ => (vec![0, 1, 2], vec![1, 2]),
+        }
+    }
+
+    fn output_state_dependencies(name: &str) -> Vec<usize> {
+        match name {
+            "i" | "P_el" => vec![0],
+            "x_a" => vec![1],
+            "v_a" => vec![2],
+            "F" => vec![1, 2],
+            _ => Vec::new(),
+        }
+    }
+
+    fn me_states(&self, x: &mut [f64]) {
+        x.copy_from_slice(self.state());
+    }
+
+    /// Nominal magnitudes: i_n = 1 V / R (the current of a 1 V drive), x_n = Bl·i_n /
+    /// (k_susp + k_stinger) (the static armature stroke for it, screw held), v_n =
+    /// x_n·2π·f_loaded (that stroke at the loaded resonance).
+    fn me_nominals(&self, x: &mut [f64]) {
+        let (p, d) = (self.params(), self.derived());
+        let i_n = 1.0 / p.R;
+        let x_n = p.Bl * i_n / (d.k_susp + p.k_stinger);
+        x.copy_from_slice(&[i_n, x_n, x_n * std::f64::consts::TAU * d.f_loaded]);
+    }
+
+    fn me_set_states(&mut self, x: &[f64]) -> Result<(), String> {
+        self.set_time_and_state(Shaker::time(self), [x[0], x[1], x[2]]);
+        Ok(())
+    }
+
+    fn me_set_time(&mut self, t: f64) {
+        let state = *self.state();
+        self.set_time_and_state(t, state);
+    }
+
+    fn me_derivatives(&mut self, dx: &mut [f64]) -> Result<(), String> {
+        dx.copy_from_slice(&self.state_derivative());
+        Ok(())
+    }
+
+    fn me_jacobian(&mut self) -> Option<(Vec<f64>, Vec<f64>)> {
+        let (p, d) = (self.params(), self.derived());
+        let (k, c) = (d.k_susp + p.k_stinger, d.c_susp + p.c_stinger);
+        let a = vec![
+            -p.R / p.L,
+            0.0,
+            -p.Bl / p.L,
+            0.0,
+            0.0,
+            1.0,
+            p.Bl / p.m_a,
+            -k / p.m_a,
+            -c / p.m_a,
+        ];
+        let b = vec![
+            1.0 / p.L,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            p.k_stinger / p.m_a,
+            p.c_stinger / p.m_a,
+        ];
+        Some((a, b))
+    }
+
+    fn output_partials(&mut self, o: ShakerOut) -> Option<(Vec<f64>, Vec<f64>)> {
+        let p = self.params();
+        let (ks, cs) = (p.k_stinger, p.c_stinger);
+        Some(match o {
+            ShakerOut::I => (vec![1.0, 0.0, 0.0], vec![0.0; 3]),
+            ShakerOut::XA => (vec![0.0, 1.0, 0.0], vec![0.0; 3]),
+            ShakerOut::VA => (vec![0.0, 0.0, 1.0], vec![0.0; 3]),
+            ShakerOut::F => (vec![0.0, ks, cs], vec![0.0, -ks, -cs]),
+            ShakerOut::PEl => (
+                vec![self.input_now(ShakerInput::U), 0.0, 0.0],
+                vec![self.current(), 0.0, 0.0],
+            ),
+            ShakerOut::Der(k) => {
+                let (a, b) = self.me_jacobian()?;
+                (a[3 * k..3 * k + 3].to_vec(), b[3 * k..3 * k + 3].to_vec())
+            }
+            _ => return None,
+        })
     }
 
     fn read_run(params: &ShakerParams, r: &mut Reader) -> Result<Self, StateError> {

@@ -7,12 +7,14 @@
 //! cargo xtask system                              package the rig as target/system/shaker_rig.ssp, run it,
 //!                                                    write target/system/rig.{csv,svg}
 //! cargo xtask bench [-- CARGO_BENCH_ARGS...]
+//! cargo xtask crosscheck                          target/crosscheck/fmus/2.0/{cs,me}/… (FMI cross-check layout)
 //! cargo xtask figures [-- FIGURES_ARGS...]   regenerate docs/figures/ and docs/paper-comparison.md
 //! ```
 //!
 //! `cargo xtask` is an alias (see `.cargo/config.toml`) for
 //! `cargo run --quiet --package xtask --`.
 
+mod crosscheck;
 mod descriptions;
 mod package;
 mod ssp;
@@ -80,6 +82,10 @@ commands:
   figures [-- FIGURES_ARGS...]
         Regenerate docs/figures/ and docs/paper-comparison.md (`ballscrew figures`;
         about 10-15 min at the default resolution, `-- --full` for full resolution).
+  crosscheck
+        Package BallScrew.fmu and write target/crosscheck/fmus/2.0/{cs,me}/linux64/ballscrew/
+        <version>/BallScrew/ (FMU, _ref.csv from the library, _in.csv, _ref.opt, ReadMe.md)
+        in the layout of the FMI cross-check repositories.
   help  Show this message.
 ";
 
@@ -148,6 +154,10 @@ fn dispatch(args: &[String]) -> Result<()> {
             ws.system()
         }
         "bench" => ws.bench(rest),
+        "crosscheck" => {
+            crosscheck::parse(rest)?;
+            ws.crosscheck()
+        }
         "figures" => {
             let extra = rest.strip_prefix(&["--".to_string()][..]).unwrap_or(rest);
             run(ws

@@ -5,7 +5,7 @@ use super::*;
 
 /// The FMI API of one instance, whatever its model: what the C shims in `export.rs` call.
 /// Every method first checks that it may be called in the current [`Phase`].
-pub trait Component {
+pub trait Component: super::me::ModelExchange {
     /// The instance name given to fmi2Instantiate.
     fn name(&self) -> &str;
     /// The current phase.
@@ -21,8 +21,10 @@ pub trait Component {
         logging_on: bool,
         categories: &[&str],
     ) -> Result<Status, FmiError>;
-    /// fmi2SetupExperiment: start and stop time. The tolerance is not used: the model's own
-    /// parameters set its steps and tolerances.
+    /// fmi2SetupExperiment: start and stop time. A defined tolerance sets the model's
+    /// tolerance parameter ([`FmuModel::tolerance_parameter`], the ball screw's `rel_tol`)
+    /// unless that parameter was set explicitly (before or after this call): an explicit
+    /// value wins.
     fn setup_experiment(
         &mut self,
         tolerance: Option<f64>,
@@ -173,9 +175,7 @@ impl<M: FmuModel> Component for Instance<M> {
             }
         }
         if let Some(tol) = tolerance {
-            self.log_event(&format!(
-                "tolerance {tol} ignored: the model's own parameters set its steps and tolerances"
-            ));
+            self.apply_tolerance(tol);
         }
         self.core.start_time = start;
         self.core.stop_time = stop;
@@ -192,7 +192,11 @@ impl<M: FmuModel> Component for Instance<M> {
     fn exit_initialization_mode(&mut self) -> Result<Status, FmiError> {
         self.require(Api::ExitInitializationMode)?;
         self.simulation_mut()?;
-        self.core.phase = Phase::StepComplete;
+        self.core.phase = if self.model_exchange {
+            Phase::EventMode
+        } else {
+            Phase::StepComplete
+        };
         self.core.steps = 0;
         self.core.uniform_step = None;
         self.log_event(&format!("initialized at t = {} s", self.core.start_time));
@@ -209,6 +213,7 @@ impl<M: FmuModel> Component for Instance<M> {
     fn reset(&mut self) -> Result<Status, FmiError> {
         self.require(Api::Reset)?;
         self.core = Core::new();
+        self.explicit.clear();
         self.log_event("reset to the start values");
         Ok(Status::Ok)
     }
@@ -424,7 +429,21 @@ impl<M: FmuModel> Component for Instance<M> {
 
     fn set_fmu_state(&mut self, saved: &FmuState) -> Result<Status, FmiError> {
         self.require(Api::SetFMUstate)?;
-        self.core = saved.core::<M>()?.clone();
+        let core = saved.core::<M>()?;
+        let me_phase = matches!(core.phase, Phase::EventMode | Phase::ContinuousTimeMode);
+        let cs_phase = matches!(core.phase, Phase::StepComplete | Phase::StepFailed);
+        if (me_phase && !self.model_exchange) || (cs_phase && self.model_exchange) {
+            return invalid(format!(
+                "FMUstate in phase {} was saved by a {} instance",
+                core.phase,
+                if me_phase {
+                    "Model Exchange"
+                } else {
+                    "co-simulation"
+                }
+            ));
+        }
+        self.core = core.clone();
         self.log_event(&format!(
             "FMU state restored: {} at t = {} s",
             self.core.phase,

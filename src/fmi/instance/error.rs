@@ -17,6 +17,14 @@ pub enum FmiError {
         /// The phase it was called in.
         phase: Phase,
     },
+    /// A function of the other interface (co-simulation or Model Exchange).
+    #[error("{} is a {} function, but this instance was instantiated for {}", api.name(), if *model_exchange { "co-simulation" } else { "Model Exchange" }, if *model_exchange { "Model Exchange" } else { "co-simulation" })]
+    WrongInterface {
+        /// The function called.
+        api: Api,
+        /// The instance's interface is Model Exchange.
+        model_exchange: bool,
+    },
     /// No variable has this value reference.
     #[error("unknown value reference {0}")]
     BadValueReference(u32),

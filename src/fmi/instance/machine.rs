@@ -31,6 +31,10 @@ pub enum Phase {
     StepFailed,
     /// After fmi2Terminate.
     Terminated,
+    /// Model Exchange: after fmi2ExitInitializationMode or fmi2EnterEventMode.
+    EventMode,
+    /// Model Exchange: after fmi2EnterContinuousTimeMode, while the host integrates.
+    ContinuousTimeMode,
     /// After a panic: only fmi2FreeInstance is useful.
     Fatal,
 }
@@ -56,6 +60,8 @@ impl Phase {
             StepComplete,
             StepFailed,
             Terminated,
+            EventMode,
+            ContinuousTimeMode,
         ]
         .get(code as usize)
         .copied()
@@ -96,18 +102,46 @@ pub enum Api {
     GetIntegerStatus,
     GetBooleanStatus,
     GetStringStatus,
+    SetTime,
+    SetContinuousStates,
+    GetContinuousStates,
+    GetDerivatives,
+    GetNominalsOfContinuousStates,
+    GetEventIndicators,
+    EnterEventMode,
+    NewDiscreteStates,
+    EnterContinuousTimeMode,
+    CompletedIntegratorStep,
 }
 
-use Phase::{InitializationMode, Instantiated, StepComplete, StepFailed, Terminated};
+use Phase::{
+    ContinuousTimeMode, EventMode, InitializationMode, Instantiated, StepComplete, StepFailed,
+    Terminated,
+};
 const ALIVE: &[Phase] = &[
     Instantiated,
     InitializationMode,
     StepComplete,
     StepFailed,
     Terminated,
+    EventMode,
+    ContinuousTimeMode,
 ];
-const READABLE: &[Phase] = &[InitializationMode, StepComplete, StepFailed, Terminated];
-const SETTABLE: &[Phase] = &[Instantiated, InitializationMode, StepComplete];
+const READABLE: &[Phase] = &[
+    InitializationMode,
+    StepComplete,
+    StepFailed,
+    Terminated,
+    EventMode,
+    ContinuousTimeMode,
+];
+const SETTABLE: &[Phase] = &[
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    EventMode,
+    ContinuousTimeMode,
+];
 const AFTER_STEP: &[Phase] = &[StepComplete, StepFailed, Terminated];
 
 impl Api {
@@ -145,6 +179,16 @@ impl Api {
             GetIntegerStatus => "fmi2GetIntegerStatus",
             GetBooleanStatus => "fmi2GetBooleanStatus",
             GetStringStatus => "fmi2GetStringStatus",
+            SetTime => "fmi2SetTime",
+            SetContinuousStates => "fmi2SetContinuousStates",
+            GetContinuousStates => "fmi2GetContinuousStates",
+            GetDerivatives => "fmi2GetDerivatives",
+            GetNominalsOfContinuousStates => "fmi2GetNominalsOfContinuousStates",
+            GetEventIndicators => "fmi2GetEventIndicators",
+            EnterEventMode => "fmi2EnterEventMode",
+            NewDiscreteStates => "fmi2NewDiscreteStates",
+            EnterContinuousTimeMode => "fmi2EnterContinuousTimeMode",
+            CompletedIntegratorStep => "fmi2CompletedIntegratorStep",
         }
     }
 
@@ -163,7 +207,7 @@ impl Api {
             | DeSerializeFMUstate => ALIVE,
             SetupExperiment | EnterInitializationMode => &[Instantiated],
             ExitInitializationMode => &[InitializationMode],
-            Terminate => &[StepComplete, StepFailed],
+            Terminate => &[StepComplete, StepFailed, EventMode, ContinuousTimeMode],
             GetReal | GetInteger | GetBoolean | GetString | GetDirectionalDerivative => READABLE,
             SetReal | SetInteger | SetBoolean | SetString | SetRealInputDerivatives => SETTABLE,
             GetRealOutputDerivatives
@@ -175,6 +219,49 @@ impl Api {
             DoStep => &[StepComplete],
             // Steps are never asynchronous, so there is never a step to cancel.
             CancelStep => &[],
+            // Model Exchange (the Reference-FMUs' masks; their error state is not a phase
+            // here: a refused call leaves the instance in its phase).
+            SetTime | EnterEventMode => &[EventMode, ContinuousTimeMode],
+            SetContinuousStates | CompletedIntegratorStep => &[ContinuousTimeMode],
+            NewDiscreteStates | EnterContinuousTimeMode => &[EventMode],
+            GetEventIndicators | GetContinuousStates => &[
+                InitializationMode,
+                EventMode,
+                ContinuousTimeMode,
+                Terminated,
+            ],
+            GetDerivatives => &[EventMode, ContinuousTimeMode, Terminated],
+            GetNominalsOfContinuousStates => {
+                &[Instantiated, EventMode, ContinuousTimeMode, Terminated]
+            }
+        }
+    }
+
+    /// The interface the function belongs to: `Some(true)` Model Exchange only, `Some(false)`
+    /// co-simulation only, `None` both.
+    pub fn model_exchange_only(self) -> Option<bool> {
+        use Api::*;
+        match self {
+            SetTime
+            | SetContinuousStates
+            | GetContinuousStates
+            | GetDerivatives
+            | GetNominalsOfContinuousStates
+            | GetEventIndicators
+            | EnterEventMode
+            | NewDiscreteStates
+            | EnterContinuousTimeMode
+            | CompletedIntegratorStep => Some(true),
+            SetRealInputDerivatives
+            | GetRealOutputDerivatives
+            | DoStep
+            | CancelStep
+            | GetStatus
+            | GetRealStatus
+            | GetIntegerStatus
+            | GetBooleanStatus
+            | GetStringStatus => Some(false),
+            _ => None,
         }
     }
 }

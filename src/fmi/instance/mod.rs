@@ -16,12 +16,14 @@ mod component;
 mod error;
 mod log;
 mod machine;
+mod me;
 
 pub use component::Component;
 pub(crate) use error::invalid;
 pub use error::FmiError;
 pub use log::{log_categories, Category, Logger, LOG_CATEGORIES};
 pub use machine::{Api, Phase, Status};
+pub use me::{EventInfo, ModelExchange};
 
 use super::model::FmuModel;
 use super::state;
@@ -96,6 +98,11 @@ pub struct Instance<M: FmuModel> {
     /// Per [`Category`]: forward messages of this category. Errors and fatal ones always are.
     log_on: [bool; 5],
     core: Core<M>,
+    /// Instantiated as fmi2ModelExchange (fixed for the instance's lifetime).
+    model_exchange: bool,
+    /// Names of the parameters set since instantiation or reset (a tolerance from
+    /// fmi2SetupExperiment does not override them).
+    explicit: Vec<&'static str>,
 }
 
 impl<M: FmuModel> Instance<M> {
@@ -106,6 +113,8 @@ impl<M: FmuModel> Instance<M> {
             logger,
             log_on: [logging_on, true, true, true, true],
             core: Core::new(),
+            model_exchange: false,
+            explicit: Vec::new(),
         };
         instance.log_event(&format!(
             "instantiated `{}` of {}, GUID {}",
@@ -133,6 +142,15 @@ impl<M: FmuModel> Instance<M> {
     }
 
     fn require(&self, api: Api) -> Result<(), FmiError> {
+        if api
+            .model_exchange_only()
+            .is_some_and(|me| me != self.model_exchange)
+        {
+            return Err(FmiError::WrongInterface {
+                api,
+                model_exchange: self.model_exchange,
+            });
+        }
         if api.allowed().contains(&self.core.phase) {
             Ok(())
         } else {
@@ -234,10 +252,14 @@ impl<M: FmuModel> Instance<M> {
         value_at: impl Fn(usize) -> Value,
     ) -> Result<Status, FmiError> {
         self.require(api)?;
-        let running = self.core.phase == Phase::StepComplete;
+        let running = matches!(
+            self.core.phase,
+            Phase::StepComplete | Phase::EventMode | Phase::ContinuousTimeMode
+        );
         let mut params = None::<M::Params>;
         let mut inputs = self.core.inputs.clone();
         let mut inputs_set = vec![false; M::N_INPUTS];
+        let mut set_names = Vec::new();
         for (k, &vr) in vrs.iter().enumerate() {
             let var = Self::variable(vr, kind)?;
             match var.causality {
@@ -255,6 +277,13 @@ impl<M: FmuModel> Instance<M> {
             {
                 return Err(FmiError::Fixed(var.name));
             }
+            if self.core.phase == Phase::ContinuousTimeMode && var.causality == Causality::Parameter
+            {
+                return invalid(format!(
+                    "parameter `{}` can be changed in event mode only, not in continuous-time mode",
+                    var.name
+                ));
+            }
             let value = value_at(k);
             if let Value::Real(x) = value {
                 if !x.is_finite() {
@@ -270,6 +299,7 @@ impl<M: FmuModel> Instance<M> {
                 continue;
             }
             let p = params.get_or_insert_with(|| self.core.params.clone());
+            set_names.push(var.name);
             match (var.access, value) {
                 (Access::Real(_, set), Value::Real(x)) => set(p, x),
                 (Access::Integer(_, set), Value::Integer(n)) => set(p, n)?,
@@ -282,6 +312,11 @@ impl<M: FmuModel> Instance<M> {
             M::validate(p)?;
         }
         // Apply.
+        for name in set_names {
+            if !self.explicit.contains(&name) {
+                self.explicit.push(name);
+            }
+        }
         if let Some(p) = params {
             if running {
                 self.simulation_mut()?.set_tunables(&p)?;
@@ -300,6 +335,45 @@ impl<M: FmuModel> Instance<M> {
             }
         }
         Ok(Status::Ok)
+    }
+
+    /// fmi2SetupExperiment's tolerance into the model's tolerance parameter, unless that was
+    /// set explicitly; logged either way.
+    fn apply_tolerance(&mut self, tol: f64) {
+        let Some(name) = M::tolerance_parameter() else {
+            self.log_event(&format!(
+                "tolerance {tol:e} not used: {} has no tolerance parameter",
+                M::INFO.identifier
+            ));
+            return;
+        };
+        if self.explicit.contains(&name) {
+            self.log_event(&format!(
+                "tolerance {tol:e} not used: `{name}` was set explicitly and wins"
+            ));
+            return;
+        }
+        let Some(Access::Real(_, set)) = M::variables()
+            .iter()
+            .find(|v| v.name == name)
+            .map(|v| v.access)
+        else {
+            return;
+        };
+        let mut p = self.core.params.clone();
+        set(&mut p, tol);
+        match M::validate(&p) {
+            Ok(()) => {
+                self.core.params = p;
+                self.core.sim = None;
+                self.log_event(&format!("tolerance {tol:e} sets `{name}`"));
+            }
+            Err(e) => self.log(
+                Status::Warning,
+                Category::Warning,
+                &format!("tolerance {tol:e} not used for `{name}`: {e}"),
+            ),
+        }
     }
 
     fn input_index(vr: u32) -> Result<(usize, &'static str), FmiError> {
