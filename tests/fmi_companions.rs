@@ -172,17 +172,21 @@ fn shaker_force_declares_its_direct_feedthrough() {
             .unwrap()
             + 1
     };
+    // Direct feedthrough from the inputs, and (for Model Exchange) the states it reads.
     let expected = format!(
-        "<Unknown index=\"{}\" dependencies=\"{} {}\"/>",
+        "<Unknown index=\"{}\" dependencies=\"{} {} {} {}\"/>",
         index("F"),
         index("z_load"),
-        index("v_load")
+        index("v_load"),
+        index("x_a"),
+        index("v_a")
     );
     assert!(xml.contains(&expected), "{expected} not in\n{xml}");
     let p_el = format!(
-        "<Unknown index=\"{}\" dependencies=\"{}\"/>",
+        "<Unknown index=\"{}\" dependencies=\"{} {}\"/>",
         index("P_el"),
-        index("u")
+        index("u"),
+        index("i")
     );
     assert!(xml.contains(&p_el));
     let ctrl = model_description_xml_for("Controller").unwrap();

@@ -200,7 +200,7 @@ fn causality_variability_initial_combinations_are_legal() {
                     Variability::Continuous | Variability::Discrete
                 ) && v.initial.is_none()
             }
-            Causality::Output => {
+            Causality::Output | Causality::Local => {
                 matches!(
                     v.variability,
                     Variability::Continuous | Variability::Discrete

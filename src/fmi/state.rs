@@ -346,7 +346,11 @@ pub fn deserialize<M: FmuModel>(bytes: &[u8]) -> Result<Core<M>, StateError> {
     }
     let needs_sim = matches!(
         phase,
-        Phase::StepComplete | Phase::StepFailed | Phase::Terminated
+        Phase::StepComplete
+            | Phase::StepFailed
+            | Phase::Terminated
+            | Phase::EventMode
+            | Phase::ContinuousTimeMode
     );
     if needs_sim && sim.is_none() {
         return Err(StateError::Content(format!(

@@ -44,9 +44,10 @@ def test_shaker_variables_and_feedthrough():
     assert v["F"].causality == "output" and v["F"].unit == "N"
     assert float(v["Bl"].start) == 13.0 and v["Bl"].unit == "N/A"
     deps = {u.variable.name: sorted(d.name for d in u.dependencies) for u in md.outputs}
-    assert deps["F"] == ["v_load", "z_load"]
-    assert deps["P_el"] == ["u"]
-    assert deps["i"] == []
+    # Inputs fed through directly, and the states read (Model Exchange knowns).
+    assert deps["F"] == ["v_a", "v_load", "x_a", "z_load"]
+    assert deps["P_el"] == ["i", "u"]
+    assert deps["i"] == ["i"]
 
 
 def test_shaker_step_response_has_the_static_gain():

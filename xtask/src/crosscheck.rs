@@ -19,7 +19,7 @@ use ballscrew::model::{Model, Params};
 use ballscrew::simulation::Simulation;
 use std::fmt::Write as _;
 use std::fs;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// Exporting tool folder name (the `generationTool` of the modelDescription).
 const TOOL: &str = "ballscrew";
@@ -129,9 +129,20 @@ impl Workspace {
     pub(crate) fn crosscheck(&self) -> Result<()> {
         self.build_lib()?;
         let fmu = self.package_fmu(MODEL_IDENTIFIER, None)?;
+        self.write_crosscheck(&fmu)?;
+        Ok(())
+    }
+
+    /// The cross-check root (`target/crosscheck`, holding `fmus/`).
+    pub(crate) fn crosscheck_root(&self) -> PathBuf {
+        self.target.join("crosscheck")
+    }
+
+    /// Writes both cross-check folders around the packaged `fmu`.
+    pub(crate) fn write_crosscheck(&self, fmu: &Path) -> Result<()> {
         let version = ballscrew_version();
         let reference = reference_csv()?;
-        let root = self.target.join("crosscheck");
+        let root = self.crosscheck_root();
         for kind in ["cs", "me"] {
             let dir: PathBuf = root
                 .join("fmus")
@@ -143,7 +154,7 @@ impl Workspace {
                 .join(MODEL_IDENTIFIER);
             fs::create_dir_all(&dir).context(|| format!("creating {}", dir.display()))?;
             let id = MODEL_IDENTIFIER;
-            fs::copy(&fmu, dir.join(format!("{id}.fmu")))
+            fs::copy(fmu, dir.join(format!("{id}.fmu")))
                 .context(|| format!("copying {}", fmu.display()))?;
             let files = [
                 (format!("{id}_ref.csv"), reference.clone()),

@@ -72,6 +72,8 @@ impl Workspace {
         let fmu = self.package_all()?.remove(0);
         // The rig's .ssp, for the Ecos and libcosim tests of the package.
         ssp::write_rig_ssp(&self.root.join(RIG_SSD), &self.target).map_err(Error)?;
+        // The FMI cross-check folders, which tests/python/test_crosscheck.py validates.
+        self.write_crosscheck(&fmu)?;
 
         if opts.rust {
             step("cargo test --workspace --release");
@@ -93,7 +95,8 @@ impl Workspace {
                 .args(["-m", "pytest", PYTHON_TESTS, "-q"])
                 .args(&opts.pytest_args)
                 .env("BALLSCREW_FMU", &fmu)
-                .env("BALLSCREW_BIN", &bin);
+                .env("BALLSCREW_BIN", &bin)
+                .env("BALLSCREW_CROSSCHECK", self.crosscheck_root());
             let status = status_of(&mut cmd)?;
             match status.code() {
                 Some(0) => {}
