@@ -42,9 +42,10 @@ def test_folder_passes_fmpys_vendor_validator(model_dirs, kind):
 
 @pytest.mark.parametrize("kind", ["cs", "me"])
 def test_reference_is_reproduced_by_fmpy(model_dirs, kind):
-    """CS: fmpy holds the input over each 1e-4 s step (the reference ramps it), so z differs
-    by the response to that hold: at most 2e-3 of the span. ME: CVode at RelTol 1e-8 with the
-    input interpolated continuously, as the reference: 1e-4 of the span."""
+    """CS: fmpy's 1e-4 s steps are the library's run exactly (same Simulation, same
+    communication points), equal to rounding (measured 7e-13 of the span): 1e-11. ME: CVode
+    at RelTol 1e-8 (atol = RelTol × nominal), integration error only, accumulated over the 158
+    periods of the 1.58 kHz axial mode in 0.1 s (measured 1.3e-4 of the span): 5e-4."""
     d = model_dirs[kind]
     opts = read_ref_opt_file(str(d / "BallScrew_ref.opt"))
     ref = read_csv(d / "BallScrew_ref.csv")
@@ -56,7 +57,7 @@ def test_reference_is_reproduced_by_fmpy(model_dirs, kind):
                        fmi_type="CoSimulation" if kind == "cs" else "ModelExchange")
     problem = validate_result(res, ref, opts["StartTime"], opts["StopTime"])
     assert not problem, problem
-    tol = 2e-3 if kind == "cs" else 1e-4
+    tol = 1e-11 if kind == "cs" else 5e-4
     for n in names:
         dev = np.max(np.abs(np.interp(ref["time"], res["time"], res[n]) - ref[n])) / np.ptp(ref[n])
         assert dev < tol, (n, dev)

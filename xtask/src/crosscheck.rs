@@ -9,8 +9,10 @@
 //! `<tool>` is the exporting tool as the modelDescription's `generationTool` names it
 //! (`ballscrew`), `<tool version>` the crate version. The reference is computed by the
 //! library itself ([`ballscrew::simulation::Simulation`], the computation the co-simulation
-//! FMU runs), with the input of `_in.csv` applied exactly (piecewise linear: each segment's
-//! value and slope are set at its start).
+//! FMU runs), with the constant inputs of `_in.csv` applied from the start. (Constant, not
+//! ramps: fmpy's Model Exchange loop sets inputs only at communication points while CVode may
+//! already have stepped past them, so a time-varying input would test fmpy's input handling
+//! rather than the FMU.)
 
 use crate::util::{err, Context, Result};
 use crate::workspace::Workspace;
@@ -31,27 +33,10 @@ const STOP: f64 = 0.1;
 const STEP: f64 = 1e-4;
 /// Relative tolerance of the reference (the FMU's default `rel_tol`).
 const REL_TOL: f64 = 1e-8;
-/// The input F_z (N) at breakpoints (s); linear in between, held after the last.
-const F_Z: [(f64, f64); 5] = [
-    (0.0, 0.0),
-    (0.02, 800.0),
-    (0.05, 800.0),
-    (0.06, -400.0),
-    (0.1, -400.0),
-];
+/// The inputs (index, name, value), constant from the start: a radial and an axial load.
+const INPUTS: [(usize, &str, f64); 2] = [(0, "F_x", 300.0), (2, "F_z", 800.0)];
 /// The variables of the reference (at most 10 by the cross-check rules).
 const OUTPUTS: [&str; 6] = ["x", "z", "phi_y", "v_z", "F_Nz", "Q_max"];
-
-fn input_at(t: f64) -> (f64, f64) {
-    for w in F_Z.windows(2) {
-        let ((t0, u0), (t1, u1)) = (w[0], w[1]);
-        if t < t1 - 1e-12 {
-            let slope = (u1 - u0) / (t1 - t0);
-            return (u0 + slope * (t - t0), slope);
-        }
-    }
-    (F_Z[F_Z.len() - 1].1, 0.0)
-}
 
 fn reference_csv() -> Result<String> {
     let model = Model::new(Params::default()).map_err(|e| crate::util::Error(e.to_string()))?;
@@ -60,9 +45,11 @@ fn reference_csv() -> Result<String> {
     let n = ((STOP - START) / STEP).round() as usize;
     for k in 0..=n {
         let t = START + k as f64 * STEP;
-        let (u, slope) = input_at(t);
-        sim.set_input(2, u);
-        sim.set_input_rate(2, slope);
+        if k == 0 {
+            for (i, _, u) in INPUTS {
+                sim.set_input(i, u);
+            }
+        }
         let y = sim.state();
         let o = sim.outputs();
         let values = [y[0], y[2], y[4], y[7], o.load[2], o.q_max];
@@ -88,9 +75,11 @@ fn fmt(v: f64) -> String {
 }
 
 fn input_csv() -> String {
-    let mut csv = String::from("\"time\",\"F_z\"\n");
-    for (t, u) in F_Z {
-        let _ = writeln!(csv, "{},{}", fmt(t), fmt(u));
+    let names: Vec<&str> = INPUTS.iter().map(|i| i.1).collect();
+    let mut csv = format!("\"time\",{}\n", quoted(&names));
+    for t in [START, STOP] {
+        let values: Vec<String> = INPUTS.iter().map(|i| fmt(i.2)).collect();
+        let _ = writeln!(csv, "{},{}", fmt(t), values.join(","));
     }
     csv
 }
@@ -113,10 +102,11 @@ fn readme(kind: &str) -> String {
          ## Reference\n\n\
          `BallScrew_ref.csv` was computed by the `ballscrew` library itself (the computation \
          the co-simulation FMU runs) with every parameter at its start value, from {START} s \
-         to {STOP} s, sampled every {STEP:e} s, relative tolerance {REL_TOL:e}. The input \
-         `F_z` of `BallScrew_in.csv` is applied piecewise linearly, as the cross-check rules \
-         interpolate it. The shaft starts at its static equilibrium under its weight and the \
-         preload; the axial force ramps to 800 N, holds, reverses to -400 N.\n\n\
+         to {STOP} s, sampled every {STEP:e} s, relative tolerance {REL_TOL:e}. The inputs \
+         of `BallScrew_in.csv` are constant from the start: F_x = 300 N, F_z = 800 N. The \
+         shaft starts at its static equilibrium under its weight and the preload, so the \
+         run is the free, damped response of the radial and axial modes to the load steps \
+         and their coupling through the contacts.\n\n\
          Outputs: {outputs}.\n\n\
          Written by `cargo xtask crosscheck`.\n",
         version = env!("CARGO_PKG_VERSION"),
