@@ -71,9 +71,11 @@ fn derivatives(fmu: &Fmu) -> [f64; NX] {
 #[test]
 fn derivatives_are_the_library_rhs_bit_for_bit() {
     let fmu = running(&[("exc_F0", 3000.0), ("exc_omega", 1000.0)]);
-    let mut p = Params::default();
-    p.exc_F0 = 3000.0;
-    p.exc_omega = 1000.0;
+    let p = Params {
+        exc_F0: 3000.0,
+        exc_omega: 1000.0,
+        ..Params::default()
+    };
     let model = Model::new(p).unwrap();
     let x0 = states(&fmu);
     assert_eq!(x0[..5], model.derived().q_eq[..]);
@@ -436,18 +438,10 @@ fn declared_derivative_dependencies_cover_the_jacobian_sparsity() {
     use ballscrew::fmi::FmuModel;
     type B = ballscrew::fmus::ballscrew::BallScrewFmu;
     let mut coupled_rotation_translation = false;
-    for j in 0..NX {
+    for (j, known) in refs.iter().enumerate() {
         let mut col = [0.0; NX];
         let status = unsafe {
-            fmi2GetDirectionalDerivative(
-                fmu.c,
-                der.as_ptr(),
-                NX,
-                &refs[j],
-                1,
-                &1.0,
-                col.as_mut_ptr(),
-            )
+            fmi2GetDirectionalDerivative(fmu.c, der.as_ptr(), NX, known, 1, &1.0, col.as_mut_ptr())
         };
         assert_eq!(status, OK);
         for (i, &v) in col.iter().enumerate() {

@@ -473,7 +473,7 @@ impl FmuModel for BallScrewFmu {
             } else {
                 x[i].abs() * half_dm
             };
-            if !(reach <= a) {
+            if reach > a {
                 let name = OTHERS[5 + i].name;
                 let unit = if i < 3 { "m" } else { "rad" };
                 return Err(format!(
