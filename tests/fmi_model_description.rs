@@ -313,7 +313,26 @@ fn model_description_lists_every_variable_and_the_capabilities() {
         .iter()
         .filter(|v| v.causality == Causality::Output)
         .count();
-    assert_eq!(xml.matches("dependencies=\"\"").count(), outputs);
+    // No output depends directly on an input (indices 1 … 5); each lists the states it reads
+    // (Model Exchange knowns). Only der(exc_phase) depends on nothing.
+    let section = &xml[xml.find("<Outputs>").unwrap()..xml.find("</Outputs>").unwrap()];
+    assert_eq!(section.matches("<Unknown ").count(), outputs);
+    for line in section.lines().filter(|l| l.contains("<Unknown ")) {
+        let deps = line
+            .split("dependencies=\"")
+            .nth(1)
+            .unwrap()
+            .split('"')
+            .next()
+            .unwrap();
+        assert!(!deps.is_empty(), "{line}");
+        assert!(
+            deps.split(' ').all(|d| d.parse::<usize>().unwrap() > 5),
+            "{line}"
+        );
+    }
+    assert_eq!(xml.matches("dependencies=\"\"").count(), 1);
+    assert!(xml.contains("providesDirectionalDerivative=\"true\""));
 }
 
 #[test]
