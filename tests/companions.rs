@@ -58,7 +58,7 @@ fn check_table<P: Default, O: Copy>(
             value(v.vr).unwrap_or_else(|| panic!("{} is not readable by value reference", v.name));
         match v.causality {
             Causality::Input => assert_eq!(v.initial, None, "{}", v.name),
-            Causality::Output | Causality::CalculatedParameter => {
+            Causality::Output | Causality::CalculatedParameter | Causality::Local => {
                 assert_eq!(v.initial, Some(Initial::Calculated), "{}", v.name);
                 assert_eq!(start_f64(v), None, "{}", v.name);
             }
