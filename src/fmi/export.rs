@@ -152,7 +152,7 @@ fn handle<'a>(c: fmi2Component) -> Option<&'a mut Handle> {
 
 /// The panic boundary and error mapping of every instance function: NULL or foreign instance →
 /// fmi2Error; `Err` → [`Instance::report`]; panic → fmi2Fatal and the instance unusable.
-fn with_instance(
+pub(super) fn with_instance(
     c: fmi2Component,
     api: Api,
     body: impl FnOnce(&mut dyn Component) -> Result<Status, FmiError>,
@@ -345,9 +345,9 @@ pub unsafe extern "C" fn fmi2Instantiate(
             Some(n) if !n.is_empty() => n,
             _ => return refuse("instanceName must be a non-empty string".into()),
         };
-        if fmuType != fmi2CoSimulation {
+        if fmuType != fmi2CoSimulation && fmuType != fmi2ModelExchange {
             return refuse(format!(
-                "fmuType {fmuType} is not supported: every model of this binary is a co-simulation FMU only (fmi2CoSimulation = 1)"
+                "fmuType {fmuType} is not supported (fmi2ModelExchange = 0, fmi2CoSimulation = 1)"
             ));
         }
         let known = || {
@@ -368,7 +368,18 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 known()
             ));
         };
-        let instance = (entry.instantiate)(&name, Box::new(logger), loggingOn != fmi2False);
+        if fmuType == fmi2ModelExchange && !entry.model_exchange {
+            return refuse(format!(
+                "{} is a co-simulation FMU only: fmuType fmi2ModelExchange is not supported",
+                entry.identifier
+            ));
+        }
+        let mut instance = (entry.instantiate)(&name, Box::new(logger), loggingOn != fmi2False);
+        if fmuType == fmi2ModelExchange
+            && super::instance::ModelExchange::use_model_exchange(&mut *instance).is_err()
+        {
+            return ptr::null_mut();
+        }
         let c = Box::into_raw(Box::new(Handle { instance })) as fmi2Component;
         registry().instances.insert(c as usize, Vec::new());
         c
@@ -690,22 +701,6 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
 
 // ---------------------------------------------------------------------------------------------
 // Derivatives.
-
-/// fmi2GetDirectionalDerivative: not provided (providesDirectionalDerivative = false).
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
-    c: fmi2Component,
-    _vUnknown_ref: *const fmi2ValueReference,
-    _nUnknown: usize,
-    _vKnown_ref: *const fmi2ValueReference,
-    _nKnown: usize,
-    _dvKnown: *const fmi2Real,
-    _dvUnknown: *mut fmi2Real,
-) -> fmi2Status {
-    with_instance(c, Api::GetDirectionalDerivative, |inst| {
-        inst.directional_derivative()
-    })
-}
 
 /// fmi2SetRealInputDerivatives: first derivatives of inputs.
 #[no_mangle]
