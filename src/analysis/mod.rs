@@ -4,7 +4,9 @@
 //! does the files, plots and progress bars.
 
 pub mod classify;
+pub mod continuation;
 pub mod lyapunov;
+pub mod orbit;
 pub mod poincare;
 pub mod rms;
 pub mod setter;

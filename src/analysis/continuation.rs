@@ -1,0 +1,770 @@
+//! Pseudo-arclength continuation of periodic orbits in one real parameter, with their Floquet
+//! multipliers, and the detection and location of folds, period doublings and Neimark–Sacker
+//! points along the branch.
+//!
+//! Unknowns z = (y0, p): the state at forcing phase 0 and the parameter, in scaled coordinates
+//! ŷ_i = w_i·y_i / L_y (w the system's weights, L_y the largest weighted amplitude seen so far)
+//! and p̂ = p / L_p (L_p = |to − from|). Predictor: a step h along the unit tangent; corrector:
+//! Newton on [φ(y, p) − y = 0, t·(ẑ − ẑ_pred) = 0], with ∂φ/∂y the monodromy matrix from the
+//! variational equations and ∂φ/∂p by central differences (those two integrations run in
+//! parallel with the variational one). The step grows after easy corrections and is halved
+//! after failed ones.
+//!
+//! Test functions between consecutive points: fold, the sign of dp/ds (a real multiplier
+//! through +1); period doubling, the sign of det(Φ + I) (a real multiplier through −1);
+//! Neimark–Sacker, a change in the number of non-real multipliers outside the unit circle,
+//! located on |μ| − 1 of the complex pair nearest the circle. Each is located by the Illinois
+//! variant of regula falsi on the arclength from the previous point.
+
+use super::orbit::{self, ForcedSystem, MapResult, Orbit, OrbitError, ShootOptions, Work};
+use crate::solver::SolverError;
+use nalgebra::{Complex, DMatrix, DVector, SMatrix};
+use std::f64::consts::TAU;
+
+/// A one-parameter family of forced systems.
+pub trait Family<const N: usize>: Sync {
+    /// The system type.
+    type System: ForcedSystem<N>;
+    /// The system at parameter value p, or why there is none.
+    fn at(&self, p: f64) -> Result<Self::System, String>;
+}
+
+/// Settings of the continuation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ContOptions {
+    /// First parameter value (the start orbit is computed there).
+    pub from: f64,
+    /// The branch is followed until p passes `to`.
+    pub to: f64,
+    /// Initial step in the scaled arclength.
+    pub h0: f64,
+    /// Smallest step: below it the continuation stops.
+    pub h_min: f64,
+    /// Largest step.
+    pub h_max: f64,
+    /// Most points on the branch.
+    pub max_points: usize,
+    /// Corrector iterations per step.
+    pub max_corrector: u32,
+    /// Shooting settings (period, tolerance, samples, start transient).
+    pub shoot: ShootOptions,
+    /// Bifurcation points are located to this relative accuracy in the parameter.
+    pub locate_tol: f64,
+    /// Whether to detect and locate bifurcations.
+    pub detect: bool,
+    /// Relative step of the central difference ∂φ/∂p (times L_p).
+    pub fd_step: f64,
+}
+
+impl Default for ContOptions {
+    fn default() -> Self {
+        ContOptions {
+            from: 0.0,
+            to: 1.0,
+            h0: 0.01,
+            h_min: 1e-6,
+            h_max: 0.05,
+            max_points: 5000,
+            max_corrector: 7,
+            shoot: ShootOptions::default(),
+            locate_tol: 1e-6,
+            detect: true,
+            fd_step: 1e-6,
+        }
+    }
+}
+
+impl ContOptions {
+    /// Checks the ranges.
+    pub fn check(&self) -> Result<(), OrbitError> {
+        let bad = |m: &str| Err(OrbitError::Options(m.to_string()));
+        self.shoot.check()?;
+        if !(self.from.is_finite() && self.to.is_finite()) || self.from == self.to {
+            return bad("--from and --to must be finite and different");
+        }
+        if !(self.h_min > 0.0 && self.h_min <= self.h0 && self.h0 <= self.h_max && self.h_max <= 1.0)
+        {
+            return bad("steps must satisfy 0 < h_min <= h0 <= h_max <= 1");
+        }
+        if self.max_points == 0 || self.max_points > 1_000_000 {
+            return bad("max points must be 1..=1000000");
+        }
+        if !(self.locate_tol > 0.0 && self.locate_tol < 0.1) {
+            return bad("--locate-tol must be in (0, 0.1)");
+        }
+        if !(self.fd_step > 0.0 && self.fd_step < 0.01) || self.max_corrector == 0 {
+            return bad("the difference step must be in (0, 0.01), corrector iterations >= 1");
+        }
+        Ok(())
+    }
+}
+
+/// One point of a branch.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BranchPoint<const N: usize> {
+    /// Parameter value.
+    pub param: f64,
+    /// Scaled arclength from the start.
+    pub arclength: f64,
+    /// The orbit (state, multipliers, amplitude, RMS).
+    pub orbit: Orbit<N>,
+    /// Unit tangent in scaled coordinates (ŷ, p̂).
+    pub tangent: Vec<f64>,
+}
+
+/// Kinds of bifurcation detected.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BifurcationKind {
+    /// A real multiplier through +1 (dp/ds changes sign).
+    Fold,
+    /// A real multiplier through −1.
+    PeriodDoubling,
+    /// A complex pair through the unit circle.
+    NeimarkSacker,
+}
+
+impl BifurcationKind {
+    /// The JSON name.
+    pub fn name(&self) -> &'static str {
+        match self {
+            BifurcationKind::Fold => "fold",
+            BifurcationKind::PeriodDoubling => "period_doubling",
+            BifurcationKind::NeimarkSacker => "neimark_sacker",
+        }
+    }
+}
+
+/// A located bifurcation point.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Bifurcation<const N: usize> {
+    /// What it is.
+    pub kind: BifurcationKind,
+    /// Parameter value.
+    pub param: f64,
+    /// Orbit at the point.
+    pub orbit: Orbit<N>,
+    /// Whether the location met `locate_tol` (else the best bracket found).
+    pub located: bool,
+    /// Index of the branch point before it.
+    pub after_point: usize,
+    /// For a period doubling: the eigenvector of the multiplier nearest −1 (state space).
+    pub eigenvector: Option<[f64; N]>,
+}
+
+/// A continued branch.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Branch<const N: usize> {
+    /// Points in arclength order.
+    pub points: Vec<BranchPoint<N>>,
+    /// Bifurcations in arclength order.
+    pub bifurcations: Vec<Bifurcation<N>>,
+    /// Why the continuation ended.
+    pub stop: String,
+    /// Integrator work.
+    pub work: Work,
+}
+
+/// Why a continuation could not start.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum ContError {
+    /// Bad options.
+    #[error(transparent)]
+    Orbit(#[from] OrbitError),
+    /// No system at the start value.
+    #[error("at the start value: {0}")]
+    Family(String),
+    /// No orbit at the start.
+    #[error("no periodic orbit at the start value {param}: {iterations} Newton iterations, residual {residual:.3e}")]
+    NoStart {
+        /// Start value.
+        param: f64,
+        /// Iterations used.
+        iterations: u32,
+        /// Residual reached.
+        residual: f64,
+    },
+}
+
+/// Scaling between physical and scaled coordinates.
+#[derive(Clone, Copy)]
+struct Scale<const N: usize> {
+    w: [f64; N],
+    ly: f64,
+    lp: f64,
+}
+
+impl<const N: usize> Scale<N> {
+    fn to_hat(&self, y: &[f64; N], p: f64) -> DVector<f64> {
+        DVector::from_fn(N + 1, |i, _| {
+            if i < N {
+                self.w[i] * y[i] / self.ly
+            } else {
+                p / self.lp
+            }
+        })
+    }
+    fn from_hat(&self, z: &DVector<f64>) -> ([f64; N], f64) {
+        (
+            std::array::from_fn(|i| z[i] * self.ly / self.w[i]),
+            z[N] * self.lp,
+        )
+    }
+}
+
+/// One evaluation at (y, p): the map with monodromy, ∂φ/∂p, the residual.
+struct PointEval<const N: usize> {
+    y: [f64; N],
+    p: f64,
+    map: MapResult<N>,
+    g_p: [f64; N],
+    residual: f64,
+    amplitude: f64,
+}
+
+fn solver_err(e: SolverError) -> String {
+    e.to_string()
+}
+
+fn evaluate<F: Family<N>, const N: usize, const M: usize>(
+    fam: &F,
+    y: &[f64; N],
+    p: f64,
+    opts: &ContOptions,
+    work: &mut Work,
+) -> Result<PointEval<N>, String> {
+    let n = opts.shoot.period;
+    let s = opts.shoot.samples_per_period;
+    let eps = opts.fd_step * (opts.to - opts.from).abs();
+    let sys = fam.at(p)?;
+    let (sp, sm) = (fam.at(p + eps)?, fam.at(p - eps)?);
+    let (main, (plus, minus)) = rayon::join(
+        || orbit::map_with_monodromy::<F::System, N, M>(&sys, y, n, s),
+        || {
+            rayon::join(
+                || orbit::map(&sp, y, n, 1),
+                || orbit::map(&sm, y, n, 1),
+            )
+        },
+    );
+    let (main, plus, minus) = (
+        main.map_err(solver_err)?,
+        plus.map_err(solver_err)?,
+        minus.map_err(solver_err)?,
+    );
+    *work += main.work;
+    *work += plus.work;
+    *work += minus.work;
+    let g_p = std::array::from_fn(|i| (plus.end[i] - minus.end[i]) / (2.0 * eps));
+    let g: [f64; N] = std::array::from_fn(|i| main.end[i] - y[i]);
+    let amplitude = orbit::weighted_amplitude(&sys, &main.samples);
+    let residual = orbit::weighted_norm(&sys.weights(), &g) / amplitude;
+    Ok(PointEval {
+        y: *y,
+        p,
+        map: main,
+        g_p,
+        residual,
+        amplitude,
+    })
+}
+
+/// The (N+1)×(N+1) scaled Jacobian [Ĝ_ŷ Ĝ_p̂; tᵀ] and the scaled residual Ĝ.
+fn bordered<const N: usize>(
+    e: &PointEval<N>,
+    sc: &Scale<N>,
+    t: &DVector<f64>,
+) -> (DMatrix<f64>, DVector<f64>) {
+    let phi = e.map.monodromy.unwrap_or_else(SMatrix::zeros);
+    let mut a = DMatrix::zeros(N + 1, N + 1);
+    for i in 0..N {
+        for j in 0..N {
+            let d = if i == j { 1.0 } else { 0.0 };
+            a[(i, j)] = sc.w[i] * (phi[(i, j)] - d) / sc.w[j];
+        }
+        a[(i, N)] = sc.w[i] * e.g_p[i] * sc.lp / sc.ly;
+    }
+    for j in 0..=N {
+        a[(N, j)] = t[j];
+    }
+    let g = DVector::from_fn(N + 1, |i, _| {
+        if i < N {
+            sc.w[i] * (e.map.end[i] - e.y[i]) / sc.ly
+        } else {
+            0.0
+        }
+    });
+    (a, g)
+}
+
+/// The unit tangent at a converged evaluation, oriented along `prev`.
+fn tangent<const N: usize>(e: &PointEval<N>, sc: &Scale<N>, prev: &DVector<f64>) -> Option<DVector<f64>> {
+    let (a, _) = bordered(e, sc, prev);
+    let mut rhs = DVector::zeros(N + 1);
+    rhs[N] = 1.0;
+    let t = a.lu().solve(&rhs)?;
+    let norm = t.norm();
+    if !(norm.is_finite() && norm > 0.0) {
+        return None;
+    }
+    let t = t / norm;
+    Some(if t.dot(prev) < 0.0 { -t } else { t })
+}
+
+/// Corrector from the prediction `z_pred` with the hyperplane normal `t`.
+fn correct<F: Family<N>, const N: usize, const M: usize>(
+    fam: &F,
+    z_pred: &DVector<f64>,
+    t: &DVector<f64>,
+    sc: &Scale<N>,
+    opts: &ContOptions,
+    work: &mut Work,
+) -> Result<(PointEval<N>, u32), String> {
+    let mut z = z_pred.clone();
+    for it in 0..=opts.max_corrector {
+        let (y, p) = sc.from_hat(&z);
+        let e = evaluate::<F, N, M>(fam, &y, p, opts, work)?;
+        if e.residual <= opts.shoot.tol {
+            return Ok((e, it));
+        }
+        if it == opts.max_corrector {
+            break;
+        }
+        let (a, mut g) = bordered(&e, sc, t);
+        g[N] = t.dot(&(&z - z_pred));
+        let Some(dz) = a.lu().solve(&(-g)) else {
+            return Err("singular corrector matrix".into());
+        };
+        if !dz.iter().all(|v| v.is_finite()) {
+            return Err("non-finite corrector step".into());
+        }
+        z += dz;
+    }
+    Err("corrector did not converge".into())
+}
+
+/// det(Φ + I) sign: the product of (1 + μ) over the multipliers, real.
+fn pd_test(mu: &[Complex<f64>]) -> f64 {
+    mu.iter()
+        .fold(Complex::new(1.0, 0.0), |acc, m| acc * (m + 1.0))
+        .re
+}
+
+fn is_complex(m: &Complex<f64>) -> bool {
+    m.im.abs() > 1e-9 * m.norm().max(1e-300)
+}
+
+/// Non-real multipliers outside the unit circle.
+fn ns_count(mu: &[Complex<f64>]) -> usize {
+    mu.iter().filter(|m| is_complex(m) && m.norm() > 1.0).count()
+}
+
+/// |μ| − 1 of the non-real multiplier nearest the unit circle (∞ if none).
+fn ns_test(mu: &[Complex<f64>]) -> f64 {
+    mu.iter()
+        .filter(|m| is_complex(m))
+        .map(|m| m.norm() - 1.0)
+        .fold(f64::INFINITY, |a, b| if b.abs() < a.abs() { b } else { a })
+}
+
+fn point_from<S: ForcedSystem<N>, const N: usize>(
+    fam_sys: &S,
+    e: &PointEval<N>,
+    opts: &ContOptions,
+    iterations: u32,
+) -> Orbit<N> {
+    let monodromy = e.map.monodromy.unwrap_or_else(SMatrix::zeros);
+    let mu = orbit::multipliers(&monodromy);
+    let max_abs = mu.first().map_or(0.0, |m| m.norm());
+    let duration = opts.shoot.period as f64 * TAU / fam_sys.omega();
+    let (amplitude, rms) = orbit::amplitude_rms(fam_sys, &e.map.samples, duration);
+    Orbit {
+        converged: true,
+        period: opts.shoot.period,
+        iterations,
+        residual: e.residual,
+        state: e.y,
+        monodromy,
+        multipliers: mu,
+        max_abs_multiplier: max_abs,
+        stable: max_abs < 1.0,
+        amplitude,
+        rms,
+        work: Work::default(),
+        transient_periods: 0,
+    }
+}
+
+/// A converged point with what the test functions need.
+struct Node<const N: usize> {
+    e: PointEval<N>,
+    orbit: Orbit<N>,
+    t: DVector<f64>,
+    z: DVector<f64>,
+}
+
+fn node<F: Family<N>, const N: usize>(
+    fam: &F,
+    e: PointEval<N>,
+    sc: &Scale<N>,
+    prev_t: &DVector<f64>,
+    opts: &ContOptions,
+    iterations: u32,
+) -> Result<Node<N>, String> {
+    let t = tangent(&e, sc, prev_t).ok_or("no tangent (singular extended Jacobian)")?;
+    let sys = fam.at(e.p)?;
+    let orbit = point_from(&sys, &e, opts, iterations);
+    let z = sc.to_hat(&e.y, e.p);
+    Ok(Node { e, orbit, t, z })
+}
+
+/// Continues the branch through the orbit `start` at `opts.from` (state at phase 0, need not be
+/// converged: it is refined first), in the direction of `opts.to`. `M` must be N·(N+1).
+/// `progress` is called with each new point's parameter.
+pub fn continue_branch<F: Family<N>, const N: usize, const M: usize>(
+    fam: &F,
+    start: &[f64; N],
+    opts: &ContOptions,
+    progress: &(dyn Fn(f64) + Sync),
+) -> Result<Branch<N>, ContError> {
+    opts.check()?;
+    let mut work = Work::default();
+    let sys0 = fam.at(opts.from).map_err(ContError::Family)?;
+    let o0 = orbit::shoot::<F::System, N, M>(&sys0, start, &opts.shoot)?;
+    work += o0.work;
+    if !o0.converged {
+        return Err(ContError::NoStart {
+            param: opts.from,
+            iterations: o0.iterations,
+            residual: o0.residual,
+        });
+    }
+    let dir = (opts.to - opts.from).signum();
+    let mut sc = Scale {
+        w: sys0.weights(),
+        ly: 0.0,
+        lp: (opts.to - opts.from).abs(),
+    };
+    let e0 = evaluate::<F, N, M>(fam, &o0.state, opts.from, opts, &mut work)
+        .map_err(ContError::Family)?;
+    sc.ly = e0.amplitude;
+    let mut t_init = DVector::zeros(N + 1);
+    t_init[N] = dir;
+    let first = node(fam, e0, &sc, &t_init, opts, o0.iterations).map_err(ContError::Family)?;
+    let mut branch = Branch {
+        points: vec![BranchPoint {
+            param: opts.from,
+            arclength: 0.0,
+            orbit: first.orbit.clone(),
+            tangent: first.t.iter().copied().collect(),
+        }],
+        bifurcations: Vec::new(),
+        stop: String::new(),
+        work: Work::default(),
+    };
+    progress(opts.from);
+    let mut cur = first;
+    let mut h = opts.h0;
+    let mut s = 0.0;
+    let (lo, hi) = (opts.from.min(opts.to), opts.from.max(opts.to));
+    let stop = loop {
+        if branch.points.len() >= opts.max_points {
+            break format!("{} points reached", opts.max_points);
+        }
+        // The metric follows the largest amplitude seen: rescale the current node.
+        if cur.e.amplitude > sc.ly {
+            let ratio = sc.ly / cur.e.amplitude;
+            sc.ly = cur.e.amplitude;
+            for i in 0..N {
+                cur.t[i] *= ratio;
+            }
+            cur.t /= cur.t.norm();
+            cur.z = sc.to_hat(&cur.e.y, cur.e.p);
+        }
+        let z_pred = &cur.z + &cur.t * h;
+        let attempt = correct::<F, N, M>(fam, &z_pred, &cur.t, &sc, opts, &mut work)
+            .and_then(|(e, it)| node(fam, e, &sc, &cur.t, opts, it).map(|n| (n, it)));
+        let (next, iters) = match attempt {
+            Ok(v) => v,
+            Err(reason) => {
+                h *= 0.5;
+                if h < opts.h_min {
+                    break format!("step below {:e} at {} = {}: {reason}", opts.h_min, "p", cur.e.p);
+                }
+                continue;
+            }
+        };
+        // Reject steps that turn the tangent by more than ~35°: too coarse to see what happened.
+        if next.t.dot(&cur.t) < 0.8 && h > opts.h_min * 2.0 {
+            h *= 0.5;
+            continue;
+        }
+        let ds = (&next.z - &cur.z).norm();
+        if opts.detect {
+            locate_all::<F, N, M>(fam, &cur, &next, h, &sc, opts, &mut work, &mut branch);
+        }
+        s += ds;
+        branch.points.push(BranchPoint {
+            param: next.e.p,
+            arclength: s,
+            orbit: next.orbit.clone(),
+            tangent: next.t.iter().copied().collect(),
+        });
+        progress(next.e.p);
+        let p_next = next.e.p;
+        cur = next;
+        if iters <= 2 {
+            h = (h * 1.6).min(opts.h_max);
+        } else if iters >= 5 {
+            h = (h * 0.6).max(opts.h_min);
+        }
+        if p_next < lo || p_next > hi {
+            break "reached the end of the parameter range".to_string();
+        }
+    };
+    branch.stop = stop;
+    branch.work = work;
+    Ok(branch)
+}
+
+/// Detects sign changes of the test functions between `a` and `b` and locates each.
+#[allow(clippy::too_many_arguments)]
+fn locate_all<F: Family<N>, const N: usize, const M: usize>(
+    fam: &F,
+    a: &Node<N>,
+    b: &Node<N>,
+    h: f64,
+    sc: &Scale<N>,
+    opts: &ContOptions,
+    work: &mut Work,
+    branch: &mut Branch<N>,
+) {
+    let after = branch.points.len() - 1;
+    type Test<const N: usize> = fn(&Node<N>) -> f64;
+    let fold: Test<N> = |n| n.t[N];
+    let pd: Test<N> = |n| pd_test(&n.orbit.multipliers);
+    let ns: Test<N> = |n| ns_test(&n.orbit.multipliers);
+    let mut found = Vec::new();
+    if fold(a).signum() != fold(b).signum() {
+        found.push((BifurcationKind::Fold, fold));
+    }
+    if pd(a).signum() != pd(b).signum() {
+        found.push((BifurcationKind::PeriodDoubling, pd));
+    }
+    if ns_count(&a.orbit.multipliers) != ns_count(&b.orbit.multipliers)
+        && ns(a).is_finite()
+        && ns(b).is_finite()
+        && ns(a).signum() != ns(b).signum()
+    {
+        found.push((BifurcationKind::NeimarkSacker, ns));
+    }
+    for (kind, test) in found {
+        let mut bif = locate::<F, N, M>(fam, a, b, h, sc, opts, work, test);
+        bif.kind = kind;
+        bif.after_point = after;
+        if kind == BifurcationKind::PeriodDoubling {
+            bif.eigenvector = pd_eigenvector(&bif.orbit.monodromy);
+        }
+        branch.bifurcations.push(bif);
+    }
+}
+
+/// Illinois regula falsi on the arclength step from `a` for a zero of `test`.
+#[allow(clippy::too_many_arguments)]
+fn locate<F: Family<N>, const N: usize, const M: usize>(
+    fam: &F,
+    a: &Node<N>,
+    b: &Node<N>,
+    h: f64,
+    sc: &Scale<N>,
+    opts: &ContOptions,
+    work: &mut Work,
+    test: fn(&Node<N>) -> f64,
+) -> Bifurcation<N> {
+    let (mut ha, mut fa) = (0.0, test(a));
+    let (mut hb, mut fb) = (h, test(b));
+    let mut best: (f64, Orbit<N>) = if fa.abs() < fb.abs() {
+        (a.e.p, a.orbit.clone())
+    } else {
+        (b.e.p, b.orbit.clone())
+    };
+    let mut best_f = fa.abs().min(fb.abs());
+    let mut side = 0;
+    let mut located = false;
+    let tol_p = opts.locate_tol * b.e.p.abs().max(a.e.p.abs()).max(1e-300);
+    for _ in 0..60 {
+        if (hb - ha).abs() * sc.lp <= tol_p {
+            located = true;
+            break;
+        }
+        let hm = if fb != fa {
+            let x = hb - fb * (hb - ha) / (fb - fa);
+            if x > ha.min(hb) && x < ha.max(hb) {
+                x
+            } else {
+                0.5 * (ha + hb)
+            }
+        } else {
+            0.5 * (ha + hb)
+        };
+        let z_pred = &a.z + &a.t * hm;
+        let Ok((e, it)) = correct::<F, N, M>(fam, &z_pred, &a.t, sc, opts, work) else {
+            break;
+        };
+        let Ok(n) = node(fam, e, sc, &a.t, opts, it) else {
+            break;
+        };
+        let fm = test(&n);
+        if fm.abs() < best_f {
+            best_f = fm.abs();
+            best = (n.e.p, n.orbit.clone());
+        }
+        if fm == 0.0 {
+            located = true;
+            break;
+        }
+        if fm.signum() == fa.signum() {
+            ha = hm;
+            fa = fm;
+            if side == -1 {
+                fb *= 0.5;
+            }
+            side = -1;
+        } else {
+            hb = hm;
+            fb = fm;
+            if side == 1 {
+                fa *= 0.5;
+            }
+            side = 1;
+        }
+    }
+    Bifurcation {
+        kind: BifurcationKind::Fold,
+        param: best.0,
+        orbit: best.1,
+        located,
+        after_point: 0,
+        eigenvector: None,
+    }
+}
+
+/// The real eigenvector of Φ for the multiplier nearest −1, normalised to unit maximum norm.
+fn pd_eigenvector<const N: usize>(phi: &SMatrix<f64, N, N>) -> Option<[f64; N]> {
+    let mu = orbit::multipliers(phi);
+    let m = mu
+        .iter()
+        .filter(|m| !is_complex(m))
+        .min_by(|a, b| (a.re + 1.0).abs().total_cmp(&(b.re + 1.0).abs()))?;
+    // Null vector of Φ − μI by the SVD: the right singular vector of the smallest value.
+    let a = DMatrix::from_column_slice(N, N, phi.as_slice()) - DMatrix::identity(N, N) * m.re;
+    let svd = a.svd(false, true);
+    let v_t = svd.v_t?;
+    let (k, _) = svd
+        .singular_values
+        .iter()
+        .enumerate()
+        .min_by(|a, b| a.1.total_cmp(b.1))?;
+    let v: [f64; N] = std::array::from_fn(|i| v_t[(k, i)]);
+    let big = v.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    (big > 0.0).then(|| v.map(|x| x / big))
+}
+
+/// Branch switching at a period doubling: the period-2n orbit near `bif`, from its state moved
+/// by ±`size` (then 4 and 16 times that) along the critical eigenvector (in the weighted norm, relative to the orbit's
+/// weighted amplitude) at p = bif.param ± `dp`. Returns the first period-2n orbit found that
+/// differs from the period-n orbit by more than `size`/10, with its parameter value.
+pub fn switch_period_doubling<F: Family<N>, const N: usize, const M: usize>(
+    fam: &F,
+    bif: &Bifurcation<N>,
+    opts: &ShootOptions,
+    size: f64,
+    dp: f64,
+) -> Option<(f64, Orbit<N>)> {
+    let v = bif.eigenvector?;
+    let mut o2 = *opts;
+    o2.period = opts.period * 2;
+    for dp_s in [dp, -dp] {
+        let p = bif.param + dp_s;
+        let Ok(sys) = fam.at(p) else { continue };
+        let w = sys.weights();
+        let amp = orbit::weighted_norm(&w, &std::array::from_fn(|i| {
+            bif.orbit.amplitude[i].max((bif.orbit.state[i] - sys.reference()[i]).abs())
+        }));
+        let vn = orbit::weighted_norm(&w, &v);
+        for (k, sign) in [(1.0, 1.0), (1.0, -1.0), (4.0, 1.0), (4.0, -1.0), (16.0, 1.0), (16.0, -1.0)] {
+            let size = size * k;
+            let y: [f64; N] =
+                std::array::from_fn(|i| bif.orbit.state[i] + sign * size * amp / vn * v[i]);
+            let Ok(o) = orbit::refine::<F::System, N, M>(&sys, &y, &o2) else {
+                continue;
+            };
+            if !o.converged {
+                continue;
+            }
+            // A genuine period-2n orbit: its state after n periods differs from its start.
+            let Ok(half) = orbit::map(&sys, &o.state, opts.period, 1) else {
+                continue;
+            };
+            let d: [f64; N] = std::array::from_fn(|i| half.end[i] - o.state[i]);
+            if orbit::weighted_norm(&w, &d) > 0.1 * size / k * amp {
+                return Some((p, o));
+            }
+        }
+    }
+    None
+}
+
+/// The ball screw with one parameter (any real MODEL.md parameter, by its contract name) varied
+/// from a base parameter set. `exc_omega` and `exc_F0` change the excitation of one prebuilt
+/// model; any other parameter rebuilds the model (statics and modes) at each value.
+#[derive(Clone, Debug)]
+pub struct BallScrewFamily {
+    base: crate::model::Params,
+    param: String,
+    model: crate::model::Model,
+}
+
+impl BallScrewFamily {
+    /// A family through `base`, varying `param`.
+    pub fn new(base: crate::model::Params, param: &str) -> Result<Self, String> {
+        match super::setter::kind(param) {
+            Some(super::setter::Kind::Real) => {}
+            Some(_) => return Err(format!("parameter `{param}` is not real")),
+            None => return Err(format!("unknown parameter `{param}` (see MODEL.md for the names)")),
+        }
+        let model = crate::model::Model::new(base.clone()).map_err(|e| e.to_string())?;
+        Ok(BallScrewFamily {
+            base,
+            param: param.to_string(),
+            model,
+        })
+    }
+}
+
+impl Family<{ crate::model::N_STATE }> for BallScrewFamily {
+    type System = orbit::BallScrew;
+    fn at(&self, p: f64) -> Result<orbit::BallScrew, String> {
+        let b = &self.base;
+        let model = match self.param.as_str() {
+            "exc_omega" | "exc_F0" => {
+                let mut m = self.model.clone();
+                let (f0, w) = if self.param == "exc_omega" {
+                    (b.exc_F0, p)
+                } else {
+                    (p, b.exc_omega)
+                };
+                m.set_excitation(f0, w).map_err(|e| e.to_string())?;
+                m
+            }
+            _ => {
+                let mut q = b.clone();
+                super::setter::set_value(&mut q, &self.param, p).map_err(|e| e.to_string())?;
+                crate::model::Model::new(q).map_err(|e| e.to_string())?
+            }
+        };
+        if !(model.params().exc_omega > 0.0) {
+            return Err(format!("exc_omega = {} must be > 0", model.params().exc_omega));
+        }
+        Ok(orbit::BallScrew::new(model))
+    }
+}

@@ -1,0 +1,423 @@
+//! Periodic orbits: shooting, Floquet multipliers and continuation on small forced systems with
+//! known answers (damped linear oscillator, Duffing) and on the ball screw against brute force.
+
+use ballscrew::analysis::orbit::{self, BallScrew, ForcedSystem, ShootOptions, BALLSCREW_AUG};
+use ballscrew::analysis::poincare::{self, RunSpec};
+use ballscrew::model::{Applied, Model, Params, N_STATE};
+use ballscrew::simulation::Simulation;
+use nalgebra::{Complex, Matrix2};
+use std::f64::consts::TAU;
+
+/// x'' + c·x' + k·x + beta·x³ = F·cos(ω t).
+#[derive(Clone, Copy, Debug)]
+struct Duffing {
+    c: f64,
+    k: f64,
+    beta: f64,
+    f: f64,
+    omega: f64,
+}
+
+impl ForcedSystem<2> for Duffing {
+    fn omega(&self) -> f64 {
+        self.omega
+    }
+    fn rhs(&self, t: f64, y: &[f64; 2], dy: &mut [f64; 2]) {
+        dy[0] = y[1];
+        dy[1] = self.f * (self.omega * t).cos()
+            - self.c * y[1]
+            - self.k * y[0]
+            - self.beta * y[0] * y[0] * y[0];
+    }
+    fn jacobian(&self, _t: f64, y: &[f64; 2]) -> [[f64; 2]; 2] {
+        [
+            [0.0, 1.0],
+            [-self.k - 3.0 * self.beta * y[0] * y[0], -self.c],
+        ]
+    }
+    fn tolerances(&self) -> ([f64; 2], f64) {
+        ([1e-12; 2], 1e-10)
+    }
+    fn weights(&self) -> [f64; 2] {
+        [1.0, 1.0 / self.omega]
+    }
+    fn reference(&self) -> [f64; 2] {
+        [0.0; 2]
+    }
+}
+
+fn shoot_duffing(d: &Duffing, start: [f64; 2], opts: &ShootOptions) -> orbit::Orbit<2> {
+    orbit::shoot::<_, 2, 6>(d, &start, opts).unwrap()
+}
+
+#[test]
+fn damped_linear_multipliers_are_exp_lambda_t_and_amplitude_is_the_frf() {
+    let (omega0, zeta) = (2.0_f64, 0.05);
+    let d = Duffing {
+        c: 2.0 * zeta * omega0,
+        k: omega0 * omega0,
+        beta: 0.0,
+        f: 0.7,
+        omega: 1.3,
+    };
+    let o = shoot_duffing(&d, [0.0, 0.0], &ShootOptions::default());
+    assert!(o.converged && o.residual < 1e-9, "{o:?}");
+    // A linear map: Newton is exact in one step.
+    assert!(o.iterations <= 2, "{} iterations", o.iterations);
+    let period = TAU / d.omega;
+    let wd = omega0 * (1.0 - zeta * zeta).sqrt();
+    let lambda = Complex::new(-zeta * omega0, wd);
+    let expected = (lambda * period).exp();
+    for mu in &o.multipliers {
+        let err = (mu - expected).norm().min((mu - expected.conj()).norm());
+        assert!(err < 1e-8 * expected.norm(), "{mu} vs {expected}");
+    }
+    assert!(o.stable);
+    let amp = d.f / ((omega0 * omega0 - d.omega * d.omega).powi(2) + (d.c * d.omega).powi(2)).sqrt();
+    assert!(
+        (o.amplitude[0] - amp).abs() < 1e-6 * amp,
+        "{} vs {amp}",
+        o.amplitude[0]
+    );
+    assert!((o.rms[0] - amp / 2f64.sqrt()).abs() < 1e-6 * amp);
+    // The monodromy is exp(A·T): compare entries.
+    let a = Matrix2::new(0.0, 1.0, -d.k, -d.c);
+    let expm = (a * period).exp();
+    for i in 0..2 {
+        for j in 0..2 {
+            assert!((o.monodromy[(i, j)] - expm[(i, j)]).abs() < 1e-8, "{i}{j}");
+        }
+    }
+}
+
+#[test]
+fn ballscrew_jacobian_matches_central_differences_of_rhs() {
+    let model = Model::new(Params {
+        exc_F0: 3000.0,
+        exc_omega: 2000.0,
+        deflection_angle: 0.002,
+        ..Params::default()
+    })
+    .unwrap();
+    let sys = BallScrew::new(model.clone());
+    let mut y = sys.equilibrium();
+    // A state with some balls unloaded and all coordinates moved.
+    let dq = [4e-6, -3e-6, 6e-6, 2e-4, -1.5e-4, 0.01, -0.02, 0.03, 0.5, -0.4];
+    for i in 0..N_STATE {
+        y[i] += dq[i];
+    }
+    let t = 0.3e-3;
+    let jac = sys.jacobian(t, &y);
+    let mut cols = vec![0.0; N_STATE * N_STATE];
+    for c in 0..N_STATE {
+        cols[c * N_STATE + c] = 1.0;
+    }
+    let mut dcols = vec![0.0; N_STATE * N_STATE];
+    sys.variational(t, &y, &cols, &mut dcols);
+    let applied = |t: f64| Applied {
+        inputs: [0.0; 5],
+        phase: model.params().exc_omega * t,
+    };
+    let mut worst = 0.0_f64;
+    for j in 0..N_STATE {
+        let h = if j < 3 { 1e-9 } else if j < 5 { 1e-8 } else { 1e-5 };
+        let (mut yp, mut ym) = (y, y);
+        yp[j] += h;
+        ym[j] -= h;
+        let (mut fp, mut fm) = ([0.0; N_STATE], [0.0; N_STATE]);
+        model.rhs(&yp, &applied(t), &mut fp);
+        model.rhs(&ym, &applied(t), &mut fm);
+        for i in 0..N_STATE {
+            let fd = (fp[i] - fm[i]) / (2.0 * h);
+            let scale = jac[i].iter().fold(1e-3_f64, |m, v| m.max(v.abs()));
+            worst = worst.max((fd - jac[i][j]).abs() / scale);
+            assert_eq!(jac[i][j], dcols[j * N_STATE + i], "structured variational {i},{j}");
+        }
+    }
+    assert!(worst < 1e-6, "largest relative difference {worst:e}");
+}
+
+fn ballscrew_model(f0: f64, omega: f64, extra: &[(&str, f64)]) -> Model {
+    let mut p = Params {
+        exc_F0: f0,
+        exc_omega: omega,
+        ..Params::default()
+    };
+    for (n, v) in extra {
+        ballscrew::analysis::setter::set_value(&mut p, n, *v).unwrap();
+    }
+    Model::new(p).unwrap()
+}
+
+#[test]
+fn ballscrew_orbit_equals_the_settled_poincare_point() {
+    // Both at rel_tol 1e-10: at the default 1e-8 the brute-force Poincaré points themselves
+    // scatter by ~3e-6 of the amplitude from period to period (step-size history).
+    for (f0, omega) in [(3000.0, 3000.0), (6000.0, 8000.0), (2000.0, 11000.0)] {
+        let model = ballscrew_model(f0, omega, &[("rel_tol", 1e-10)]);
+        let sys = BallScrew::new(model.clone());
+        let o = orbit::shoot_ballscrew(&sys, &sys.equilibrium(), &ShootOptions::default()).unwrap();
+        assert!(o.converged, "F0 {f0} ω {omega}: {o:?}");
+        let _ = BALLSCREW_AUG;
+        assert!(o.stable, "F0 {f0} ω {omega}: max |μ| {}", o.max_abs_multiplier);
+        // Brute force: a long transient from the equilibrium at phase 0.
+        let mut sim = Simulation::new(model.clone(), 0.0);
+        let spec = RunSpec {
+            transient_periods: 3000,
+            periods: 3,
+            ..RunSpec::default()
+        };
+        // Settled: long enough for the slowest transient (max |μ| per period) to decay by 1e-9.
+        let settle = (1e-9_f64.ln() / o.max_abs_multiplier.ln()).ceil() as u64;
+        let spec = RunSpec {
+            transient_periods: settle.max(1000),
+            ..spec
+        };
+        let traj = poincare::run(&mut sim, &spec).unwrap();
+        let p = traj.poincare.last().unwrap();
+        let w = sys.weights();
+        let amp = orbit::weighted_amplitude(&sys, &[o.state]).max(
+            (0..5).fold(0.0_f64, |m, i| m.max(w[i] * o.amplitude[i])),
+        );
+        let diff: [f64; N_STATE] = std::array::from_fn(|i| p[i] - o.state[i]);
+        let rel = orbit::weighted_norm(&w, &diff) / amp;
+        assert!(rel < 1e-6, "F0 {f0} ω {omega}: orbit vs Poincaré {rel:e}");
+    }
+}
+
+#[test]
+fn ballscrew_linear_limit_matches_the_linearised_frf() {
+    // A small force about the equilibrium: the amplitude of every coordinate is |H(ω)·f|.
+    // At F0 = 0.5 N the difference at the rocking resonance is still 2.8e-3 (the contact's
+    // quadratic term); it falls in proportion to F0.
+    let f0 = 0.02;
+    for omega in [800.0, 1262.0, 6000.0, 9934.0] {
+        let model = ballscrew_model(f0, omega, &[("abs_tol", 1e-17), ("rel_tol", 1e-10)]);
+        let sys = BallScrew::new(model.clone());
+        let o = orbit::shoot_ballscrew(&sys, &sys.equilibrium(), &ShootOptions::default()).unwrap();
+        assert!(o.converged && o.stable, "ω {omega}: {o:?}");
+        let p = model.params();
+        let d = model.derived();
+        let k = model.jacobian(&d.q_eq);
+        let mass = [p.m, p.m, p.m, p.I_x, p.I_y];
+        let damp = [d.c_r, d.c_r, d.c_a, d.c_phi_x, d.c_phi_y];
+        let dyn_stiff = nalgebra::Matrix5::<Complex<f64>>::from_fn(|i, j| {
+            let mut v = Complex::new(k[(i, j)], 0.0);
+            if i == j {
+                v += Complex::new(-omega * omega * mass[i], omega * damp[i]);
+            }
+            v
+        });
+        let f = nalgebra::Vector5::<Complex<f64>>::from_fn(|i, _| {
+            Complex::new(if i < 3 { f0 } else { f0 * p.exc_arm }, 0.0)
+        });
+        let x = dyn_stiff.lu().solve(&f).unwrap();
+        for i in 0..5 {
+            let lin = x[i].norm();
+            let rel = (o.amplitude[i] - lin).abs() / lin;
+            assert!(rel < 1e-3, "ω {omega} coord {i}: {} vs {lin} ({rel:e})", o.amplitude[i]);
+            let rms_rel = (o.rms[i] - lin / 2f64.sqrt()).abs() / lin;
+            assert!(rms_rel < 1e-3, "ω {omega} coord {i}: rms {rms_rel:e}");
+        }
+    }
+}
+
+use ballscrew::analysis::continuation::{self, BifurcationKind, ContOptions, Family};
+
+#[derive(Clone, Copy)]
+enum Knob {
+    Omega,
+    Force,
+}
+
+struct DuffingFamily(Duffing, Knob);
+
+impl Family<2> for DuffingFamily {
+    type System = Duffing;
+    fn at(&self, p: f64) -> Result<Duffing, String> {
+        let mut d = self.0;
+        match self.1 {
+            Knob::Omega => d.omega = p,
+            Knob::Force => d.f = p,
+        }
+        Ok(d)
+    }
+}
+
+/// Independent brute force: classical RK4 with 400 fixed steps per forcing period.
+fn rk4_periods(d: &Duffing, y: [f64; 2], periods: usize) -> ([f64; 2], f64) {
+    let n = 400;
+    let h = TAU / d.omega / n as f64;
+    let f = |t: f64, y: [f64; 2]| {
+        [
+            y[1],
+            d.f * (d.omega * t).cos() - d.c * y[1] - d.k * y[0] - d.beta * y[0].powi(3),
+        ]
+    };
+    let mut y = y;
+    let mut amp = 0.0_f64;
+    for p in 0..periods {
+        for s in 0..n {
+            let t = (s as f64) * h; // phase restarts every period: t = 0 at each period start
+            let k1 = f(t, y);
+            let k2 = f(t + 0.5 * h, [y[0] + 0.5 * h * k1[0], y[1] + 0.5 * h * k1[1]]);
+            let k3 = f(t + 0.5 * h, [y[0] + 0.5 * h * k2[0], y[1] + 0.5 * h * k2[1]]);
+            let k4 = f(t + h, [y[0] + h * k3[0], y[1] + h * k3[1]]);
+            for i in 0..2 {
+                y[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+            }
+            if p + 1 == periods {
+                amp = amp.max(y[0].abs());
+            }
+        }
+    }
+    (y, amp)
+}
+
+/// The jump frequency by bisection: the largest (increasing = true) or smallest ω at which the
+/// response started on the branch at `lo` stays on it; the state is carried to each new `lo`.
+fn brute_force_jump(base: &Duffing, mut lo: f64, mut hi: f64, start: [f64; 2], threshold: f64) -> f64 {
+    let mut state = start;
+    let on_branch = |a: f64, up: bool| if up { a > threshold } else { a < threshold };
+    let up = hi > lo;
+    for _ in 0..22 {
+        let mid = 0.5 * (lo + hi);
+        let d = Duffing { omega: mid, ..*base };
+        let (y, amp) = rk4_periods(&d, state, 3000);
+        if on_branch(amp, up) {
+            lo = mid;
+            state = y;
+        } else {
+            hi = mid;
+        }
+    }
+    0.5 * (lo + hi)
+}
+
+#[test]
+fn duffing_folds_located_to_1e_4_against_brute_force() {
+    let base = Duffing {
+        c: 0.1,
+        k: 1.0,
+        beta: 1.0,
+        f: 0.3,
+        omega: 0.5,
+    };
+    let fam = DuffingFamily(base, Knob::Omega);
+    let opts = ContOptions {
+        from: 0.5,
+        to: 3.5,
+        ..ContOptions::default()
+    };
+    let branch = continuation::continue_branch::<_, 2, 6>(&fam, &[0.0, 0.0], &opts, &|_| {}).unwrap();
+    let folds: Vec<_> = branch
+        .bifurcations
+        .iter()
+        .filter(|b| b.kind == BifurcationKind::Fold)
+        .collect();
+    assert_eq!(folds.len(), 2, "{:?}", branch.bifurcations.iter().map(|b| (b.kind, b.param)).collect::<Vec<_>>());
+    assert!(folds.iter().all(|f| f.located));
+    let (w_up, w_low) = (folds[0].param, folds[1].param);
+    assert!(w_up > w_low, "hardening: upper fold first, at the larger ω");
+    // Unstable between the folds, stable outside; amplitudes of the upper and lower branches
+    // bracket the threshold used by the brute force.
+    for p in &branch.points {
+        let between = p.arclength > 0.0
+            && branch.points.iter().position(|q| std::ptr::eq(q, p)).unwrap() > folds[0].after_point
+            && branch.points.iter().position(|q| std::ptr::eq(q, p)).unwrap() <= folds[1].after_point;
+        assert_eq!(p.orbit.stable, !between, "ω {} stable {}", p.param, p.orbit.stable);
+    }
+    let a_high = folds[0].orbit.amplitude[0];
+    let a_low = folds[1].orbit.amplitude[0];
+    let threshold = 0.5 * (a_high + a_low);
+    // For the jump up at the lower fold: halfway to the upper branch at the same ω.
+    let a_up_at_low = branch.points[..=folds[0].after_point]
+        .iter()
+        .min_by(|a, b| (a.param - w_low).abs().total_cmp(&(b.param - w_low).abs()))
+        .unwrap()
+        .orbit
+        .amplitude[0];
+    let threshold_low = 0.5 * (a_low + a_up_at_low);
+    // Brute force up from ω = 1 (one orbit there) to just below the upper fold.
+    let mut y = [0.0, 0.0];
+    let mut w = 1.0;
+    while w < w_up - 0.02 {
+        y = rk4_periods(&Duffing { omega: w, ..base }, y, 200).0;
+        w += 0.01;
+    }
+    let (y, a) = rk4_periods(&Duffing { omega: w, ..base }, y, 1000);
+    assert!(a > threshold, "brute force reached ω {w} on the upper branch ({a})");
+    let bf_up = brute_force_jump(&base, w, w_up + 0.02, y, threshold);
+    // Brute force down from ω = 3.5 to just above the lower fold.
+    let mut y = [0.0, 0.0];
+    let mut w = 3.5;
+    while w > w_low + 0.02 {
+        y = rk4_periods(&Duffing { omega: w, ..base }, y, 200).0;
+        w -= 0.01;
+    }
+    let (y, a) = rk4_periods(&Duffing { omega: w, ..base }, y, 1000);
+    assert!(a < threshold_low, "brute force reached ω {w} on the lower branch ({a})");
+    let bf_low = brute_force_jump(&base, w, w_low - 0.02, y, threshold_low);
+    eprintln!("folds: continuation {w_up} {w_low}, brute force {bf_up} {bf_low}");
+    assert!((bf_up - w_up).abs() < 1e-4 * w_up, "upper fold {w_up} vs {bf_up}");
+    assert!((bf_low - w_low).abs() < 1e-4 * w_low, "lower fold {w_low} vs {bf_low}");
+}
+
+#[test]
+fn twin_well_duffing_period_doubling_is_located_and_confirmed_by_brute_force() {
+    // x'' + 0.3 x' − x + x³ = γ cos(1.2 t): period-1 at γ = 0.20 and period-2 at γ = 0.28
+    // (Guckenheimer & Holmes' parameter set, as listed e.g. in Wikipedia's "Duffing equation").
+    let base = Duffing {
+        c: 0.3,
+        k: -1.0,
+        beta: 1.0,
+        f: 0.20,
+        omega: 1.2,
+    };
+    let fam = DuffingFamily(base, Knob::Force);
+    let opts = ContOptions {
+        from: 0.20,
+        to: 0.28,
+        shoot: ShootOptions {
+            transient_periods: 200,
+            ..ShootOptions::default()
+        },
+        ..ContOptions::default()
+    };
+    let branch = continuation::continue_branch::<_, 2, 6>(&fam, &[1.0, 0.0], &opts, &|_| {}).unwrap();
+    let pd: Vec<_> = branch
+        .bifurcations
+        .iter()
+        .filter(|b| b.kind == BifurcationKind::PeriodDoubling)
+        .collect();
+    assert!(!pd.is_empty(), "{:?}", branch.bifurcations.iter().map(|b| (b.kind, b.param)).collect::<Vec<_>>());
+    let g = pd[0].param;
+    assert!(pd[0].located && g > 0.20 && g < 0.28, "PD at {g}");
+    let mu_pd = pd[0]
+        .orbit
+        .multipliers
+        .iter()
+        .map(|m| (m + 1.0).norm())
+        .fold(f64::INFINITY, f64::min);
+    assert!(mu_pd < 1e-4, "a multiplier at −1: distance {mu_pd}");
+    // Brute force on each side, from the orbit found at the PD point.
+    let poincare = |gamma: f64| {
+        let d = Duffing { f: gamma, ..base };
+        let mut y = rk4_periods(&d, pd[0].orbit.state, 4000).0;
+        let mut pts = Vec::new();
+        for _ in 0..4 {
+            y = rk4_periods(&d, y, 1).0;
+            pts.push(y);
+        }
+        let dist = |a: [f64; 2], b: [f64; 2]| (a[0] - b[0]).hypot(a[1] - b[1]);
+        (dist(pts[0], pts[1]), dist(pts[0], pts[2]))
+    };
+    let (d1, _) = poincare(g * (1.0 - 5e-3));
+    assert!(d1 < 1e-6, "period-1 below the PD point: {d1}");
+    let (d1, d2) = poincare(g * (1.0 + 5e-3));
+    assert!(d1 > 1e-3 && d2 < 1e-6, "period-2 above the PD point: {d1} {d2}");
+    // Branch switching: a genuine period-2 orbit above the PD point.
+    let (p2, o2) = continuation::switch_period_doubling::<_, 2, 6>(&fam, pd[0], &opts.shoot, 1e-2, 1e-2 * g)
+        .expect("period-2 orbit");
+    assert!(o2.converged && o2.period == 2 && p2 > g);
+}
