@@ -153,7 +153,7 @@ fn ballscrew_model(f0: f64, omega: f64, extra: &[(&str, f64)]) -> Model {
 fn ballscrew_orbit_equals_the_settled_poincare_point() {
     // Both at rel_tol 1e-10: at the default 1e-8 the brute-force Poincaré points themselves
     // scatter by ~3e-6 of the amplitude from period to period (step-size history).
-    for (f0, omega) in [(3000.0, 3000.0), (6000.0, 8000.0), (2000.0, 11000.0)] {
+    for (f0, omega) in [(3000.0, 3000.0), (6000.0, 8000.0), (1500.0, 5000.0)] {
         let model = ballscrew_model(f0, omega, &[("rel_tol", 1e-10)]);
         let sys = BallScrew::new(model.clone());
         let o = orbit::shoot_ballscrew(&sys, &sys.equilibrium(), &ShootOptions::default()).unwrap();
@@ -212,12 +212,30 @@ fn ballscrew_linear_limit_matches_the_linearised_frf() {
             Complex::new(if i < 3 { f0 } else { f0 * p.exc_arm }, 0.0)
         });
         let x = dyn_stiff.lu().solve(&f).unwrap();
+        // First harmonic of every coordinate (nonlinear corrections to it are O(F0²)) and the
+        // amplitude max |q − q_eq| of the dominant coordinates (the contact's quadratic term
+        // adds a mean shift and a second harmonic O(F0), relatively large in coordinates that
+        // are only weakly excited).
+        let s = 256;
+        let samples = orbit::map(&sys, &o.state, 1, s).unwrap().samples;
+        let w = sys.weights();
+        let biggest = (0..5).fold(0.0_f64, |m, i| m.max(w[i] * x[i].norm()));
         for i in 0..5 {
             let lin = x[i].norm();
-            let rel = (o.amplitude[i] - lin).abs() / lin;
-            assert!(rel < 1e-3, "ω {omega} coord {i}: {} vs {lin} ({rel:e})", o.amplitude[i]);
-            let rms_rel = (o.rms[i] - lin / 2f64.sqrt()).abs() / lin;
-            assert!(rms_rel < 1e-3, "ω {omega} coord {i}: rms {rms_rel:e}");
+            let c: Complex<f64> = samples
+                .iter()
+                .enumerate()
+                .map(|(k, y)| y[i] * Complex::from_polar(1.0, -TAU * (k + 1) as f64 / s as f64))
+                .sum();
+            let h1 = 2.0 * c.norm() / s as f64;
+            let rel = (h1 - lin).abs() / lin;
+            assert!(rel < 1e-4, "ω {omega} coord {i}: first harmonic {h1} vs {lin} ({rel:e})");
+            if w[i] * lin > 0.1 * biggest {
+                let rel = (o.amplitude[i] - lin).abs() / lin;
+                assert!(rel < 1e-3, "ω {omega} coord {i}: {} vs {lin} ({rel:e})", o.amplitude[i]);
+                let rms_rel = (o.rms[i] - lin / 2f64.sqrt()).abs() / lin;
+                assert!(rms_rel < 1e-3, "ω {omega} coord {i}: rms {rms_rel:e}");
+            }
         }
     }
 }
