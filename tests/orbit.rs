@@ -73,7 +73,8 @@ fn damped_linear_multipliers_are_exp_lambda_t_and_amplitude_is_the_frf() {
         assert!(err < 1e-8 * expected.norm(), "{mu} vs {expected}");
     }
     assert!(o.stable);
-    let amp = d.f / ((omega0 * omega0 - d.omega * d.omega).powi(2) + (d.c * d.omega).powi(2)).sqrt();
+    let amp =
+        d.f / ((omega0 * omega0 - d.omega * d.omega).powi(2) + (d.c * d.omega).powi(2)).sqrt();
     assert!(
         (o.amplitude[0] - amp).abs() < 1e-6 * amp,
         "{} vs {amp}",
@@ -102,7 +103,9 @@ fn ballscrew_jacobian_matches_central_differences_of_rhs() {
     let sys = BallScrew::new(model.clone());
     let mut y = sys.equilibrium();
     // A state with some balls unloaded and all coordinates moved.
-    let dq = [4e-6, -3e-6, 6e-6, 2e-4, -1.5e-4, 0.01, -0.02, 0.03, 0.5, -0.4];
+    let dq = [
+        4e-6, -3e-6, 6e-6, 2e-4, -1.5e-4, 0.01, -0.02, 0.03, 0.5, -0.4,
+    ];
     for i in 0..N_STATE {
         y[i] += dq[i];
     }
@@ -120,7 +123,13 @@ fn ballscrew_jacobian_matches_central_differences_of_rhs() {
     };
     let mut worst = 0.0_f64;
     for j in 0..N_STATE {
-        let h = if j < 3 { 1e-9 } else if j < 5 { 1e-8 } else { 1e-5 };
+        let h = if j < 3 {
+            1e-9
+        } else if j < 5 {
+            1e-8
+        } else {
+            1e-5
+        };
         let (mut yp, mut ym) = (y, y);
         yp[j] += h;
         ym[j] -= h;
@@ -131,7 +140,11 @@ fn ballscrew_jacobian_matches_central_differences_of_rhs() {
             let fd = (fp[i] - fm[i]) / (2.0 * h);
             let scale = jac[i].iter().fold(1e-3_f64, |m, v| m.max(v.abs()));
             worst = worst.max((fd - jac[i][j]).abs() / scale);
-            assert_eq!(jac[i][j], dcols[j * N_STATE + i], "structured variational {i},{j}");
+            assert_eq!(
+                jac[i][j],
+                dcols[j * N_STATE + i],
+                "structured variational {i},{j}"
+            );
         }
     }
     assert!(worst < 1e-6, "largest relative difference {worst:e}");
@@ -159,7 +172,11 @@ fn ballscrew_orbit_equals_the_settled_poincare_point() {
         let o = orbit::shoot_ballscrew(&sys, &sys.equilibrium(), &ShootOptions::default()).unwrap();
         assert!(o.converged, "F0 {f0} ω {omega}: {o:?}");
         let _ = BALLSCREW_AUG;
-        assert!(o.stable, "F0 {f0} ω {omega}: max |μ| {}", o.max_abs_multiplier);
+        assert!(
+            o.stable,
+            "F0 {f0} ω {omega}: max |μ| {}",
+            o.max_abs_multiplier
+        );
         // Brute force: a long transient from the equilibrium at phase 0.
         let mut sim = Simulation::new(model.clone(), 0.0);
         let spec = RunSpec {
@@ -176,9 +193,8 @@ fn ballscrew_orbit_equals_the_settled_poincare_point() {
         let traj = poincare::run(&mut sim, &spec).unwrap();
         let p = traj.poincare.last().unwrap();
         let w = sys.weights();
-        let amp = orbit::weighted_amplitude(&sys, &[o.state]).max(
-            (0..5).fold(0.0_f64, |m, i| m.max(w[i] * o.amplitude[i])),
-        );
+        let amp = orbit::weighted_amplitude(&sys, &[o.state])
+            .max((0..5).fold(0.0_f64, |m, i| m.max(w[i] * o.amplitude[i])));
         let diff: [f64; N_STATE] = std::array::from_fn(|i| p[i] - o.state[i]);
         let rel = orbit::weighted_norm(&w, &diff) / amp;
         assert!(rel < 1e-6, "F0 {f0} ω {omega}: orbit vs Poincaré {rel:e}");
@@ -229,10 +245,17 @@ fn ballscrew_linear_limit_matches_the_linearised_frf() {
                 .sum();
             let h1 = 2.0 * c.norm() / s as f64;
             let rel = (h1 - lin).abs() / lin;
-            assert!(rel < 1e-4, "ω {omega} coord {i}: first harmonic {h1} vs {lin} ({rel:e})");
+            assert!(
+                rel < 1e-4,
+                "ω {omega} coord {i}: first harmonic {h1} vs {lin} ({rel:e})"
+            );
             if w[i] * lin > 0.1 * biggest {
                 let rel = (o.amplitude[i] - lin).abs() / lin;
-                assert!(rel < 1e-3, "ω {omega} coord {i}: {} vs {lin} ({rel:e})", o.amplitude[i]);
+                assert!(
+                    rel < 1e-3,
+                    "ω {omega} coord {i}: {} vs {lin} ({rel:e})",
+                    o.amplitude[i]
+                );
                 let rms_rel = (o.rms[i] - lin / 2f64.sqrt()).abs() / lin;
                 assert!(rms_rel < 1e-3, "ω {omega} coord {i}: rms {rms_rel:e}");
             }
@@ -278,8 +301,14 @@ fn rk4_periods(d: &Duffing, y: [f64; 2], periods: usize) -> ([f64; 2], f64) {
         for s in 0..n {
             let t = (s as f64) * h; // phase restarts every period: t = 0 at each period start
             let k1 = f(t, y);
-            let k2 = f(t + 0.5 * h, [y[0] + 0.5 * h * k1[0], y[1] + 0.5 * h * k1[1]]);
-            let k3 = f(t + 0.5 * h, [y[0] + 0.5 * h * k2[0], y[1] + 0.5 * h * k2[1]]);
+            let k2 = f(
+                t + 0.5 * h,
+                [y[0] + 0.5 * h * k1[0], y[1] + 0.5 * h * k1[1]],
+            );
+            let k3 = f(
+                t + 0.5 * h,
+                [y[0] + 0.5 * h * k2[0], y[1] + 0.5 * h * k2[1]],
+            );
             let k4 = f(t + h, [y[0] + h * k3[0], y[1] + h * k3[1]]);
             for i in 0..2 {
                 y[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
@@ -294,13 +323,22 @@ fn rk4_periods(d: &Duffing, y: [f64; 2], periods: usize) -> ([f64; 2], f64) {
 
 /// The jump frequency by bisection: the largest (increasing = true) or smallest ω at which the
 /// response started on the branch at `lo` stays on it; the state is carried to each new `lo`.
-fn brute_force_jump(base: &Duffing, mut lo: f64, mut hi: f64, start: [f64; 2], threshold: f64) -> f64 {
+fn brute_force_jump(
+    base: &Duffing,
+    mut lo: f64,
+    mut hi: f64,
+    start: [f64; 2],
+    threshold: f64,
+) -> f64 {
     let mut state = start;
     let on_branch = |a: f64, up: bool| if up { a > threshold } else { a < threshold };
     let up = hi > lo;
     for _ in 0..22 {
         let mid = 0.5 * (lo + hi);
-        let d = Duffing { omega: mid, ..*base };
+        let d = Duffing {
+            omega: mid,
+            ..*base
+        };
         let (y, amp) = rk4_periods(&d, state, 3000);
         if on_branch(amp, up) {
             lo = mid;
@@ -327,13 +365,23 @@ fn duffing_folds_located_to_1e_4_against_brute_force() {
         to: 3.5,
         ..ContOptions::default()
     };
-    let branch = continuation::continue_branch::<_, 2, 6>(&fam, &[0.0, 0.0], &opts, &|_| {}).unwrap();
+    let branch =
+        continuation::continue_branch::<_, 2, 6>(&fam, &[0.0, 0.0], &opts, &|_| {}).unwrap();
     let folds: Vec<_> = branch
         .bifurcations
         .iter()
         .filter(|b| b.kind == BifurcationKind::Fold)
         .collect();
-    assert_eq!(folds.len(), 2, "{:?}", branch.bifurcations.iter().map(|b| (b.kind, b.param)).collect::<Vec<_>>());
+    assert_eq!(
+        folds.len(),
+        2,
+        "{:?}",
+        branch
+            .bifurcations
+            .iter()
+            .map(|b| (b.kind, b.param))
+            .collect::<Vec<_>>()
+    );
     assert!(folds.iter().all(|f| f.located));
     let (w_up, w_low) = (folds[0].param, folds[1].param);
     assert!(w_up > w_low, "hardening: upper fold first, at the larger ω");
@@ -341,9 +389,23 @@ fn duffing_folds_located_to_1e_4_against_brute_force() {
     // bracket the threshold used by the brute force.
     for p in &branch.points {
         let between = p.arclength > 0.0
-            && branch.points.iter().position(|q| std::ptr::eq(q, p)).unwrap() > folds[0].after_point
-            && branch.points.iter().position(|q| std::ptr::eq(q, p)).unwrap() <= folds[1].after_point;
-        assert_eq!(p.orbit.stable, !between, "ω {} stable {}", p.param, p.orbit.stable);
+            && branch
+                .points
+                .iter()
+                .position(|q| std::ptr::eq(q, p))
+                .unwrap()
+                > folds[0].after_point
+            && branch
+                .points
+                .iter()
+                .position(|q| std::ptr::eq(q, p))
+                .unwrap()
+                <= folds[1].after_point;
+        assert_eq!(
+            p.orbit.stable, !between,
+            "ω {} stable {}",
+            p.param, p.orbit.stable
+        );
     }
     let a_high = folds[0].orbit.amplitude[0];
     let a_low = folds[1].orbit.amplitude[0];
@@ -364,7 +426,10 @@ fn duffing_folds_located_to_1e_4_against_brute_force() {
         w += 0.01;
     }
     let (y, a) = rk4_periods(&Duffing { omega: w, ..base }, y, 1000);
-    assert!(a > threshold, "brute force reached ω {w} on the upper branch ({a})");
+    assert!(
+        a > threshold,
+        "brute force reached ω {w} on the upper branch ({a})"
+    );
     let bf_up = brute_force_jump(&base, w, w_up + 0.02, y, threshold);
     // Brute force down from ω = 3.5 to just above the lower fold.
     let mut y = [0.0, 0.0];
@@ -374,11 +439,20 @@ fn duffing_folds_located_to_1e_4_against_brute_force() {
         w -= 0.01;
     }
     let (y, a) = rk4_periods(&Duffing { omega: w, ..base }, y, 1000);
-    assert!(a < threshold_low, "brute force reached ω {w} on the lower branch ({a})");
+    assert!(
+        a < threshold_low,
+        "brute force reached ω {w} on the lower branch ({a})"
+    );
     let bf_low = brute_force_jump(&base, w, w_low - 0.02, y, threshold_low);
     eprintln!("folds: continuation {w_up} {w_low}, brute force {bf_up} {bf_low}");
-    assert!((bf_up - w_up).abs() < 1e-4 * w_up, "upper fold {w_up} vs {bf_up}");
-    assert!((bf_low - w_low).abs() < 1e-4 * w_low, "lower fold {w_low} vs {bf_low}");
+    assert!(
+        (bf_up - w_up).abs() < 1e-4 * w_up,
+        "upper fold {w_up} vs {bf_up}"
+    );
+    assert!(
+        (bf_low - w_low).abs() < 1e-4 * w_low,
+        "lower fold {w_low} vs {bf_low}"
+    );
 }
 
 #[test]
@@ -402,13 +476,22 @@ fn twin_well_duffing_period_doubling_is_located_and_confirmed_by_brute_force() {
         },
         ..ContOptions::default()
     };
-    let branch = continuation::continue_branch::<_, 2, 6>(&fam, &[1.0, 0.0], &opts, &|_| {}).unwrap();
+    let branch =
+        continuation::continue_branch::<_, 2, 6>(&fam, &[1.0, 0.0], &opts, &|_| {}).unwrap();
     let pd: Vec<_> = branch
         .bifurcations
         .iter()
         .filter(|b| b.kind == BifurcationKind::PeriodDoubling)
         .collect();
-    assert!(!pd.is_empty(), "{:?}", branch.bifurcations.iter().map(|b| (b.kind, b.param)).collect::<Vec<_>>());
+    assert!(
+        !pd.is_empty(),
+        "{:?}",
+        branch
+            .bifurcations
+            .iter()
+            .map(|b| (b.kind, b.param))
+            .collect::<Vec<_>>()
+    );
     let g = pd[0].param;
     assert!(pd[0].located && g > 0.20 && g < 0.28, "PD at {g}");
     let mu_pd = pd[0]
@@ -433,9 +516,13 @@ fn twin_well_duffing_period_doubling_is_located_and_confirmed_by_brute_force() {
     let (d1, _) = poincare(g * (1.0 - 5e-3));
     assert!(d1 < 1e-6, "period-1 below the PD point: {d1}");
     let (d1, d2) = poincare(g * (1.0 + 5e-3));
-    assert!(d1 > 1e-3 && d2 < 1e-6, "period-2 above the PD point: {d1} {d2}");
+    assert!(
+        d1 > 1e-3 && d2 < 1e-6,
+        "period-2 above the PD point: {d1} {d2}"
+    );
     // Branch switching: a genuine period-2 orbit above the PD point.
-    let (p2, o2) = continuation::switch_period_doubling::<_, 2, 6>(&fam, pd[0], &opts.shoot, 1e-2, 1e-2 * g)
-        .expect("period-2 orbit");
+    let (p2, o2) =
+        continuation::switch_period_doubling::<_, 2, 6>(&fam, pd[0], &opts.shoot, 1e-2, 1e-2 * g)
+            .expect("period-2 orbit");
     assert!(o2.converged && o2.period == 2 && p2 > g);
 }

@@ -69,7 +69,7 @@ impl Default for ContOptions {
             shoot: ShootOptions::default(),
             locate_tol: 1e-6,
             detect: true,
-            fd_step: 1e-6,
+            fd_step: 1e-4,
         }
     }
 }
@@ -82,7 +82,10 @@ impl ContOptions {
         if !(self.from.is_finite() && self.to.is_finite()) || self.from == self.to {
             return bad("--from and --to must be finite and different");
         }
-        if !(self.h_min > 0.0 && self.h_min <= self.h0 && self.h0 <= self.h_max && self.h_max <= 1.0)
+        if !(self.h_min > 0.0
+            && self.h_min <= self.h0
+            && self.h0 <= self.h_max
+            && self.h_max <= 1.0)
         {
             return bad("steps must satisfy 0 < h_min <= h0 <= h_max <= 1");
         }
@@ -239,12 +242,7 @@ fn evaluate<F: Family<N>, const N: usize, const M: usize>(
     let (sp, sm) = (fam.at(p + eps)?, fam.at(p - eps)?);
     let (main, (plus, minus)) = rayon::join(
         || orbit::map_with_monodromy::<F::System, N, M>(&sys, y, n, s),
-        || {
-            rayon::join(
-                || orbit::map(&sp, y, n, 1),
-                || orbit::map(&sm, y, n, 1),
-            )
-        },
+        || rayon::join(|| orbit::map(&sp, y, n, 1), || orbit::map(&sm, y, n, 1)),
     );
     let (main, plus, minus) = (
         main.map_err(solver_err)?,
@@ -297,7 +295,11 @@ fn bordered<const N: usize>(
 }
 
 /// The unit tangent at a converged evaluation, oriented along `prev`.
-fn tangent<const N: usize>(e: &PointEval<N>, sc: &Scale<N>, prev: &DVector<f64>) -> Option<DVector<f64>> {
+fn tangent<const N: usize>(
+    e: &PointEval<N>,
+    sc: &Scale<N>,
+    prev: &DVector<f64>,
+) -> Option<DVector<f64>> {
     let (a, _) = bordered(e, sc, prev);
     let mut rhs = DVector::zeros(N + 1);
     rhs[N] = 1.0;
@@ -355,7 +357,9 @@ fn is_complex(m: &Complex<f64>) -> bool {
 
 /// Non-real multipliers outside the unit circle.
 fn ns_count(mu: &[Complex<f64>]) -> usize {
-    mu.iter().filter(|m| is_complex(m) && m.norm() > 1.0).count()
+    mu.iter()
+        .filter(|m| is_complex(m) && m.norm() > 1.0)
+        .count()
 }
 
 /// |μ| − 1 of the non-real multiplier nearest the unit circle (∞ if none).
@@ -488,7 +492,10 @@ pub fn continue_branch<F: Family<N>, const N: usize, const M: usize>(
             Err(reason) => {
                 h *= 0.5;
                 if h < opts.h_min {
-                    break format!("step below {:e} at {} = {}: {reason}", opts.h_min, "p", cur.e.p);
+                    break format!(
+                        "step below {:e} at {} = {}: {reason}",
+                        opts.h_min, "p", cur.e.p
+                    );
                 }
                 continue;
             }
@@ -687,11 +694,21 @@ pub fn switch_period_doubling<F: Family<N>, const N: usize, const M: usize>(
         let p = bif.param + dp_s;
         let Ok(sys) = fam.at(p) else { continue };
         let w = sys.weights();
-        let amp = orbit::weighted_norm(&w, &std::array::from_fn(|i| {
-            bif.orbit.amplitude[i].max((bif.orbit.state[i] - sys.reference()[i]).abs())
-        }));
+        let amp = orbit::weighted_norm(
+            &w,
+            &std::array::from_fn(|i| {
+                bif.orbit.amplitude[i].max((bif.orbit.state[i] - sys.reference()[i]).abs())
+            }),
+        );
         let vn = orbit::weighted_norm(&w, &v);
-        for (k, sign) in [(1.0, 1.0), (1.0, -1.0), (4.0, 1.0), (4.0, -1.0), (16.0, 1.0), (16.0, -1.0)] {
+        for (k, sign) in [
+            (1.0, 1.0),
+            (1.0, -1.0),
+            (4.0, 1.0),
+            (4.0, -1.0),
+            (16.0, 1.0),
+            (16.0, -1.0),
+        ] {
             let size = size * k;
             let y: [f64; N] =
                 std::array::from_fn(|i| bif.orbit.state[i] + sign * size * amp / vn * v[i]);
@@ -730,7 +747,11 @@ impl BallScrewFamily {
         match super::setter::kind(param) {
             Some(super::setter::Kind::Real) => {}
             Some(_) => return Err(format!("parameter `{param}` is not real")),
-            None => return Err(format!("unknown parameter `{param}` (see MODEL.md for the names)")),
+            None => {
+                return Err(format!(
+                    "unknown parameter `{param}` (see MODEL.md for the names)"
+                ))
+            }
         }
         let model = crate::model::Model::new(base.clone()).map_err(|e| e.to_string())?;
         Ok(BallScrewFamily {
@@ -763,7 +784,10 @@ impl Family<{ crate::model::N_STATE }> for BallScrewFamily {
             }
         };
         if !(model.params().exc_omega > 0.0) {
-            return Err(format!("exc_omega = {} must be > 0", model.params().exc_omega));
+            return Err(format!(
+                "exc_omega = {} must be > 0",
+                model.params().exc_omega
+            ));
         }
         Ok(orbit::BallScrew::new(model))
     }

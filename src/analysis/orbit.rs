@@ -125,9 +125,7 @@ pub struct MapResult<const N: usize> {
     pub work: Work,
 }
 
-fn solver_options<S: ForcedSystem<N>, const N: usize, const M: usize>(
-    sys: &S,
-) -> Dopri5Options<M> {
+fn solver_options<S: ForcedSystem<N>, const N: usize, const M: usize>(sys: &S) -> Dopri5Options<M> {
     let (abs, rel) = sys.tolerances();
     let mut abs_tol = [f64::INFINITY; M];
     abs_tol[..N].copy_from_slice(&abs);
@@ -471,7 +469,12 @@ pub fn transient<S: ForcedSystem<N>, const N: usize>(
     let mut solver = Dopri5::new(solver_options::<S, N, N>(sys));
     let mut y = *y;
     for j in 0..periods {
-        let s = solver.integrate(&Plain(sys), j as f64 * period, (j + 1) as f64 * period, &mut y)?;
+        let s = solver.integrate(
+            &Plain(sys),
+            j as f64 * period,
+            (j + 1) as f64 * period,
+            &mut y,
+        )?;
         work.rhs += s.evaluations;
     }
     Ok(y)
@@ -557,7 +560,9 @@ fn newton<S: ForcedSystem<N>, const N: usize, const M: usize>(
                     break;
                 }
                 // A diverging trial (non-finite state) counts as no decrease.
-                Ok(_) | Err(SolverError::NonFinite { .. }) | Err(SolverError::StepUnderflow { .. }) => {}
+                Ok(_)
+                | Err(SolverError::NonFinite { .. })
+                | Err(SolverError::StepUnderflow { .. }) => {}
                 Err(e) => return Err(e),
             }
             lambda *= 0.5;
@@ -682,7 +687,10 @@ impl ForcedSystem<N_STATE> for BallScrew {
     }
 
     fn tolerances(&self) -> ([f64; N_STATE], f64) {
-        (absolute_tolerances(&self.model), self.model.params().rel_tol)
+        (
+            absolute_tolerances(&self.model),
+            self.model.params().rel_tol,
+        )
     }
 
     fn max_step(&self) -> f64 {

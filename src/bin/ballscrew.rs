@@ -3,6 +3,8 @@
 
 #[path = "ballscrew/figures.rs"]
 mod figures;
+#[path = "ballscrew/orbit.rs"]
+mod orbit_cli;
 #[path = "ballscrew/plot.rs"]
 mod plot;
 
@@ -60,6 +62,10 @@ enum Command {
     Calibrate(identify_cli::CalibrateArgs),
     /// Model FRF against a measured FRF, with natural frequency differences.
     Compare(identify_cli::CompareArgs),
+    /// Periodic orbit at one operating point by shooting, with its Floquet multipliers.
+    Orbit(orbit_cli::OrbitArgs),
+    /// Continuation of a branch of periodic orbits, with folds, period doublings, Neimark–Sacker.
+    Continue(orbit_cli::ContinueArgs),
 }
 
 #[derive(Args, Clone)]
@@ -281,6 +287,8 @@ fn main() -> ExitCode {
         Command::Impact(a) => identify_cli::run_impact(&a).or_else(identify_error),
         Command::Calibrate(a) => identify_cli::run_calibrate(&a).or_else(identify_error),
         Command::Compare(a) => identify_cli::run_compare(&a).or_else(identify_error),
+        Command::Orbit(a) => orbit_cli::run_orbit(a),
+        Command::Continue(a) => orbit_cli::run_continue(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

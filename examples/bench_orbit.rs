@@ -1,0 +1,95 @@
+//! Side-by-side benchmark (run by tools/bench_orbit.sh): the F0 = 6000 N periodic branch over
+//! ω ∈ [500, 12000] rad/s by continuation against the 500-point brute-force sweep of
+//! `ballscrew bifurcation --points 500` (300 transient + 100 sampled periods per point, fresh
+//! from the equilibrium, points in parallel: the same computation as `SweepSpec::run`, done here
+//! so the right-hand sides can be counted). Prints wall times and right-hand-side counts.
+//!
+//!     cargo run --release --example bench_orbit -- [--skip-brute-force] [--points 500]
+
+use ballscrew::analysis::continuation::{self, BallScrewFamily, ContOptions};
+use ballscrew::analysis::orbit::{BallScrew, ShootOptions, BALLSCREW_AUG};
+use ballscrew::analysis::poincare::{self, RunSpec};
+use ballscrew::analysis::sweep::linspace;
+use ballscrew::model::{Model, Params, N_STATE};
+use ballscrew::simulation::Simulation;
+use rayon::prelude::*;
+use std::time::Instant;
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let skip_bf = args.iter().any(|a| a == "--skip-brute-force");
+    let points: usize = args
+        .iter()
+        .position(|a| a == "--points")
+        .and_then(|i| args.get(i + 1))
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(500);
+    let (from, to, f0) = (500.0, 12000.0, 6000.0);
+    let base = Params {
+        exc_F0: f0,
+        exc_omega: from,
+        ..Params::default()
+    };
+    println!("threads: {}", rayon::current_num_threads());
+
+    // Continuation, with the tolerances `ballscrew continue` uses by default.
+    let fam = BallScrewFamily::new(base.clone(), "exc_omega").unwrap();
+    let opts = ContOptions {
+        from,
+        to,
+        shoot: ShootOptions {
+            tol: 100.0 * base.rel_tol,
+            ..ShootOptions::default()
+        },
+        ..ContOptions::default()
+    };
+    let start = BallScrew::new(Model::new(base.clone()).unwrap()).equilibrium();
+    let t = Instant::now();
+    let branch =
+        continuation::continue_branch::<_, N_STATE, BALLSCREW_AUG>(&fam, &start, &opts, &|_| {})
+            .unwrap();
+    let t_cont = t.elapsed().as_secs_f64();
+    let stable = branch.points.iter().filter(|p| p.orbit.stable).count();
+    let last = branch.points.last().map_or(from, |p| p.param);
+    println!(
+        "continuation: {t_cont:.2} s wall, {} right-hand sides ({} of them with the Jacobian), {} points ({stable} stable), reached ω = {last:.1}, stop: {}",
+        branch.work.total_rhs(),
+        branch.work.augmented,
+        branch.points.len(),
+        branch.stop
+    );
+    for b in &branch.bifurcations {
+        println!("  {} at ω = {:.6}", b.kind.name(), b.param);
+    }
+    if skip_bf {
+        return;
+    }
+    let spec = RunSpec {
+        transient_periods: 300,
+        periods: 100,
+        ..RunSpec::default()
+    };
+    let t = Instant::now();
+    let evals: u64 = linspace(from, to, points)
+        .into_par_iter()
+        .map(|w| {
+            let model = Model::new(Params {
+                exc_omega: w,
+                ..base.clone()
+            })
+            .unwrap();
+            let mut sim = Simulation::new(model, 0.0);
+            poincare::run(&mut sim, &spec).unwrap();
+            sim.stats().evaluations
+        })
+        .sum();
+    let t_bf = t.elapsed().as_secs_f64();
+    println!(
+        "brute force: {t_bf:.2} s wall, {evals} right-hand sides, {points} points x 400 periods"
+    );
+    println!(
+        "ratio brute force / continuation: wall {:.1}x, right-hand sides {:.1}x",
+        t_bf / t_cont,
+        evals as f64 / branch.work.total_rhs() as f64
+    );
+}

@@ -1,0 +1,670 @@
+//! `ballscrew orbit` (one periodic orbit and its Floquet multipliers) and `ballscrew continue`
+//! (a branch of orbits by pseudo-arclength continuation, with its bifurcation points).
+
+use super::{param, params_from, plot_result, run_err, write_file, CliResult, ModelArgs};
+use ballscrew::analysis::continuation::{
+    self, BallScrewFamily, Bifurcation, Branch, ContOptions, Family,
+};
+use ballscrew::analysis::orbit::{self, BallScrew, Orbit, ShootOptions, BALLSCREW_AUG};
+use ballscrew::analysis::{setter, STATE_NAMES};
+use ballscrew::model::{Model, Params, N_STATE};
+use clap::Args;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use plotters::prelude::*;
+use serde_json::{json, Value};
+use std::fmt::Write as _;
+
+#[derive(Args, Clone)]
+pub struct ShootArgs {
+    /// Period of the orbit in forcing periods.
+    #[arg(long, default_value_t = 1)]
+    period: u32,
+    /// Forcing periods integrated from the start state before Newton.
+    #[arg(long, default_value_t = 20)]
+    transient_periods: u64,
+    /// Newton tolerance: residual |φ(y) − y| relative to the amplitude (weighted maximum norms);
+    /// default 100·rel_tol (the map is only as smooth as the solver tolerance).
+    #[arg(long)]
+    tol: Option<f64>,
+    /// Newton iterations per attempt.
+    #[arg(long, default_value_t = 20)]
+    max_iter: u32,
+    /// Further attempts after a stall, each after a transient twice as long.
+    #[arg(long, default_value_t = 3)]
+    restarts: u32,
+    /// Samples per forcing period for amplitude and RMS.
+    #[arg(long, default_value_t = 64)]
+    samples_per_period: u32,
+    /// Start state x,y,z,phi_x,phi_y,v_x,v_y,v_z,w_x,w_y (SI, at phase 0) instead of the
+    /// equilibrium; ten comma-separated numbers.
+    #[arg(long, value_name = "STATE")]
+    start: Option<String>,
+}
+
+#[derive(Args)]
+pub struct OrbitArgs {
+    #[command(flatten)]
+    shoot: ShootArgs,
+    #[command(flatten)]
+    model: ModelArgs,
+    /// Print JSON (otherwise a short text summary).
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(Args)]
+pub struct ContinueArgs {
+    /// Continued parameter (any real MODEL.md parameter).
+    #[arg(long, default_value = "exc_omega")]
+    param: String,
+    /// Start value (SI).
+    #[arg(long)]
+    from: f64,
+    /// End value (SI): the branch is followed until it passes it.
+    #[arg(long)]
+    to: f64,
+    /// Initial step (scaled arclength: parameter over |to − from|, state over the amplitude).
+    #[arg(long, default_value_t = 0.01)]
+    step: f64,
+    /// Largest step.
+    #[arg(long, default_value_t = 0.05)]
+    max_step: f64,
+    /// Smallest step.
+    #[arg(long, default_value_t = 1e-6)]
+    min_step: f64,
+    /// Most branch points.
+    #[arg(long, default_value_t = 5000)]
+    max_points: usize,
+    /// Bifurcation points located to this relative accuracy in the parameter.
+    #[arg(long, default_value_t = 1e-6)]
+    locate_tol: f64,
+    /// Do not detect bifurcations.
+    #[arg(long)]
+    no_detect: bool,
+    /// At the first period doubling, switch to the period-2n branch and continue it too.
+    #[arg(long)]
+    switch: bool,
+    /// CSV of the branch points.
+    #[arg(long)]
+    out: Option<String>,
+    /// JSON of the bifurcation points.
+    #[arg(long)]
+    bifurcations: Option<String>,
+    /// Plot (PNG or SVG) of an amplitude against the parameter.
+    #[arg(long)]
+    plot: Option<String>,
+    /// Coordinate plotted.
+    #[arg(long, default_value = "z")]
+    coord: String,
+    /// Plot RMS instead of amplitude.
+    #[arg(long)]
+    plot_rms: bool,
+    /// A brute-force `frf` CSV drawn under the branch (its rms column of --coord; implies
+    /// --plot-rms).
+    #[arg(long)]
+    overlay: Option<String>,
+    #[command(flatten)]
+    shoot: ShootArgs,
+    #[command(flatten)]
+    model: ModelArgs,
+}
+
+fn parse_state(s: &str) -> CliResult<[f64; N_STATE]> {
+    let v: Result<Vec<f64>, _> = s.split(',').map(|t| t.trim().parse::<f64>()).collect();
+    match v {
+        Ok(v) if v.len() == N_STATE && v.iter().all(|x| x.is_finite()) => {
+            Ok(std::array::from_fn(|i| v[i]))
+        }
+        _ => param(format!(
+            "--start must be {N_STATE} finite comma-separated numbers ({})",
+            STATE_NAMES.join(",")
+        )),
+    }
+}
+
+fn shoot_options(a: &ShootArgs, p: &Params) -> CliResult<ShootOptions> {
+    let o = ShootOptions {
+        period: a.period,
+        tol: a.tol.unwrap_or((100.0 * p.rel_tol).clamp(1e-12, 1e-3)),
+        max_iter: a.max_iter,
+        transient_periods: a.transient_periods,
+        max_restarts: a.restarts,
+        samples_per_period: a.samples_per_period,
+        ..ShootOptions::default()
+    };
+    o.check().or_else(param)?;
+    Ok(o)
+}
+
+fn check_forced(p: &Params) -> CliResult {
+    if !(p.exc_omega > 0.0) {
+        return param(format!(
+            "exc_omega = {} must be > 0 (set it with --set exc_omega=...)",
+            p.exc_omega
+        ));
+    }
+    Ok(())
+}
+
+fn complex_json(o: &Orbit<N_STATE>) -> Value {
+    Value::Array(
+        o.multipliers
+            .iter()
+            .map(|m| json!({"re": m.re, "im": m.im}))
+            .collect(),
+    )
+}
+
+fn coords_json(v: &[f64; N_STATE]) -> Value {
+    let mut m = serde_json::Map::new();
+    for i in 0..5 {
+        m.insert(STATE_NAMES[i].to_string(), json!(v[i]));
+    }
+    Value::Object(m)
+}
+
+fn orbit_json(o: &Orbit<N_STATE>) -> Value {
+    json!({
+        "converged": o.converged,
+        "period": o.period,
+        "iterations": o.iterations,
+        "residual": o.residual,
+        "state": o.state.to_vec(),
+        "floquet_multipliers": complex_json(o),
+        "max_abs_multiplier": o.max_abs_multiplier,
+        "stable": o.stable,
+        "amplitude": coords_json(&o.amplitude),
+        "rms": coords_json(&o.rms),
+    })
+}
+
+/// `ballscrew orbit`.
+pub fn run_orbit(a: OrbitArgs) -> CliResult {
+    let p = params_from(&a.model)?;
+    check_forced(&p)?;
+    let opts = shoot_options(&a.shoot, &p)?;
+    let model = Model::new(p).or_else(param)?;
+    let sys = BallScrew::new(model);
+    let start = match &a.shoot.start {
+        Some(s) => parse_state(s)?,
+        None => sys.equilibrium(),
+    };
+    let o = orbit::shoot_ballscrew(&sys, &start, &opts).map_err(run_err)?;
+    if a.json {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&orbit_json(&o)).unwrap_or_default()
+        );
+    } else {
+        println!(
+            "converged {} after {} Newton iterations, residual {:.3e}, period {}",
+            o.converged, o.iterations, o.residual, o.period
+        );
+        println!(
+            "max |multiplier| {:.6} -> {}",
+            o.max_abs_multiplier,
+            if o.stable { "stable" } else { "unstable" }
+        );
+        for i in 0..5 {
+            println!(
+                "{:>6}: amplitude {:.6e}  rms {:.6e}",
+                STATE_NAMES[i], o.amplitude[i], o.rms[i]
+            );
+        }
+        println!(
+            "work: {} right-hand sides, {} of them with the Jacobian",
+            o.work.total_rhs(),
+            o.work.augmented
+        );
+    }
+    if !o.converged {
+        return Err(run_err(format!(
+            "no periodic orbit of period {} found: {} Newton iterations, residual {:.3e} > tol {:.1e}{}",
+            o.period,
+            o.iterations,
+            o.residual,
+            opts.tol,
+            if o.max_abs_multiplier > 1.0 {
+                " (the nearest iterate is unstable: the motion may be quasi-periodic or chaotic)"
+            } else {
+                ""
+            }
+        )));
+    }
+    Ok(())
+}
+
+/// The CSV header of `continue --out` (the contract of the issue).
+pub const CONTINUE_HEADER: &str = "param,arclength,stable,max_abs_multiplier,amp_x,amp_y,amp_z,amp_phi_x,amp_phi_y,rms_x,rms_y,rms_z,rms_phi_x,rms_phi_y,x,y,z,phi_x,phi_y,v_x,v_y,v_z,w_x,w_y";
+
+fn branch_csv(branches: &[&Branch<N_STATE>]) -> String {
+    let mut s = String::from(CONTINUE_HEADER);
+    s.push('\n');
+    for b in branches {
+        for p in &b.points {
+            let o = &p.orbit;
+            let _ = write!(
+                s,
+                "{:e},{:e},{},{:e}",
+                p.param, p.arclength, o.stable as u8, o.max_abs_multiplier
+            );
+            for v in o.amplitude[..5].iter().chain(&o.rms[..5]).chain(&o.state) {
+                let _ = write!(s, ",{v:e}");
+            }
+            s.push('\n');
+        }
+    }
+    s
+}
+
+fn bifurcation_json(b: &Bifurcation<N_STATE>) -> Value {
+    json!({
+        "type": b.kind.name(),
+        "param": b.param,
+        "period": b.orbit.period,
+        "located": b.located,
+        "state": b.orbit.state.to_vec(),
+        "multipliers": complex_json(&b.orbit),
+    })
+}
+
+/// `ballscrew continue`.
+pub fn run_continue(a: ContinueArgs) -> CliResult {
+    let mut base = params_from(&a.model)?;
+    match setter::kind(&a.param) {
+        Some(setter::Kind::Real) => {}
+        Some(_) => return param(format!("--param `{}` is not a real parameter", a.param)),
+        None => {
+            return param(format!(
+                "--param: unknown parameter `{}` (see MODEL.md for the names)",
+                a.param
+            ))
+        }
+    }
+    if !(a.from.is_finite() && a.to.is_finite()) || a.from == a.to {
+        return param("--from and --to must be finite and different");
+    }
+    let coord = match STATE_NAMES[..5].iter().position(|n| *n == a.coord) {
+        Some(i) => i,
+        None => return param("--coord must be one of x, y, z, phi_x, phi_y"),
+    };
+    setter::set_value(&mut base, &a.param, a.from).or_else(param)?;
+    base.validate().or_else(param)?;
+    check_forced(&base)?;
+    let shoot = shoot_options(&a.shoot, &base)?;
+    let opts = ContOptions {
+        from: a.from,
+        to: a.to,
+        h0: a.step,
+        h_min: a.min_step,
+        h_max: a.max_step,
+        max_points: a.max_points,
+        shoot,
+        locate_tol: a.locate_tol,
+        detect: !a.no_detect,
+        ..ContOptions::default()
+    };
+    opts.check().or_else(param)?;
+    let fam = BallScrewFamily::new(base.clone(), &a.param).or_else(param)?;
+    if let Err(e) = fam.at(a.to) {
+        return param(format!("at --to {}: {e}", a.to));
+    }
+    let overlay = match &a.overlay {
+        Some(path) => Some(read_overlay(path, coord)?),
+        None => None,
+    };
+    let sys0 = fam.at(a.from).or_else(param)?;
+    let start = match &a.shoot.start {
+        Some(s) => parse_state(s)?,
+        None => sys0.equilibrium(),
+    };
+    let bar = ProgressBar::with_draw_target(None, ProgressDrawTarget::stderr());
+    bar.set_style(
+        ProgressStyle::with_template("{spinner} {pos} points, {msg}, {elapsed} elapsed")
+            .unwrap_or_else(|_| ProgressStyle::default_spinner()),
+    );
+    let name = a.param.clone();
+    let tick = |p: f64| {
+        bar.inc(1);
+        bar.set_message(format!("{name} = {p:.6e}"));
+    };
+    let t0 = std::time::Instant::now();
+    let main =
+        continuation::continue_branch::<_, N_STATE, BALLSCREW_AUG>(&fam, &start, &opts, &tick)
+            .map_err(run_err)?;
+    let mut branches = vec![main];
+    if a.switch {
+        let pd = branches[0]
+            .bifurcations
+            .iter()
+            .find(|b| b.kind == continuation::BifurcationKind::PeriodDoubling)
+            .cloned();
+        match pd {
+            None => eprintln!("--switch: no period doubling on the branch"),
+            Some(pd) => {
+                let dp = 1e-3 * (a.to - a.from).abs();
+                match continuation::switch_period_doubling::<_, N_STATE, BALLSCREW_AUG>(
+                    &fam,
+                    &pd,
+                    &opts.shoot,
+                    1e-2,
+                    dp,
+                ) {
+                    None => eprintln!(
+                        "--switch: no period-{} orbit found next to the period doubling at {} = {}",
+                        2 * opts.shoot.period,
+                        a.param,
+                        pd.param
+                    ),
+                    Some((p2, o2)) => {
+                        let mut o = opts;
+                        o.from = p2;
+                        o.to = if (a.to - p2).abs() > (a.from - p2).abs() {
+                            a.to
+                        } else {
+                            a.from
+                        };
+                        o.shoot.period = 2 * opts.shoot.period;
+                        o.shoot.transient_periods = 0;
+                        match continuation::continue_branch::<_, N_STATE, BALLSCREW_AUG>(
+                            &fam, &o2.state, &o, &tick,
+                        ) {
+                            Ok(b) => branches.push(b),
+                            Err(e) => eprintln!("--switch: {e}"),
+                        }
+                    }
+                }
+            }
+        }
+    }
+    bar.finish_and_clear();
+    let work = branches.iter().fold(orbit::Work::default(), |mut w, b| {
+        w += b.work;
+        w
+    });
+    for (k, b) in branches.iter().enumerate() {
+        eprintln!(
+            "branch {} (period {}): {} points, {} bifurcations; stopped: {}",
+            k + 1,
+            b.points.first().map_or(0, |p| p.orbit.period),
+            b.points.len(),
+            b.bifurcations.len(),
+            b.stop
+        );
+        for f in &b.bifurcations {
+            eprintln!(
+                "  {} at {} = {:.9e}{}",
+                f.kind.name(),
+                a.param,
+                f.param,
+                if f.located {
+                    ""
+                } else {
+                    " (not located to --locate-tol)"
+                }
+            );
+        }
+    }
+    eprintln!(
+        "{:.2} s, {} right-hand sides ({} with the Jacobian)",
+        t0.elapsed().as_secs_f64(),
+        work.total_rhs(),
+        work.augmented
+    );
+    let refs: Vec<&Branch<N_STATE>> = branches.iter().collect();
+    match &a.out {
+        Some(path) => write_file(path, &branch_csv(&refs))?,
+        None if a.plot.is_none() && a.bifurcations.is_none() => print!("{}", branch_csv(&refs)),
+        None => {}
+    }
+    if let Some(path) = &a.bifurcations {
+        let list: Vec<Value> = branches
+            .iter()
+            .flat_map(|b| b.bifurcations.iter().map(bifurcation_json))
+            .collect();
+        write_file(
+            path,
+            &serde_json::to_string_pretty(&Value::Array(list)).unwrap_or_default(),
+        )?;
+    }
+    if let Some(path) = &a.plot {
+        let rms = a.plot_rms || overlay.is_some();
+        plot_result(
+            plot_branches(
+                path,
+                &a.param,
+                &a.coord,
+                coord,
+                rms,
+                &refs,
+                overlay.as_deref(),
+            ),
+            path,
+        )?;
+    }
+    Ok(())
+}
+
+/// (ω, rms) pairs of the column rms_<coord> of a brute-force `frf` CSV, by direction.
+type Overlay = Vec<(String, Vec<(f64, f64)>)>;
+
+fn read_overlay(path: &str, coord: usize) -> CliResult<Overlay> {
+    let text =
+        std::fs::read_to_string(path).or_else(|e| param(format!("--overlay {path}: {e}")))?;
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap_or("").split(',').collect();
+    let want = format!("rms_{}", STATE_NAMES[coord]);
+    let (Some(ci), Some(wi)) = (
+        header.iter().position(|h| *h == want),
+        header.iter().position(|h| *h == "exc_omega"),
+    ) else {
+        return param(format!(
+            "--overlay {path}: not an `frf` CSV (needs exc_omega and {want} columns)"
+        ));
+    };
+    let di = header.iter().position(|h| *h == "direction");
+    let mut out: Overlay = Vec::new();
+    for (n, line) in lines.enumerate() {
+        let f: Vec<&str> = line.split(',').collect();
+        let (Some(w), Some(v)) = (
+            f.get(wi).and_then(|s| s.parse::<f64>().ok()),
+            f.get(ci).and_then(|s| s.parse::<f64>().ok()),
+        ) else {
+            return param(format!("--overlay {path}: bad line {}", n + 2));
+        };
+        let dir = di.and_then(|i| f.get(i)).unwrap_or(&"").to_string();
+        match out.iter_mut().find(|(d, _)| *d == dir) {
+            Some((_, pts)) => pts.push((w, v)),
+            None => out.push((dir, vec![(w, v)])),
+        }
+    }
+    Ok(out)
+}
+
+fn plot_branches(
+    path: &str,
+    pname: &str,
+    cname: &str,
+    coord: usize,
+    rms: bool,
+    branches: &[&Branch<N_STATE>],
+    overlay: Option<&[(String, Vec<(f64, f64)>)]>,
+) -> Result<(), Box<dyn std::error::Error>> {
+    super::plot::init_font();
+    if path.to_ascii_lowercase().ends_with(".svg") {
+        let root = SVGBackend::new(path, (1000, 700)).into_drawing_area();
+        draw_branches(&root, pname, cname, coord, rms, branches, overlay)?;
+        root.present()?;
+    } else {
+        let root = BitMapBackend::new(path, (1000, 700)).into_drawing_area();
+        draw_branches(&root, pname, cname, coord, rms, branches, overlay)?;
+        root.present()?;
+    }
+    Ok(())
+}
+
+fn draw_branches<DB: DrawingBackend>(
+    root: &DrawingArea<DB, plotters::coord::Shift>,
+    pname: &str,
+    cname: &str,
+    coord: usize,
+    rms: bool,
+    branches: &[&Branch<N_STATE>],
+    overlay: Option<&[(String, Vec<(f64, f64)>)]>,
+) -> Result<(), Box<dyn std::error::Error>>
+where
+    DB::ErrorType: 'static,
+{
+    root.fill(&WHITE)?;
+    let value = |o: &Orbit<N_STATE>| {
+        if rms {
+            o.rms[coord]
+        } else {
+            o.amplitude[coord]
+        }
+    };
+    let mut xs: Vec<f64> = Vec::new();
+    let mut ys: Vec<f64> = Vec::new();
+    for b in branches {
+        for p in &b.points {
+            xs.push(p.param);
+            ys.push(value(&p.orbit));
+        }
+    }
+    if let Some(ov) = overlay {
+        for (_, pts) in ov {
+            for &(x, y) in pts {
+                xs.push(x);
+                ys.push(y);
+            }
+        }
+    }
+    let range = |v: &[f64]| {
+        let (lo, hi) = v
+            .iter()
+            .filter(|x| x.is_finite())
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+                (a.min(x), b.max(x))
+            });
+        if !lo.is_finite() {
+            (0.0, 1.0)
+        } else {
+            let pad = 0.05 * (hi - lo).max(hi.abs() * 1e-6).max(1e-30);
+            (lo - pad, hi + pad)
+        }
+    };
+    let (x0, x1) = range(&xs);
+    let (y0, y1) = range(&ys);
+    let (y0, y1) = (y0.max(0.0), y1);
+    let what = if rms { "RMS" } else { "amplitude" };
+    let mut chart = ChartBuilder::on(root)
+        .caption(
+            format!("Periodic orbits: {what} of {cname} against {pname}"),
+            ("sans-serif", 18),
+        )
+        .margin(10)
+        .x_label_area_size(40)
+        .y_label_area_size(80)
+        .build_cartesian_2d(x0..x1, y0..y1)?;
+    chart
+        .configure_mesh()
+        .x_desc(pname)
+        .y_desc(format!("{what} {cname} (SI)"))
+        .label_style(("sans-serif", 12))
+        .y_label_formatter(&|v| format!("{v:.3e}"))
+        .draw()?;
+    if let Some(ov) = overlay {
+        for (k, (dir, pts)) in ov.iter().enumerate() {
+            let color = if k == 0 {
+                RGBColor(150, 150, 150)
+            } else {
+                RGBColor(230, 150, 60)
+            };
+            chart
+                .draw_series(pts.iter().map(|&p| Circle::new(p, 2, color.filled())))?
+                .label(format!("brute force {dir}"))
+                .legend(move |(x, y)| Circle::new((x + 10, y), 3, color.filled()));
+        }
+    }
+    let colors = [BLUE, RED, GREEN, MAGENTA];
+    let mut labelled = [false; 2];
+    for (k, b) in branches.iter().enumerate() {
+        let color = colors[k % colors.len()];
+        // Runs of equal stability, each drawn solid (stable) or dashed (unstable), sharing
+        // their end points so the curve is continuous.
+        let mut start = 0;
+        while start + 1 < b.points.len() {
+            let stable = b.points[start + 1].orbit.stable;
+            let mut end = start + 1;
+            while end + 1 < b.points.len() && b.points[end + 1].orbit.stable == stable {
+                end += 1;
+            }
+            let pts: Vec<(f64, f64)> = b.points[start..=end]
+                .iter()
+                .map(|p| (p.param, value(&p.orbit)))
+                .collect();
+            let period = b.points[start].orbit.period;
+            let label = format!(
+                "period-{period} {}",
+                if stable { "stable" } else { "unstable" }
+            );
+            let first = !labelled[stable as usize] || k > 0;
+            if stable {
+                let s = chart.draw_series(LineSeries::new(pts, color.stroke_width(2)))?;
+                if first {
+                    s.label(label).legend(move |(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
+                    });
+                }
+            } else {
+                let s =
+                    chart.draw_series(DashedLineSeries::new(pts, 6, 4, color.stroke_width(1)))?;
+                if first {
+                    s.label(label).legend(move |(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 8, y)], color.stroke_width(1))
+                    });
+                }
+            }
+            labelled[stable as usize] = true;
+            start = end;
+        }
+    }
+    let marks = [
+        (continuation::BifurcationKind::Fold, "fold", BLACK),
+        (
+            continuation::BifurcationKind::PeriodDoubling,
+            "period doubling",
+            RGBColor(0, 150, 0),
+        ),
+        (
+            continuation::BifurcationKind::NeimarkSacker,
+            "Neimark-Sacker",
+            RGBColor(200, 0, 200),
+        ),
+    ];
+    for (kind, label, color) in marks {
+        let pts: Vec<(f64, f64)> = branches
+            .iter()
+            .flat_map(|b| b.bifurcations.iter())
+            .filter(|f| f.kind == kind)
+            .map(|f| (f.param, value(&f.orbit)))
+            .collect();
+        if pts.is_empty() {
+            continue;
+        }
+        chart
+            .draw_series(
+                pts.into_iter()
+                    .map(|p| TriangleMarker::new(p, 7, color.filled())),
+            )?
+            .label(label)
+            .legend(move |(x, y)| TriangleMarker::new((x + 10, y), 5, color.filled()));
+    }
+    chart
+        .configure_series_labels()
+        .label_font(("sans-serif", 12))
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()?;
+    Ok(())
+}
