@@ -6,7 +6,7 @@
 //! not depend on the machine, the thread count or the ball count's remainder.
 
 use super::params::BallLayout;
-use nalgebra::{Matrix5, Vector5};
+use nalgebra::Matrix5;
 use wide::CmpGt;
 
 /// Balls per block: the width of one SIMD vector.
@@ -236,24 +236,86 @@ impl BallSet {
     }
 
     /// Analytic Jacobian ∂F_N/∂q (symmetric: F_N is the gradient of the contact potential).
+    ///
+    /// Per loaded ball, with (r, s) linear in q, g_r = ∂r/∂q, g_s = ∂s/∂q, ρ = √(r² + s²) and
+    /// Q = K·δ^1.5: J += (Q′ − Q/ρ)·n·nᵀ + (Q/ρ)·(g_r g_rᵀ + g_s g_sᵀ), n = (g_r r + g_s s)/ρ
+    /// (∇²ρ = (g_r g_rᵀ + g_s g_sᵀ − n nᵀ)/ρ). The 15 distinct entries are accumulated from the
+    /// structure of g_r = (c, s, 0, −ua·s, ua·c) and g_s = (0, 0, 1, h·s, −h·c).
     pub fn jacobian(&self, q: &Coords) -> Matrix5<f64> {
-        let mut jac = Matrix5::zeros();
         let k = self.k_hertz;
-        for j in 0..self.count {
-            let (r, sa, gr, gs) = self.ball(j, q);
-            let rho = (r * r + sa * sa).sqrt();
-            let delta = rho - self.a_dist;
-            if delta <= 0.0 {
-                continue;
+        let h = self.half_dm;
+        let [x, y, z, phi_x, phi_y] = *q;
+        // Sums of a·n'n'ᵀ (n' = ρ·n) and b·(g_r g_rᵀ + g_s g_sᵀ).
+        let mut nn = [0.0_f64; 15];
+        let mut gg = [0.0_f64; 15];
+        // Two passes over chunks of 16 balls: first the square roots and divisions of every
+        // ball of the chunk (independent, so many are in flight at once), then the sums.
+        const CHUNK: usize = 16;
+        for chunk in self.balls[..self.count].chunks(CHUNK) {
+            let mut coef = [(0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64); CHUNK];
+            for (b, out) in chunk.iter().zip(coef.iter_mut()) {
+                let w = phi_y * b.cos_t - phi_x * b.sin_t;
+                let r = b.r0 + x * b.cos_t + y * b.sin_t + b.ua * w;
+                let sa = b.s0 + z - h * w;
+                let rho2 = r * r + sa * sa;
+                let rho = rho2.sqrt();
+                let delta = (rho - self.a_dist).max(0.0);
+                let sq = delta.sqrt();
+                let bq = k * delta * sq / rho;
+                let a = (1.5 * k * sq - bq) / rho2;
+                *out = (r, sa, a, bq);
             }
-            let load = k * delta * delta.sqrt();
-            let d_load = 1.5 * k * delta.sqrt();
-            let gr = Vector5::from(gr);
-            let gs = Vector5::from(gs);
-            let n = (gr * r + gs * sa) / rho;
-            // ∇²ρ = (g_r g_rᵀ + g_s g_sᵀ − n nᵀ)/ρ for (r, s) linear in q.
-            jac += n * n.transpose() * (d_load - load / rho)
-                + (gr * gr.transpose() + gs * gs.transpose()) * (load / rho);
+            for (b, &(r, sa, a, bq)) in chunk.iter().zip(coef.iter()) {
+                if bq == 0.0 && a == 0.0 {
+                    continue;
+                }
+                let (c, sn, ua) = (b.cos_t, b.sin_t, b.ua);
+                // n' = (c·r, s·r, sa, −s·κ, c·κ) with κ = ua·r − h·sa.
+                let kap = ua * r - h * sa;
+                let n = [c * r, sn * r, sa, -sn * kap, c * kap];
+                let an = [a * n[0], a * n[1], a * n[2], a * n[3], a * n[4]];
+                nn[0] += an[0] * n[0];
+                nn[1] += an[0] * n[1];
+                nn[2] += an[0] * n[2];
+                nn[3] += an[0] * n[3];
+                nn[4] += an[0] * n[4];
+                nn[5] += an[1] * n[1];
+                nn[6] += an[1] * n[2];
+                nn[7] += an[1] * n[3];
+                nn[8] += an[1] * n[4];
+                nn[9] += an[2] * n[2];
+                nn[10] += an[2] * n[3];
+                nn[11] += an[2] * n[4];
+                nn[12] += an[3] * n[3];
+                nn[13] += an[3] * n[4];
+                nn[14] += an[4] * n[4];
+                let (cc, ss, cs) = (c * c, sn * sn, c * sn);
+                let e = ua * ua + h * h;
+                // Upper triangle, row by row: 00 01 02 03 04 11 12 13 14 22 23 24 33 34 44.
+                gg[0] += bq * cc;
+                gg[1] += bq * cs;
+                gg[3] -= bq * ua * cs;
+                gg[4] += bq * ua * cc;
+                gg[5] += bq * ss;
+                gg[7] -= bq * ua * ss;
+                gg[8] += bq * ua * cs;
+                gg[9] += bq;
+                gg[10] += bq * h * sn;
+                gg[11] -= bq * h * c;
+                gg[12] += bq * e * ss;
+                gg[13] -= bq * e * cs;
+                gg[14] += bq * e * cc;
+            }
+        }
+        let mut jac = Matrix5::zeros();
+        let mut m = 0;
+        for i in 0..5 {
+            for j in i..5 {
+                let v = nn[m] + gg[m];
+                jac[(i, j)] = v;
+                jac[(j, i)] = v;
+                m += 1;
+            }
         }
         jac
     }
