@@ -13,7 +13,7 @@
 //! Test functions between consecutive points: fold, the sign of dp/ds (a real multiplier
 //! through +1); period doubling, the sign of det(Φ + I) (a real multiplier through −1);
 //! Neimark–Sacker, a change in the number of non-real multipliers outside the unit circle,
-//! located on |μ| − 1 of the complex pair nearest the circle. Each is located by the Illinois
+//! located on the product of |μ| − 1 over the complex pairs. Each is located by the Illinois
 //! variant of regula falsi on the arclength from the previous point.
 
 use super::orbit::{self, ForcedSystem, MapResult, Orbit, OrbitError, ShootOptions, Work};
@@ -362,12 +362,13 @@ fn ns_count(mu: &[Complex<f64>]) -> usize {
         .count()
 }
 
-/// |μ| − 1 of the non-real multiplier nearest the unit circle (∞ if none).
+/// ∏ (|μ| − 1) over the non-real multipliers with Im μ > 0 (one per pair): changes sign when
+/// one pair crosses the unit circle (1 if there are none).
 fn ns_test(mu: &[Complex<f64>]) -> f64 {
     mu.iter()
-        .filter(|m| is_complex(m))
+        .filter(|m| is_complex(m) && m.im > 0.0)
         .map(|m| m.norm() - 1.0)
-        .fold(f64::INFINITY, |a, b| if b.abs() < a.abs() { b } else { a })
+        .product()
 }
 
 fn point_from<S: ForcedSystem<N>, const N: usize>(
@@ -558,8 +559,6 @@ fn locate_all<F: Family<N>, const N: usize, const M: usize>(
         found.push((BifurcationKind::PeriodDoubling, pd));
     }
     if ns_count(&a.orbit.multipliers) != ns_count(&b.orbit.multipliers)
-        && ns(a).is_finite()
-        && ns(b).is_finite()
         && ns(a).signum() != ns(b).signum()
     {
         found.push((BifurcationKind::NeimarkSacker, ns));
