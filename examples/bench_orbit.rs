@@ -4,7 +4,7 @@
 //! from the equilibrium, points in parallel: the same computation as `SweepSpec::run`, done here
 //! so the right-hand sides can be counted). Prints wall times and right-hand-side counts.
 //!
-//!     cargo run --release --example bench_orbit -- [--skip-brute-force] [--points 500]
+//!     cargo run --release --example bench_orbit -- [--skip-brute-force] [--points 500] [--max-points 5000]
 
 use ballscrew::analysis::continuation::{self, BallScrewFamily, ContOptions};
 use ballscrew::analysis::orbit::{BallScrew, ShootOptions, BALLSCREW_AUG};
@@ -24,6 +24,12 @@ fn main() {
         .and_then(|i| args.get(i + 1))
         .and_then(|s| s.parse().ok())
         .unwrap_or(500);
+    let max_points: usize = args
+        .iter()
+        .position(|a| a == "--max-points")
+        .and_then(|i| args.get(i + 1))
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(5000);
     let (from, to, f0) = (500.0, 12000.0, 6000.0);
     let base = Params {
         exc_F0: f0,
@@ -41,6 +47,7 @@ fn main() {
             tol: 100.0 * base.rel_tol,
             ..ShootOptions::default()
         },
+        max_points,
         ..ContOptions::default()
     };
     let start = BallScrew::new(Model::new(base.clone()).unwrap()).equilibrium();

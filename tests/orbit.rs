@@ -526,3 +526,121 @@ fn twin_well_duffing_period_doubling_is_located_and_confirmed_by_brute_force() {
             .expect("period-2 orbit");
     assert!(o2.converged && o2.period == 2 && p2 > g);
 }
+
+#[test]
+fn chaotic_point_is_never_reported_stable() {
+    // F0 = 6000 N, ω = 3000 rad/s: `ballscrew classify` finds λ ≈ 100 1/s there; checked here
+    // on the attractor after a 1000-period transient before asking for an orbit.
+    let model = ballscrew_model(6000.0, 3000.0, &[]);
+    let mut sim = Simulation::new(model.clone(), 0.0);
+    let traj = poincare::run(
+        &mut sim,
+        &RunSpec {
+            transient_periods: 1000,
+            periods: 1,
+            ..RunSpec::default()
+        },
+    )
+    .unwrap();
+    let y = *traj.poincare.last().unwrap();
+    let lambda = ballscrew::analysis::classify::model_lyapunov(&model, &y, 1e-4, 400).unwrap();
+    assert!(
+        lambda > 20.0,
+        "the test point must be chaotic: λ = {lambda} 1/s"
+    );
+    let sys = BallScrew::new(model);
+    for start in [sys.equilibrium(), y] {
+        let o = orbit::shoot_ballscrew(
+            &sys,
+            &start,
+            &ShootOptions {
+                tol: 1e-6,
+                ..ShootOptions::default()
+            },
+        )
+        .unwrap();
+        assert!(
+            !o.stable,
+            "reported stable at a chaotic point: {:?}",
+            o.multipliers
+        );
+        if o.converged {
+            assert!(o.max_abs_multiplier > 1.0);
+        }
+    }
+    // The command: exit status 1 (no orbit) or an orbit marked unstable, never a stable one.
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_ballscrew"))
+        .args([
+            "orbit",
+            "--set",
+            "exc_F0=6000",
+            "--set",
+            "exc_omega=3000",
+            "--json",
+        ])
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&out.stdout);
+    match out.status.code() {
+        Some(1) => assert!(String::from_utf8_lossy(&out.stderr).contains("no periodic orbit")),
+        Some(0) => assert!(text.contains("\"stable\": false"), "{text}"),
+        c => panic!("exit status {c:?}"),
+    }
+}
+
+#[test]
+fn orbit_command_json_and_argument_errors() {
+    let run = |args: &[&str]| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_ballscrew"))
+            .args(args)
+            .output()
+            .unwrap()
+    };
+    let out = run(&[
+        "orbit",
+        "--set",
+        "exc_F0=3000",
+        "--set",
+        "exc_omega=3000",
+        "--json",
+    ]);
+    assert_eq!(out.status.code(), Some(0));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["converged"], true);
+    assert_eq!(v["period"], 1);
+    assert_eq!(v["state"].as_array().unwrap().len(), 10);
+    assert_eq!(v["floquet_multipliers"].as_array().unwrap().len(), 10);
+    assert!(v["max_abs_multiplier"].as_f64().unwrap() < 1.0 && v["stable"] == true);
+    assert!(v["amplitude"]["z"].as_f64().unwrap() > 0.0 && v["rms"]["phi_y"].as_f64().is_some());
+    for bad in [
+        vec!["orbit", "--set", "exc_omega=3000", "--period", "0"],
+        vec!["orbit", "--set", "exc_F0=10"],
+        vec!["orbit", "--set", "exc_omega=3000", "--start", "1,2,3"],
+        vec![
+            "continue",
+            "--from",
+            "1000",
+            "--to",
+            "1000",
+            "--set",
+            "exc_F0=10",
+        ],
+        vec!["continue", "--param", "bogus", "--from", "1", "--to", "2"],
+        vec![
+            "continue",
+            "--param",
+            "N_balls",
+            "--from",
+            "20",
+            "--to",
+            "30",
+            "--set",
+            "exc_omega=3000",
+        ],
+    ] {
+        let out = run(&bad);
+        assert_eq!(out.status.code(), Some(2), "{bad:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(err.trim().lines().count(), 1, "{bad:?}: {err}");
+    }
+}
