@@ -4,7 +4,7 @@
 //! from the equilibrium, points in parallel: the same computation as `SweepSpec::run`, done here
 //! so the right-hand sides can be counted). Prints wall times and right-hand-side counts.
 //!
-//!     cargo run --release --example bench_orbit -- [--skip-brute-force] [--points 500] [--max-points 5000]
+//!     cargo run --release --example bench_orbit -- [--skip-brute-force] [--points 500] [--max-points 5000] [--bf-min W] [--segment-only]
 
 use ballscrew::analysis::continuation::{self, BallScrewFamily, ContOptions};
 use ballscrew::analysis::orbit::{BallScrew, ShootOptions, BALLSCREW_AUG};
@@ -51,10 +51,19 @@ fn main() {
         ..ContOptions::default()
     };
     let start = BallScrew::new(Model::new(base.clone()).unwrap()).equilibrium();
+    let segment_only = args.iter().any(|a| a == "--segment-only");
     let t = Instant::now();
-    let branch =
-        continuation::continue_branch::<_, N_STATE, BALLSCREW_AUG>(&fam, &start, &opts, &|_| {})
-            .unwrap();
+    let full_opts = ContOptions {
+        max_points: if segment_only { 1 } else { max_points },
+        ..opts
+    };
+    let branch = continuation::continue_branch::<_, N_STATE, BALLSCREW_AUG>(
+        &fam,
+        &start,
+        &full_opts,
+        &|_| {},
+    )
+    .unwrap();
     let t_cont = t.elapsed().as_secs_f64();
     let stable = branch.points.iter().filter(|p| p.orbit.stable).count();
     let last = branch.points.last().map_or(from, |p| p.param);
@@ -68,6 +77,39 @@ fn main() {
     for b in &branch.bifurcations {
         println!("  {} at ω = {:.6}", b.kind.name(), b.param);
     }
+    // The regular high-frequency part alone: continuation from 12000 down to 9000 rad/s.
+    let (seg_lo, seg_hi) = (9000.0, 12000.0);
+    let fam_seg = BallScrewFamily::new(
+        Params {
+            exc_omega: seg_hi,
+            ..base.clone()
+        },
+        "exc_omega",
+    )
+    .unwrap();
+    let opts_seg = ContOptions {
+        from: seg_hi,
+        to: seg_lo,
+        ..opts
+    };
+    let t = Instant::now();
+    let seg = continuation::continue_branch::<_, N_STATE, BALLSCREW_AUG>(
+        &fam_seg,
+        &start,
+        &opts_seg,
+        &|_| {},
+    )
+    .unwrap();
+    let t_seg = t.elapsed().as_secs_f64();
+    println!(
+        "continuation [{seg_lo}, {seg_hi}] from {seg_hi} down: {t_seg:.2} s wall, {} right-hand sides, {} points, stop: {}",
+        seg.work.total_rhs(),
+        seg.points.len(),
+        seg.stop
+    );
+    for b in &seg.bifurcations {
+        println!("  {} at ω = {:.6}", b.kind.name(), b.param);
+    }
     if skip_bf {
         return;
     }
@@ -77,7 +119,18 @@ fn main() {
         ..RunSpec::default()
     };
     let t = Instant::now();
-    let evals: u64 = linspace(from, to, points)
+    // --bf-min W: brute force only on the grid points ω >= W (the same grid).
+    let bf_min: f64 = args
+        .iter()
+        .position(|a| a == "--bf-min")
+        .and_then(|i| args.get(i + 1))
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(from);
+    let grid: Vec<f64> = linspace(from, to, points)
+        .into_iter()
+        .filter(|w| *w >= bf_min)
+        .collect();
+    let per_point: Vec<(f64, u64)> = grid
         .into_par_iter()
         .map(|w| {
             let model = Model::new(Params {
@@ -87,15 +140,25 @@ fn main() {
             .unwrap();
             let mut sim = Simulation::new(model, 0.0);
             poincare::run(&mut sim, &spec).unwrap();
-            sim.stats().evaluations
+            (w, sim.stats().evaluations)
         })
-        .sum();
+        .collect();
+    let evals: u64 = per_point.iter().map(|p| p.1).sum();
+    let (seg_n, seg_evals) = per_point
+        .iter()
+        .filter(|p| p.0 >= seg_lo)
+        .fold((0, 0), |(n, e), p| (n + 1, e + p.1));
     let t_bf = t.elapsed().as_secs_f64();
     println!(
-        "brute force: {t_bf:.2} s wall, {evals} right-hand sides, {points} points x 400 periods"
+        "brute force: {t_bf:.2} s wall, {evals} right-hand sides, {} points x 400 periods",
+        per_point.len()
     );
     println!(
-        "ratio brute force / continuation: wall {:.1}x, right-hand sides {:.1}x",
+        "brute force on [{seg_lo}, {seg_hi}]: {seg_n} points, {seg_evals} right-hand sides; ratio to the continuation there {:.1}x",
+        seg_evals as f64 / seg.work.total_rhs() as f64
+    );
+    println!(
+        "ratio brute force / continuation (whole range): wall {:.1}x, right-hand sides {:.1}x",
         t_bf / t_cont,
         evals as f64 / branch.work.total_rhs() as f64
     );

@@ -197,7 +197,7 @@ struct Scale<const N: usize> {
 }
 
 impl<const N: usize> Scale<N> {
-    fn to_hat(&self, y: &[f64; N], p: f64) -> DVector<f64> {
+    fn hat(&self, y: &[f64; N], p: f64) -> DVector<f64> {
         DVector::from_fn(N + 1, |i, _| {
             if i < N {
                 self.w[i] * y[i] / self.ly
@@ -206,7 +206,7 @@ impl<const N: usize> Scale<N> {
             }
         })
     }
-    fn from_hat(&self, z: &DVector<f64>) -> ([f64; N], f64) {
+    fn unhat(&self, z: &DVector<f64>) -> ([f64; N], f64) {
         (
             std::array::from_fn(|i| z[i] * self.ly / self.w[i]),
             z[N] * self.lp,
@@ -323,7 +323,7 @@ fn correct<F: Family<N>, const N: usize, const M: usize>(
 ) -> Result<(PointEval<N>, u32), String> {
     let mut z = z_pred.clone();
     for it in 0..=opts.max_corrector {
-        let (y, p) = sc.from_hat(&z);
+        let (y, p) = sc.unhat(&z);
         let e = evaluate::<F, N, M>(fam, &y, p, opts, work)?;
         if e.residual <= opts.shoot.tol {
             return Ok((e, it));
@@ -418,7 +418,7 @@ fn node<F: Family<N>, const N: usize>(
     let t = tangent(&e, sc, prev_t).ok_or("no tangent (singular extended Jacobian)")?;
     let sys = fam.at(e.p)?;
     let orbit = point_from(&sys, &e, opts, iterations);
-    let z = sc.to_hat(&e.y, e.p);
+    let z = sc.hat(&e.y, e.p);
     Ok(Node { e, orbit, t, z })
 }
 
@@ -483,7 +483,7 @@ pub fn continue_branch<F: Family<N>, const N: usize, const M: usize>(
                 cur.t[i] *= ratio;
             }
             cur.t /= cur.t.norm();
-            cur.z = sc.to_hat(&cur.e.y, cur.e.p);
+            cur.z = sc.hat(&cur.e.y, cur.e.p);
         }
         let z_pred = &cur.z + &cur.t * h;
         let attempt = correct::<F, N, M>(fam, &z_pred, &cur.t, &sc, opts, &mut work)
@@ -782,7 +782,7 @@ impl Family<{ crate::model::N_STATE }> for BallScrewFamily {
                 crate::model::Model::new(q).map_err(|e| e.to_string())?
             }
         };
-        if !(model.params().exc_omega > 0.0) {
+        if model.params().exc_omega.is_nan() || model.params().exc_omega <= 0.0 {
             return Err(format!(
                 "exc_omega = {} must be > 0",
                 model.params().exc_omega

@@ -401,6 +401,7 @@ pub fn amplitude_rms<S: ForcedSystem<N>, const N: usize>(
 }
 
 /// Builds the [`Orbit`] record from a converged (or last) evaluation.
+#[allow(clippy::too_many_arguments)]
 fn finish<S: ForcedSystem<N>, const N: usize>(
     sys: &S,
     opts: &ShootOptions,

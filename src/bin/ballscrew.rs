@@ -207,6 +207,10 @@ struct FrfArgs {
     /// Plot (PNG or SVG).
     #[arg(long)]
     plot: Option<String>,
+    /// brute: up and down sweeps (the attracting motion); continuation: the period-1 branch
+    /// by `continue`, stable and unstable (docs/analysis.md).
+    #[arg(long, default_value = "brute")]
+    method: String,
 }
 
 #[derive(Args)]
@@ -783,6 +787,13 @@ fn spectrum3d(a: Spectrum3dArgs) -> CliResult {
 
 fn frf(a: FrfArgs) -> CliResult {
     let coord = coord_index(&a.coord, "--coord")?;
+    match a.method.as_str() {
+        "brute" => {}
+        "continuation" => {
+            return orbit_cli::frf_continuation(&a.model, a.from, a.to, &a.coord, &a.out, &a.plot)
+        }
+        m => return param(format!("--method `{m}` must be brute or continuation")),
+    }
     let sweep_args = SweepArgs {
         param: "exc_omega".into(),
         from: a.from,

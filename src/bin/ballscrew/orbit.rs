@@ -137,7 +137,7 @@ fn shoot_options(a: &ShootArgs, p: &Params) -> CliResult<ShootOptions> {
 }
 
 fn check_forced(p: &Params) -> CliResult {
-    if !(p.exc_omega > 0.0) {
+    if p.exc_omega.is_nan() || p.exc_omega <= 0.0 {
         return param(format!(
             "exc_omega = {} must be > 0 (set it with --set exc_omega=...)",
             p.exc_omega
@@ -205,10 +205,10 @@ pub fn run_orbit(a: OrbitArgs) -> CliResult {
             o.max_abs_multiplier,
             if o.stable { "stable" } else { "unstable" }
         );
-        for i in 0..5 {
+        for (i, name) in STATE_NAMES[..5].iter().enumerate() {
             println!(
-                "{:>6}: amplitude {:.6e}  rms {:.6e}",
-                STATE_NAMES[i], o.amplitude[i], o.rms[i]
+                "{name:>6}: amplitude {:.6e}  rms {:.6e}",
+                o.amplitude[i], o.rms[i]
             );
         }
         println!(
@@ -446,7 +446,8 @@ pub fn run_continue(a: ContinueArgs) -> CliResult {
 }
 
 /// (ω, rms) pairs of the column rms_<coord> of a brute-force `frf` CSV, by direction.
-type Overlay = Vec<(String, Vec<(f64, f64)>)>;
+type OverlaySeries = (String, Vec<(f64, f64)>);
+type Overlay = Vec<OverlaySeries>;
 
 fn read_overlay(path: &str, coord: usize) -> CliResult<Overlay> {
     let text =
@@ -488,7 +489,7 @@ fn plot_branches(
     coord: usize,
     rms: bool,
     branches: &[&Branch<N_STATE>],
-    overlay: Option<&[(String, Vec<(f64, f64)>)]>,
+    overlay: Option<&[OverlaySeries]>,
 ) -> Result<(), Box<dyn std::error::Error>> {
     super::plot::init_font();
     if path.to_ascii_lowercase().ends_with(".svg") {
@@ -510,7 +511,7 @@ fn draw_branches<DB: DrawingBackend>(
     coord: usize,
     rms: bool,
     branches: &[&Branch<N_STATE>],
-    overlay: Option<&[(String, Vec<(f64, f64)>)]>,
+    overlay: Option<&[OverlaySeries]>,
 ) -> Result<(), Box<dyn std::error::Error>>
 where
     DB::ErrorType: 'static,
@@ -666,5 +667,80 @@ where
         .background_style(WHITE.mix(0.85))
         .border_style(BLACK)
         .draw()?;
+    Ok(())
+}
+
+/// `frf --method continuation`: the RMS curve (paper eq. 25) of the period-1 branch continued in
+/// ω from `from` to `to`, CSV `direction,exc_omega,rms_x,…,rms_phi_y` with direction `stable` or
+/// `unstable` per branch point, in arclength order.
+pub fn frf_continuation(
+    model: &ModelArgs,
+    from: f64,
+    to: f64,
+    coord: &str,
+    out: &Option<String>,
+    plot: &Option<String>,
+) -> CliResult {
+    let mut base = params_from(model)?;
+    if !(from > 0.0 && to > 0.0 && from.is_finite() && to.is_finite()) || from == to {
+        return param("--from and --to must be finite, > 0 and different");
+    }
+    let ci = match STATE_NAMES[..5].iter().position(|n| *n == coord) {
+        Some(i) => i,
+        None => return param("--coord for frf must be a displacement (x, y, z, phi_x, phi_y)"),
+    };
+    base.exc_omega = from;
+    base.validate().or_else(param)?;
+    let fam = BallScrewFamily::new(base.clone(), "exc_omega").or_else(param)?;
+    let sys0 = fam.at(from).or_else(param)?;
+    let opts = ContOptions {
+        from,
+        to,
+        shoot: ShootOptions {
+            tol: (100.0 * base.rel_tol).clamp(1e-12, 1e-3),
+            ..ShootOptions::default()
+        },
+        ..ContOptions::default()
+    };
+    let bar = ProgressBar::with_draw_target(None, ProgressDrawTarget::stderr());
+    let tick = |p: f64| {
+        bar.inc(1);
+        bar.set_message(format!("exc_omega = {p:.1}"));
+    };
+    let b = continuation::continue_branch::<_, N_STATE, BALLSCREW_AUG>(
+        &fam,
+        &sys0.equilibrium(),
+        &opts,
+        &tick,
+    )
+    .map_err(run_err)?;
+    bar.finish_and_clear();
+    eprintln!("{} points; stopped: {}", b.points.len(), b.stop);
+    let mut csv = String::from("direction,exc_omega,rms_x,rms_y,rms_z,rms_phi_x,rms_phi_y\n");
+    for p in &b.points {
+        let r = &p.orbit.rms;
+        let _ = writeln!(
+            csv,
+            "{},{},{:e},{:e},{:e},{:e},{:e}",
+            if p.orbit.stable { "stable" } else { "unstable" },
+            p.param,
+            r[0],
+            r[1],
+            r[2],
+            r[3],
+            r[4]
+        );
+    }
+    match out {
+        Some(path) => write_file(path, &csv)?,
+        None if plot.is_none() => print!("{csv}"),
+        None => {}
+    }
+    if let Some(path) = plot {
+        plot_result(
+            plot_branches(path, "exc_omega", coord, ci, true, &[&b], None),
+            path,
+        )?;
+    }
     Ok(())
 }
