@@ -54,6 +54,9 @@ pub struct ContOptions {
     pub detect: bool,
     /// Relative step of the central difference ∂φ/∂p (times L_p).
     pub fd_step: f64,
+    /// The parameter interval the branch may use (default: between `from` and `to`); the
+    /// continuation stops when it leaves it.
+    pub bounds: Option<(f64, f64)>,
 }
 
 impl Default for ContOptions {
@@ -70,6 +73,7 @@ impl Default for ContOptions {
             locate_tol: 1e-6,
             detect: true,
             fd_step: 1e-4,
+            bounds: None,
         }
     }
 }
@@ -470,7 +474,10 @@ pub fn continue_branch<F: Family<N>, const N: usize, const M: usize>(
     let mut cur = first;
     let mut h = opts.h0;
     let mut s = 0.0;
-    let (lo, hi) = (opts.from.min(opts.to), opts.from.max(opts.to));
+    let (lo, hi) = match opts.bounds {
+        Some((a, b)) => (a.min(b), a.max(b)),
+        None => (opts.from.min(opts.to), opts.from.max(opts.to)),
+    };
     let stop = loop {
         if branch.points.len() >= opts.max_points {
             break format!("{} points reached", opts.max_points);

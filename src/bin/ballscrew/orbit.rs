@@ -366,6 +366,7 @@ pub fn run_continue(a: ContinueArgs) -> CliResult {
                         };
                         o.shoot.period = 2 * opts.shoot.period;
                         o.shoot.transient_periods = 0;
+                        o.bounds = Some((a.from, a.to));
                         match continuation::continue_branch::<_, N_STATE, BALLSCREW_AUG>(
                             &fam, &o2.state, &o, &tick,
                         ) {
