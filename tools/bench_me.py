@@ -6,7 +6,7 @@ results every 1e-4 s), side by side in one run:
   wall time          median of --reps runs of fmpy.simulate_fmu for each interface
   rhs evaluations    ME: fmi2GetDerivatives calls (counted in one extra run with fmpy's call
                      logger); CS: the library's solver counters for the identical run
-                     (examples/bench_me_work.rs, which integrates it as the FMU does)
+                     (tools/bench_me_work.rs, which integrates it as the FMU does)
   one rhs            fmi2GetDerivatives through ctypes (median of batches, after
                      fmi2SetContinuousStates) against the library's Model::rhs (same example)
 

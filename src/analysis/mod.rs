@@ -4,8 +4,10 @@
 //! does the files, plots and progress bars.
 
 pub mod classify;
+pub mod continuation;
 pub mod lyapunov;
 pub mod map;
+pub mod orbit;
 pub mod poincare;
 pub mod rms;
 pub mod setter;

@@ -5,6 +5,8 @@
 mod figures;
 #[path = "ballscrew/map.rs"]
 mod map;
+#[path = "ballscrew/orbit.rs"]
+mod orbit_cli;
 #[path = "ballscrew/plot.rs"]
 mod plot;
 
@@ -65,6 +67,10 @@ enum Command {
     Calibrate(identify_cli::CalibrateArgs),
     /// Model FRF against a measured FRF, with natural frequency differences.
     Compare(identify_cli::CompareArgs),
+    /// Periodic orbit at one operating point by shooting, with its Floquet multipliers.
+    Orbit(orbit_cli::OrbitArgs),
+    /// Continuation of a branch of periodic orbits, with folds, period doublings, Neimark–Sacker.
+    Continue(orbit_cli::ContinueArgs),
 }
 
 #[derive(Args, Clone)]
@@ -214,6 +220,10 @@ struct FrfArgs {
     /// Plot (PNG or SVG).
     #[arg(long)]
     plot: Option<String>,
+    /// brute: up and down sweeps (the attracting motion); continuation: the period-1 branch
+    /// by `continue`, stable and unstable (docs/analysis.md).
+    #[arg(long, default_value = "brute")]
+    method: String,
 }
 
 #[derive(Args)]
@@ -295,6 +305,8 @@ fn main() -> ExitCode {
         Command::Impact(a) => identify_cli::run_impact(&a).or_else(identify_error),
         Command::Calibrate(a) => identify_cli::run_calibrate(&a).or_else(identify_error),
         Command::Compare(a) => identify_cli::run_compare(&a).or_else(identify_error),
+        Command::Orbit(a) => orbit_cli::run_orbit(a),
+        Command::Continue(a) => orbit_cli::run_continue(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -783,6 +795,13 @@ fn spectrum3d(a: Spectrum3dArgs) -> CliResult {
 
 fn frf(a: FrfArgs) -> CliResult {
     let coord = coord_index(&a.coord, "--coord")?;
+    match a.method.as_str() {
+        "brute" => {}
+        "continuation" => {
+            return orbit_cli::frf_continuation(&a.model, a.from, a.to, &a.coord, &a.out, &a.plot)
+        }
+        m => return param(format!("--method `{m}` must be brute or continuation")),
+    }
     let sweep_args = SweepArgs {
         param: "exc_omega".into(),
         from: a.from,
