@@ -135,7 +135,10 @@ pub fn param_axis(name: &str) -> (f64, String) {
     }
 }
 
-/// A waterfall of spectra: spectrum i drawn as a line at height `y_i` plus its amplitude,
+/// Most lines a waterfall draws.
+pub const MAX_WATERFALL: usize = 40;
+
+/// A waterfall of spectra (every k-th when there are more than [`MAX_WATERFALL`]): spectrum i drawn as a line at height `y_i` plus its amplitude,
 /// scaled so that the largest amplitude of all rises `rise` times the spacing of the y_i. With
 /// `db_range` the height is the level in dB, from `db_range` dB below the largest amplitude (the
 /// baseline) up to it, so that weak lines (sub-harmonics) show. Returns the series and a
@@ -152,8 +155,10 @@ pub fn waterfall(
         .filter(|a| a.is_finite())
         .fold(0.0, f64::max)
         .max(1e-300);
-    let spacing = if spectra.len() > 1 {
-        (spectra[1].0 - spectra[0].0).abs()
+    // At most MAX_WATERFALL lines (every k-th spectrum): more overlap into a solid block.
+    let k = spectra.len().div_ceil(MAX_WATERFALL).max(1);
+    let spacing = if spectra.len() > k {
+        (spectra[k].0 - spectra[0].0).abs()
     } else {
         1.0
     };
@@ -167,6 +172,7 @@ pub fn waterfall(
     };
     let series = spectra
         .iter()
+        .step_by(k)
         .map(|(y, pts)| {
             Series::line(
                 "",
@@ -474,6 +480,13 @@ where
         .y_label_formatter(&|v| yt.label(*v))
         .x_label_formatter(&|v| xt.label(*v))
         .draw()?;
+    // Dense clouds (bifurcation diagrams) in 1-pixel dots, sparse ones larger; one size per panel.
+    let n_dots: usize = series
+        .iter()
+        .filter(|s| s.style == Style::Dots)
+        .map(|s| s.points.len())
+        .sum();
+    let dot = if n_dots > 2000 { 1 } else { 2 };
     // Lines first, then dots, then markers: markers stay visible on top of a dense curve.
     for style in [Style::Line, Style::Dots, Style::Markers] {
         for s in series.iter().filter(|s| s.style == style) {
@@ -486,9 +499,7 @@ where
                     ))?;
                 }
                 Style::Dots => {
-                    // Dense clouds (bifurcation diagrams) in 1-pixel dots, sparse series larger.
-                    let r = if s.points.len() > 2000 { 1 } else { 2 };
-                    chart.draw_series(s.points.iter().map(|&p| Circle::new(p, r, c.filled())))?;
+                    chart.draw_series(s.points.iter().map(|&p| Circle::new(p, dot, c.filled())))?;
                 }
                 Style::Markers => {
                     // All dark rims first, then all fills: a cluster of markers reads as one
@@ -613,6 +624,26 @@ mod tests {
             let d = kp[1] - kp[0];
             assert!((d - step).abs() < 1e-9 * step, "{lo}..{hi}: {d} vs {step}");
         }
+    }
+
+    #[test]
+    fn waterfall_thins_dense_sweeps_and_scales_db_heights() {
+        // 100 spectra at y = 0, 1, …: every 3rd is drawn (34 lines), rising 4 of their spacings.
+        let spectra: Vec<(f64, Vec<(f64, f64)>)> = (0..100)
+            .map(|i| (i as f64, vec![(1.0, 1.0), (2.0, 1e-3), (3.0, 0.0)]))
+            .collect();
+        let (series, text) = waterfall(&spectra, 4.0, Some(100.0), "µm");
+        assert_eq!(series.len(), 34);
+        let first = &series[0].points;
+        // Top: 4 × 3 = 12 above the baseline; 60 dB down: 40 % of it; zero: on the baseline.
+        assert!((first[0].1 - 12.0).abs() < 1e-12);
+        assert!((first[1].1 - 4.8).abs() < 1e-12);
+        assert_eq!(first[2].1, 0.0);
+        assert_eq!(series[1].points[0].1 - 12.0, 3.0);
+        assert!(text.contains("100 dB") && text.contains("1.00 µm"), "{text}");
+        let (lin, _) = waterfall(&spectra[..10], 3.0, None, "µm");
+        assert_eq!(lin.len(), 10);
+        assert!((lin[0].points[1].1 - 3e-3).abs() < 1e-15);
     }
 
     #[test]
