@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BallScrew" guid="{37f06272-37bc-4c54-65d5-8e27d444669f}" description="Nonlinear 5-DOF dynamic model of a preloaded single-nut ball screw (exact Hertz contact of every ball, held deflection angle, harmonic excitation)" version="0.1.0" generationTool="ballscrew 0.1.0 (Rust, quick-xml)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BallScrew" guid="{b8db7701-c035-028d-a63b-ea474b1bd435}" description="Nonlinear 5-DOF dynamic model of a preloaded single-nut ball screw (exact Hertz contact of every ball, held deflection angle, harmonic excitation)" version="0.1.0" generationTool="ballscrew 0.1.0 (Rust, quick-xml)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="BallScrew" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -56,7 +56,7 @@
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="lifecycle events: instantiation, initialization, termination, reset, state restore"/>
-    <Category name="logStatusWarning" description="warnings, e.g. p_max exceeding p_limit"/>
+    <Category name="logStatusWarning" description="warnings: the run left the model&apos;s validity domain (p_max &gt; p_limit, |phi| &gt; 0.05 rad, delta_max &gt; 0.1 A, contact-point speed &gt; 1 % of the wave speed)"/>
     <Category name="logStatusDiscard" description="failed integration steps (fmi2Discard)"/>
     <Category name="logStatusError" description="refused calls (fmi2Error); always logged"/>
     <Category name="logStatusFatal" description="internal failures (fmi2Fatal); always logged"/>
@@ -149,7 +149,7 @@
       <Real unit="m" displayUnit="mm" min="0" max="10" start="0.144"/>
     </ScalarVariable>
     <ScalarVariable name="N_c" valueReference="28" description="number of loaded circles" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="1000" start="2.5"/>
+      <Real min="0.25" max="100" start="2.5"/>
     </ScalarVariable>
     <ScalarVariable name="N_balls" valueReference="29" description="balls per section (the paper&apos;s N), at least 3" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="10000" start="23"/>
@@ -300,6 +300,9 @@
     </ScalarVariable>
     <ScalarVariable name="f_nat_5" valueReference="78" description="5th undamped natural frequency at the static equilibrium" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="on_invalid" valueReference="79" description="leaving the validity domain (p_max &gt; p_limit, |phi| &gt; 0.05 rad, delta_max &gt; 0.1 A, speed &gt; 1 % of the wave speed): 0 = ignore, 1 = warn once, 2 = error" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -186,8 +186,22 @@ impl Simulation {
 
     /// Integrates to exactly `t_end` with the model's solver. On error nothing changes.
     pub fn advance(&mut self, t_end: f64) -> Result<(), SolverError> {
+        self.advance_within(t_end, u64::MAX)
+    }
+
+    /// As [`advance`](Self::advance), but refuses (with [`SolverError::Budget`] or
+    /// [`SolverError::TooManySteps`], nothing changed) a span that would take more than
+    /// `max_ball_evaluations` ball-contact evaluations (right-hand-side evaluations × 2·N_balls):
+    /// the RK4 span and the adaptive span / max_step are refused before any work, the adaptive
+    /// solver's steps are capped accordingly.
+    pub fn advance_within(
+        &mut self,
+        t_end: f64,
+        max_ball_evaluations: u64,
+    ) -> Result<(), SolverError> {
         let t0 = self.snap.time;
         let p = self.model.params();
+        let balls = 2 * p.N_balls.max(1) as u64;
         let system = Driven {
             model: &self.model,
             t_ref: t0,
@@ -198,16 +212,25 @@ impl Simulation {
         };
         let mut y = self.snap.state;
         let stats = match p.solver {
-            SolverKind::Rk4 => Rk4 {
-                max_step: p.step_size,
+            SolverKind::Rk4 => {
+                let rk4 = Rk4 {
+                    max_step: p.step_size,
+                };
+                if max_ball_evaluations < u64::MAX {
+                    rk4.check_budget(t0, t_end, max_ball_evaluations / (4 * balls))?;
+                }
+                rk4.integrate(&system, t0, t_end, &mut y)?
             }
-            .integrate(&system, t0, t_end, &mut y)?,
             SolverKind::Adaptive => {
+                let default = Dopri5Options::<N_STATE>::default();
                 let options = Dopri5Options {
                     rel_tol: p.rel_tol,
                     abs_tol: absolute_tolerances(&self.model),
                     max_step: p.max_step,
-                    ..Dopri5Options::default()
+                    max_steps: default
+                        .max_steps
+                        .min(max_ball_evaluations / (6 * balls))
+                        .max(1),
                 };
                 let mut solver = Dopri5 {
                     options,
@@ -227,6 +250,11 @@ impl Simulation {
         self.snap.time = t_end;
         self.stats += stats;
         Ok(())
+    }
+
+    /// Puts the run back to a snapshot taken of it earlier (same model), e.g. to undo a step.
+    pub fn reset_to(&mut self, snap: Snapshot) {
+        self.snap = snap;
     }
 
     /// dy/dt at the current time, with the current inputs and phase.

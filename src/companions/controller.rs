@@ -38,6 +38,10 @@ use crate::model::ParamError;
 use crate::solver::SolverError;
 use std::f64::consts::TAU;
 
+/// Largest |setpoint| and |measurement| (in the measurement's unit) a sample takes: with gains
+/// up to 1e12 the integrator, filter and sine-fit sums stay far from overflow.
+pub const INPUT_LIMIT: f64 = 1e15;
+
 /// What the controller regulates.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ControllerMode {
@@ -353,14 +357,87 @@ impl Controller {
         if !(t0.is_finite() && t_end.is_finite() && t_end >= t0) {
             return Err(SolverError::InvalidSpan { t0, t1: t_end });
         }
-        let k_end = samples_before(self.snap.t0, self.params.Ts, t_end);
+        self.advance_within(t_end, u64::MAX)
+    }
+
+    /// Number of samples a step to `t_end` executes.
+    pub fn samples_until(&self, t_end: f64) -> u64 {
+        samples_before(self.snap.t0, self.params.Ts, t_end).saturating_sub(self.snap.next_sample)
+    }
+
+    /// As [`advance`](Self::advance), but refuses a step of more than `max_samples` samples
+    /// before any work, and refuses a step in which a sample would make the controller's
+    /// state non-finite (an input so large that the sums overflow): then nothing changes, so
+    /// the controller continues normally once the input is sane again.
+    pub fn advance_within(&mut self, t_end: f64, max_samples: u64) -> Result<(), SolverError> {
+        let t0 = self.snap.time;
+        if !(t0.is_finite() && t_end.is_finite() && t_end >= t0) {
+            return Err(SolverError::InvalidSpan { t0, t1: t_end });
+        }
+        let n = self.samples_until(t_end);
+        if n > max_samples {
+            return Err(SolverError::Budget {
+                unit: "controller samples",
+                needed: n as f64,
+                budget: max_samples,
+            });
+        }
+        let k_end = self.snap.next_sample + n;
+        let before = self.snap;
         while self.snap.next_sample < k_end {
             let k = self.snap.next_sample;
             self.sample(k);
             self.snap.next_sample = k + 1;
+            if let Err(e) = self.check_finite(k) {
+                self.snap = before;
+                return Err(e);
+            }
         }
         self.snap.time = t_end;
         Ok(())
+    }
+
+    /// Every evolving quantity must be finite after sample `k`, and the inputs the sample
+    /// read within ±[`INPUT_LIMIT`] (else a later sample could overflow the sums).
+    fn check_finite(&self, k: u64) -> Result<(), SolverError> {
+        let t_k = self.sample_time(k);
+        for (name, j) in [("measurement", 1), ("setpoint", 0)] {
+            let value = self.input_at(j, t_k);
+            if !(value.abs() <= INPUT_LIMIT) {
+                return Err(SolverError::InputRange {
+                    name,
+                    value,
+                    allowed: "|value| <= 1e15; the sample is refused and the controller keeps \
+                        its last state",
+                });
+            }
+        }
+        let s = &self.snap;
+        let fields = [
+            s.u,
+            s.integral,
+            s.derivative,
+            s.e_prev,
+            s.amplitude_command,
+            s.amplitude_measured,
+        ];
+        let sums = s.window.basis.iter().chain(&s.window.data);
+        if fields.iter().chain(sums).all(|v| v.is_finite()) {
+            return Ok(());
+        }
+        let y = self.input_at(ControllerInput::Measurement as usize, t_k);
+        let r = self.input_at(ControllerInput::Setpoint as usize, t_k);
+        let (name, value) = if y.abs() >= r.abs() || !y.is_finite() {
+            ("measurement", y)
+        } else {
+            ("setpoint", r)
+        };
+        Err(SolverError::InputRange {
+            name,
+            value,
+            allowed: "small enough that the controller's integrator, filter and sine-fit sums \
+                stay finite; the sample is refused and the controller keeps its last state",
+        })
     }
 
     fn sample(&mut self, k: u64) {

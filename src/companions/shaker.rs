@@ -263,8 +263,26 @@ impl Shaker {
             max_step: self.params.step_size,
         }
         .integrate(&system, t0, t_end, &mut y)?;
+        let before = self.snap;
         self.snap.state = y;
         self.snap.time = t_end;
+        // The state is finite (the solver checks it); the outputs computed from it and the
+        // inputs must be too, else the step is refused.
+        let outputs = [
+            ("F", self.force()),
+            ("P_el", self.power_in()),
+            ("u", self.input_now(ShakerInput::U)),
+            ("z_load", self.input_now(ShakerInput::ZLoad)),
+            ("v_load", self.input_now(ShakerInput::VLoad)),
+        ];
+        if let Some(&(name, value)) = outputs.iter().find(|(_, v)| !v.is_finite()) {
+            self.snap = before;
+            return Err(SolverError::NonFiniteValue {
+                name,
+                value,
+                t: t_end,
+            });
+        }
         Ok(())
     }
 

@@ -73,6 +73,14 @@ pub trait FmuModel: Sized + Clone + fmt::Debug + 'static {
     /// Sets input `i` at the current time (its derivative back to 0).
     fn set_input(&mut self, i: usize, value: f64);
 
+    /// Checks a value for input `i` before it is taken (fmi2SetReal, and the value an input
+    /// derivative extrapolates to): the model's physical range of the input. `Ok` by default.
+    /// The instance layer should call it for every input value and refuse the call with
+    /// fmi2Error and this message, nothing changed, on `Err`.
+    fn check_input(_i: usize, _value: f64) -> Result<(), String> {
+        Ok(())
+    }
+
     /// Sets the first derivative of input `i` from the current time on.
     fn set_input_rate(&mut self, i: usize, rate: f64);
 

@@ -344,6 +344,31 @@ pub fn deserialize<M: FmuModel>(bytes: &[u8]) -> Result<Core<M>, StateError> {
             body.len() - r.pos
         )));
     }
+    if let Some(h) = uniform_step {
+        if !(h > 0.0) {
+            return Err(StateError::Content(format!(
+                "uniform communication step {h} s is not > 0"
+            )));
+        }
+    }
+    if let Some(stop) = stop_time {
+        if stop < start_time {
+            return Err(StateError::Content(format!(
+                "stop time {stop} s is before the start time {start_time} s"
+            )));
+        }
+    }
+    if let Some(sim) = &sim {
+        let t = sim.time();
+        let tol = 1e-9 * t.abs().max(1.0);
+        let late = stop_time.is_some_and(|stop| t > stop + tol);
+        if t < start_time - tol || late {
+            return Err(StateError::Content(format!(
+                "the run's time {t} s is outside [start time, stop time] = [{start_time}, {}] s",
+                stop_time.map_or("none".to_string(), |s| s.to_string())
+            )));
+        }
+    }
     let needs_sim = matches!(
         phase,
         Phase::StepComplete | Phase::StepFailed | Phase::Terminated

@@ -5,7 +5,8 @@
 use crate::fmi::model::{FmuModel, ModelInfo};
 use crate::fmi::state::{Reader, StateError, Writer};
 use crate::fmi::variables::{self as v, base, si, variable, Access, Kind, Unit, Value, Variable};
-use crate::model::{Derived, Model, ParamError, Params, N_STATE};
+use crate::model::domain::{self, Violation};
+use crate::model::{Derived, Model, OnInvalid, ParamError, Params, SolverKind, N_STATE};
 use crate::simulation::{Outputs, Simulation, Snapshot};
 use crate::solver::SolverError;
 use std::sync::LazyLock;
@@ -208,6 +209,65 @@ impl BallScrewFmu {
     }
 }
 
+/// Work budget of one `fmi2DoStep`: ball-contact evaluations (right-hand-side evaluations ×
+/// 2·N_balls). The cap triggers after about 0.1 s on the 2-core build machine under load; with
+/// the default parameters it allows 36,231 adaptive steps or 54,347 RK4 steps per call.
+pub const BALL_EVALUATIONS_PER_STEP: u64 = 10_000_000;
+
+/// RK4 is explicit: with the RK4 solver, `step_size`·2π·f_nat_5 must stay inside its stability
+/// interval on the imaginary axis (2√2 ≈ 2.83); refuses larger steps with a message.
+fn check_rk4_step(model: &Model) -> Result<(), ParamError> {
+    let p = model.params();
+    if p.solver != SolverKind::Rk4 {
+        return Ok(());
+    }
+    let omega = std::f64::consts::TAU * model.derived().f_nat[4];
+    let h_max = 2.5 / omega;
+    if p.step_size > h_max {
+        return Err(ParamError::new(
+            "step_size",
+            p.step_size,
+            format!(
+                "<= 2.5 / (2π·f_nat_5) = {h_max:.4e} s with the RK4 solver (its stability limit \
+                 at the fastest mode, f_nat_5 = {:.1} Hz)",
+                model.derived().f_nat[4]
+            ),
+        ));
+    }
+    Ok(())
+}
+
+impl BallScrewFmu {
+    /// The first limit of the validity domain the run is past now.
+    pub fn violation(&mut self) -> Option<Violation> {
+        let o = self.outputs();
+        domain::check(self.sim.model(), self.sim.state(), o.q_max, o.p_max)
+    }
+
+    /// Every state component and output must be finite.
+    fn check_finite(&self) -> Result<(), SolverError> {
+        const STATE: [&str; N_STATE] = [
+            "x", "y", "z", "phi_x", "phi_y", "v_x", "v_y", "v_z", "w_x", "w_y",
+        ];
+        const LOADS: [&str; 5] = ["F_Nx", "F_Ny", "F_Nz", "M_Nx", "M_Ny"];
+        let t = self.sim.time();
+        let o = self.sim.outputs();
+        let extra = [("Q_max", o.q_max), ("p_max", o.p_max)];
+        let values = STATE
+            .iter()
+            .copied()
+            .zip(self.sim.state().iter().copied())
+            .chain(LOADS.iter().copied().zip(o.load.iter().copied()))
+            .chain(extra);
+        for (name, value) in values {
+            if !value.is_finite() {
+                return Err(SolverError::NonFiniteValue { name, value, t });
+            }
+        }
+        Ok(())
+    }
+}
+
 impl FmuModel for BallScrewFmu {
     type Params = Params;
     type Output = Out;
@@ -220,8 +280,9 @@ impl FmuModel for BallScrewFmu {
         units: UNITS,
         default_experiment: [0.0, 0.1, 1e-4],
         max_output_derivative_order: 1,
-        warnings: "warnings, e.g. p_max exceeding p_limit",
-        limits: &["p_max > p_limit"],
+        warnings: "warnings: the run left the model's validity domain (p_max > p_limit, \
+            |phi| > 0.05 rad, delta_max > 0.1 A, contact-point speed > 1 % of the wave speed)",
+        limits: &domain::LIMITS,
         documentation: DOCUMENTATION,
     };
     const N_INPUTS: usize = 5;
@@ -236,11 +297,14 @@ impl FmuModel for BallScrewFmu {
 
     fn instantiate(params: &Params, t_start: f64) -> Result<Self, String> {
         let model = Model::new(params.clone()).map_err(|e| e.to_string())?;
-        Ok(BallScrewFmu {
+        check_rk4_step(&model).map_err(|e| e.to_string())?;
+        let fmu = BallScrewFmu {
             sim: Simulation::new(model, t_start),
             outputs: None,
             derivative: None,
-        })
+        };
+        fmu.check_finite().map_err(|e| e.to_string())?;
+        Ok(fmu)
     }
 
     fn time(&self) -> f64 {
@@ -252,15 +316,51 @@ impl FmuModel for BallScrewFmu {
         self.derivative = None;
     }
 
+    /// Forces |F| <= 1e9 N, moments |M| <= 1e8 N·m: far beyond any ball screw's load (a
+    /// larger one only leaves the validity domain faster) and finite in every output.
+    fn check_input(i: usize, value: f64) -> Result<(), String> {
+        let name = ["F_x", "F_y", "F_z", "M_x", "M_y"][i];
+        let limit = if i < 3 { 1e9 } else { 1e8 };
+        if value.is_finite() && value.abs() <= limit {
+            Ok(())
+        } else {
+            Err(format!(
+                "input `{name}` = {value:e} is outside its range [-{limit:e}, {limit:e}]"
+            ))
+        }
+    }
+
     fn set_input_rate(&mut self, i: usize, rate: f64) {
         self.sim.set_input_rate(i, rate);
         self.derivative = None;
     }
 
+    /// Refuses a step that would take more than [`BALL_EVALUATIONS_PER_STEP`] ball-contact
+    /// evaluations, or whose state or outputs are not finite, or (with `on_invalid` = 2) that
+    /// ends outside the validity domain; on error the run is unchanged.
     fn do_step(&mut self, t_end: f64) -> Result<(), SolverError> {
-        self.sim.advance(t_end)?;
+        let before = self.sim.snapshot();
+        self.sim.advance_within(t_end, BALL_EVALUATIONS_PER_STEP)?;
         self.changed();
-        Ok(())
+        let verdict = self.check_finite().and_then(|()| {
+            if self.sim.model().params().on_invalid != OnInvalid::Error {
+                return Ok(());
+            }
+            match self.violation() {
+                Some(v) => Err(SolverError::OutsideDomain {
+                    what: v.what,
+                    value: v.value,
+                    limit: v.limit,
+                    t: t_end,
+                }),
+                None => Ok(()),
+            }
+        });
+        if verdict.is_err() {
+            self.sim.reset_to(before);
+            self.changed();
+        }
+        verdict
     }
 
     fn output(&mut self, o: Out) -> Value {
@@ -315,11 +415,20 @@ impl FmuModel for BallScrewFmu {
         Ok(())
     }
 
-    fn limit_exceeded(&mut self, params: &Params, _k: usize) -> Option<String> {
-        let p_max = self.outputs().p_max;
-        let p_limit = params.p_limit;
-        (p_max > p_limit)
-            .then(|| format!("p_max = {p_max:.4e} Pa exceeds p_limit = {p_limit:.4e} Pa"))
+    /// Limit `k` of the validity domain ([`domain::LIMITS`]), unless `on_invalid` = 0.
+    fn limit_exceeded(&mut self, params: &Params, k: usize) -> Option<String> {
+        if params.on_invalid == OnInvalid::Ignore {
+            return None;
+        }
+        let o = self.outputs();
+        let v = domain::check_limit(self.sim.model(), self.sim.state(), o.q_max, o.p_max, k)?;
+        Some(format!(
+            "outside the model's validity domain: {} = {:.4e} exceeds {:.4e} ({})",
+            v.what,
+            v.value,
+            v.limit,
+            domain::LIMITS[k]
+        ))
     }
 
     fn write_run(&self, w: &mut Writer) {
@@ -345,11 +454,32 @@ impl FmuModel for BallScrewFmu {
             next_step: r.finite("next step")?,
             last_error: r.finite("last error norm")?,
         };
-        let model = Model::new(params.clone()).map_err(|e| StateError::Content(e.to_string()))?;
-        Ok(BallScrewFmu {
+        let content = |e: String| StateError::Content(e);
+        if !(snap.next_step >= 0.0 && snap.last_error > 0.0) {
+            return Err(content(format!(
+                "adaptive solver memory next step = {} s, last error = {} (must be >= 0 and > 0)",
+                snap.next_step, snap.last_error
+            )));
+        }
+        if !(0.0..std::f64::consts::TAU).contains(&snap.phase) {
+            return Err(content(format!(
+                "excitation phase = {} rad is not in [0, 2π)",
+                snap.phase
+            )));
+        }
+        if let Some(t) = snap.input_times.iter().find(|&&t| t > snap.time) {
+            return Err(content(format!(
+                "an input was set at t = {t} s, after the run's time {} s",
+                snap.time
+            )));
+        }
+        let model = Model::new(params.clone()).map_err(|e| content(e.to_string()))?;
+        let fmu = BallScrewFmu {
             sim: Simulation::restore(model, snap),
             outputs: None,
             derivative: None,
-        })
+        };
+        fmu.check_finite().map_err(|e| content(e.to_string()))?;
+        Ok(fmu)
     }
 }

@@ -89,6 +89,13 @@ pub const UNITS: &[Unit] = &[
 
 const DOCUMENTATION: &str = include_str!("doc/controller.html");
 
+pub use crate::companions::controller::INPUT_LIMIT;
+
+/// Work budget of one `fmi2DoStep`: controller samples (about 0.1 µs each on the 2-core build
+/// machine under load, so at most about 0.1 s per call; 100 s of simulated time at the default
+/// Ts of 0.1 ms).
+pub const SAMPLES_PER_CALL: u64 = 1_000_000;
+
 impl FmuModel for Controller {
     type Params = ControllerParams;
     type Output = ControllerOut;
@@ -126,12 +133,26 @@ impl FmuModel for Controller {
         Controller::set_input(self, INPUTS[i], value)
     }
 
+    /// Inputs are refused beyond |value| = [`INPUT_LIMIT`].
+    fn check_input(i: usize, value: f64) -> Result<(), String> {
+        if value.is_finite() && value.abs() <= INPUT_LIMIT {
+            Ok(())
+        } else {
+            let name = ["setpoint", "measurement"][i];
+            Err(format!(
+                "input `{name}` = {value:e} is outside its range [-{INPUT_LIMIT:e}, {INPUT_LIMIT:e}]"
+            ))
+        }
+    }
+
     fn set_input_rate(&mut self, i: usize, rate: f64) {
         Controller::set_input_rate(self, INPUTS[i], rate)
     }
 
+    /// Refuses a step of more than [`SAMPLES_PER_CALL`] samples before any work, and a step
+    /// whose samples would make the state non-finite (the state is kept).
     fn do_step(&mut self, t_end: f64) -> Result<(), SolverError> {
-        self.advance(t_end)
+        self.advance_within(t_end, SAMPLES_PER_CALL)
     }
 
     fn output(&mut self, o: ControllerOut) -> Value {
@@ -193,8 +214,41 @@ impl FmuModel for Controller {
             input_rates: r.finites("input derivative")?,
             input_times: r.finites("input time")?,
         };
-        let mut c = Controller::new(params.clone(), snap.t0)
-            .map_err(|e| StateError::Content(e.to_string()))?;
+        let content = |m: String| StateError::Content(m);
+        let mut c = Controller::new(params.clone(), snap.t0).map_err(|e| content(e.to_string()))?;
+        if snap.time < snap.t0 {
+            return Err(content(format!(
+                "time {} s is before the start of the sample grid {} s",
+                snap.time, snap.t0
+            )));
+        }
+        // The sample counters must agree with the time: next_sample is the number of samples
+        // before `time`, the fit window starts at or before it.
+        c.restore(ControllerSnapshot {
+            next_sample: 0,
+            ..snap
+        });
+        let expected = c.samples_until(snap.time);
+        if snap.next_sample != expected || snap.window_start > snap.next_sample {
+            return Err(content(format!(
+                "sample counters next = {}, window start = {} do not fit time {} s \
+                 ({expected} samples before it)",
+                snap.next_sample, snap.window_start, snap.time
+            )));
+        }
+        if let Some(t) = snap.input_times.iter().find(|&&t| t > snap.time) {
+            return Err(content(format!(
+                "an input was set at t = {t} s, after the run's time {} s",
+                snap.time
+            )));
+        }
+        let p = c.params();
+        if snap.next_sample > 0 && !(p.u_min..=p.u_max).contains(&snap.u) {
+            return Err(content(format!(
+                "command u = {} is outside [u_min, u_max] = [{}, {}]",
+                snap.u, p.u_min, p.u_max
+            )));
+        }
         c.restore(snap);
         Ok(c)
     }

@@ -183,6 +183,15 @@ pub const UNITS: &[Unit] = &[
 
 const DOCUMENTATION: &str = include_str!("doc/shaker.html");
 
+/// The inputs' physical ranges (symmetric, |value| <= limit): coil voltage 1e5 V, screw
+/// position 10 m (as `z_ref`), screw velocity 1e3 m/s. Inside them every output is finite.
+pub const INPUT_RANGES: [(&str, f64); 3] = [("u", 1e5), ("z_load", 10.0), ("v_load", 1e3)];
+
+/// Work budget of one `fmi2DoStep`: RK4 steps (about 0.14 µs each on the 2-core build
+/// machine under load, so at most about 0.14 s per call; 10 s of simulated time at the default
+/// step of 10 µs).
+pub const RK4_STEPS_PER_CALL: u64 = 1_000_000;
+
 impl FmuModel for Shaker {
     type Params = ShakerParams;
     type Output = ShakerOut;
@@ -220,11 +229,40 @@ impl FmuModel for Shaker {
         Shaker::set_input(self, INPUTS[i], value)
     }
 
+    /// The physical ranges of the inputs, [`INPUT_RANGES`].
+    fn check_input(i: usize, value: f64) -> Result<(), String> {
+        let (name, limit) = INPUT_RANGES[i];
+        if value.is_finite() && value.abs() <= limit {
+            Ok(())
+        } else {
+            Err(format!(
+                "input `{name}` = {value:e} is outside its range [-{limit:e}, {limit:e}]"
+            ))
+        }
+    }
+
     fn set_input_rate(&mut self, i: usize, rate: f64) {
         Shaker::set_input_rate(self, INPUTS[i], rate)
     }
 
+    /// Refuses a step of more than [`RK4_STEPS_PER_CALL`] RK4 steps before any work.
     fn do_step(&mut self, t_end: f64) -> Result<(), SolverError> {
+        // Inputs outside their ranges are refused here too (the instance layer may not check).
+        for (j, &(name, limit)) in INPUT_RANGES.iter().enumerate() {
+            let value = self.input_now(INPUTS[j]);
+            if !(value.abs() <= limit) {
+                return Err(SolverError::InputRange {
+                    name,
+                    value,
+                    allowed: "see the input ranges of the documentation: |u| <= 1e5 V, \
+                        |z_load| <= 10 m, |v_load| <= 1e3 m/s",
+                });
+            }
+        }
+        crate::solver::Rk4 {
+            max_step: self.params().step_size,
+        }
+        .check_budget(self.time(), t_end, RK4_STEPS_PER_CALL)?;
         self.advance(t_end)
     }
 
@@ -284,9 +322,23 @@ impl FmuModel for Shaker {
             input_rates: r.finites("input derivative")?,
             input_times: r.finites("input time")?,
         };
+        if let Some(t) = snap.input_times.iter().find(|&&t| t > snap.time) {
+            return Err(StateError::Content(format!(
+                "an input was set at t = {t} s, after the run's time {} s",
+                snap.time
+            )));
+        }
         let mut shaker = Shaker::new(params.clone(), snap.time)
             .map_err(|e| StateError::Content(e.to_string()))?;
         shaker.restore(snap);
+        for (name, o) in [("F", ShakerOut::F), ("P_el", ShakerOut::PEl)] {
+            let v = shaker.output_value(o);
+            if !v.is_finite() {
+                return Err(StateError::Content(format!(
+                    "output {name} = {v} is not finite"
+                )));
+            }
+        }
         Ok(shaker)
     }
 }

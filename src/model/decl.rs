@@ -118,14 +118,31 @@ impl Range {
     }
 }
 
+/// A number for a message: plain for ordinary magnitudes, in exponent form for very large
+/// or very small ones (1e308, not 309 digits).
+pub struct Num(pub f64);
+
+impl fmt::Display for Num {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let v = self.0;
+        let a = v.abs();
+        let whole = v.fract() == 0.0 && a <= i32::MAX as f64;
+        if v == 0.0 || !v.is_finite() || whole || (1e-4..1e7).contains(&a) {
+            write!(f, "{v}")
+        } else {
+            write!(f, "{v:e}")
+        }
+    }
+}
+
 impl fmt::Display for Range {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match (self.min, self.max) {
             (Bound::Open, Bound::Open) => write!(f, "finite"),
-            (Bound::Inclusive(a), Bound::Open) => write!(f, "finite and >= {a}"),
-            (Bound::Exclusive(a), Bound::Open) => write!(f, "finite and > {a}"),
-            (Bound::Open, Bound::Inclusive(b)) => write!(f, "finite and <= {b}"),
-            (Bound::Open, Bound::Exclusive(b)) => write!(f, "finite and < {b}"),
+            (Bound::Inclusive(a), Bound::Open) => write!(f, "finite and >= {}", Num(a)),
+            (Bound::Exclusive(a), Bound::Open) => write!(f, "finite and > {}", Num(a)),
+            (Bound::Open, Bound::Inclusive(b)) => write!(f, "finite and <= {}", Num(b)),
+            (Bound::Open, Bound::Exclusive(b)) => write!(f, "finite and < {}", Num(b)),
             (lo, hi) => {
                 let (l, a) = match lo {
                     Bound::Inclusive(a) => ('[', a),
@@ -137,7 +154,7 @@ impl fmt::Display for Range {
                     Bound::Exclusive(b) => (')', b),
                     Bound::Open => unreachable!(),
                 };
-                write!(f, "in {l}{a}, {b}{r}")
+                write!(f, "in {l}{}, {}{r}", Num(a), Num(b))
             }
         }
     }

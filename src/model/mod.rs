@@ -3,13 +3,14 @@
 
 pub mod contact;
 pub mod decl;
+pub mod domain;
 pub mod hertz;
 pub mod params;
 mod statics;
 
 pub use contact::{BallSet, ContactState, Coords};
 pub use hertz::{BallContact, ContactSide, HertzContact};
-pub use params::{BallLayout, ParamError, Params, SolverKind, START_NAMES};
+pub use params::{BallLayout, OnInvalid, ParamError, Params, SolverKind, START_NAMES};
 
 use nalgebra::{Matrix5, SymmetricEigen};
 use std::f64::consts::PI;

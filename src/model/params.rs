@@ -25,9 +25,20 @@ pub enum SolverKind {
     Adaptive = 2,
 }
 
+/// What the FMU does when the run leaves the model's validity domain ([`super::domain`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum OnInvalid {
+    /// Code 0: nothing.
+    Ignore = 0,
+    /// Code 1: a logged warning, once per run and limit.
+    Warn = 1,
+    /// Code 2: the step is refused (fmi2Discard), the run stays at its last valid time.
+    Error = 2,
+}
+
 /// An invalid parameter: names it, gives its value and the allowed range.
 #[derive(Clone, Debug, PartialEq, Error)]
-#[error("parameter `{name}` = {value} is invalid: must be {allowed}")]
+#[error("parameter `{name}` = {} is invalid: must be {allowed}", super::decl::Num(*value))]
 pub struct ParamError {
     /// The contract name of the parameter.
     pub name: &'static str,
@@ -59,7 +70,7 @@ crate::declare_params! {
     real D_ball: f64 = 0.007144, vr 25, "m", "mm", Fixed, Range::left_open(0.0, 0.1), "ball diameter";
     real alpha_0: f64 = FRAC_PI_4, vr 26, "rad", "deg", Fixed, Range::open(0.0, FRAC_PI_2), "initial contact angle";
     real L_nut: f64 = 0.144, vr 27, "m", "mm", Fixed, Range::left_open(0.0, 10.0), "nut length";
-    real N_c: f64 = 2.5, vr 28, "", "", Fixed, Range::left_open(0.0, 1000.0), "number of loaded circles";
+    real N_c: f64 = 2.5, vr 28, "", "", Fixed, Range::closed(0.25, 100.0), "number of loaded circles";
     int N_balls: i32 = 23, vr 29, "", "", Fixed, Range::closed(3.0, MAX_BALLS as f64), "balls per section (the paper's N), at least 3";
     real m: f64 = 5.84, vr 30, "kg", "", Fixed, Range::left_open(0.0, 1e6), "shaft mass";
     real I_x: f64 = 0.296, vr 31, "kg.m2", "", Fixed, Range::left_open(0.0, 1e6), "rocking inertia about x";
@@ -97,6 +108,7 @@ crate::declare_params! {
     real max_step: f64 = 1e-3, vr 63, "s", "", Fixed, Range::left_open(0.0, 10.0), "largest step of the adaptive solver";
     real rel_tol: f64 = 1e-8, vr 64, "", "", Fixed, Range::left_open(0.0, 1.0), "relative tolerance of the adaptive solver";
     real abs_tol: f64 = 1e-12, vr 65, "m", "", Fixed, Range::left_open(0.0, 1.0), "absolute tolerance of the adaptive solver (rotations scaled by d_m/2)";
+    code on_invalid: OnInvalid = OnInvalid::Warn, vr 79, "", "", Fixed, Range::closed(0.0, 2.0), "leaving the validity domain (p_max > p_limit, |phi| > 0.05 rad, delta_max > 0.1 A, speed > 1 % of the wave speed): 0 = ignore, 1 = warn once, 2 = error";
 }
 
 /// Names of the ten start values, in state order.
@@ -126,6 +138,25 @@ impl Code for BallLayout {
                 "ball_layout",
                 code as f64,
                 "1 (one turn) or 2 (helical)",
+            )),
+        }
+    }
+}
+
+impl Code for OnInvalid {
+    fn code(self) -> i32 {
+        self as i32
+    }
+
+    fn from_code(code: i32) -> Result<Self, ParamError> {
+        match code {
+            0 => Ok(OnInvalid::Ignore),
+            1 => Ok(OnInvalid::Warn),
+            2 => Ok(OnInvalid::Error),
+            _ => Err(ParamError::new(
+                "on_invalid",
+                code as f64,
+                "0 (ignore), 1 (warn) or 2 (error)",
             )),
         }
     }
@@ -168,12 +199,47 @@ impl Params {
     /// together; the first invalid one is returned.
     pub fn validate(&self) -> Result<(), ParamError> {
         check_ranges(Self::DECLS, self)?;
-        // The root diameter d_m − D_ball must be positive.
+        let fmt = |what: String| -> Cow<'static, str> { what.into() };
+        // The root diameter d_m − D_ball must be positive: the ball fits the screw.
         if self.d_m <= self.D_ball {
             return Err(ParamError::new(
                 "d_m",
                 self.d_m,
-                "> D_ball (the ball must fit the screw)",
+                fmt(format!(
+                    "> D_ball = {} m (the ball must fit the screw)",
+                    self.D_ball
+                )),
+            ));
+        }
+        // Balls of neighbouring turns must not overlap: the lead exceeds the ball diameter.
+        if self.lead <= self.D_ball {
+            return Err(ParamError::new(
+                "lead",
+                self.lead,
+                fmt(format!(
+                    "> D_ball = {} m (balls of neighbouring turns must not overlap)",
+                    self.D_ball
+                )),
+            ));
+        }
+        // The helix angle λ = atan(lead/(π·d_m)) stays below 45°.
+        let lead_max = std::f64::consts::PI * self.d_m;
+        if self.lead >= lead_max {
+            return Err(ParamError::new(
+                "lead",
+                self.lead,
+                fmt(format!("< π·d_m = {lead_max} m (helix angle below 45°)")),
+            ));
+        }
+        // The two sections' loaded turns fit in the nut: 2·N_c·lead <= L_nut.
+        let turns = 2.0 * self.N_c * self.lead;
+        if turns > self.L_nut {
+            return Err(ParamError::new(
+                "L_nut",
+                self.L_nut,
+                fmt(format!(
+                    ">= 2·N_c·lead = {turns} m (both sections' loaded turns must fit in the nut)"
+                )),
             ));
         }
         // A section's balls must fit on its N_c loaded turns.
@@ -182,8 +248,36 @@ impl Params {
             return Err(ParamError::new(
                 "N_balls",
                 self.N_balls as f64,
-                "<= π·d_m·N_c / D_ball (the balls must fit on the loaded turns)",
+                fmt(format!(
+                    "<= π·d_m·N_c / D_ball = {:.1} (the balls must fit on the loaded turns)",
+                    room / self.D_ball
+                )),
             ));
+        }
+        // Start values: within the groove geometry, |x|, |y|, |z| <= A and the rotations
+        // moving no ball by more than A (radius max(d_m/2, N_c·lead)).
+        if !self.start_at_equilibrium {
+            let a = (self.f_s + self.f_n - 1.0) * self.D_ball;
+            let radius = (0.5 * self.d_m).max(self.N_c * self.lead);
+            let starts = [
+                ("x_start", self.x_start, a),
+                ("y_start", self.y_start, a),
+                ("z_start", self.z_start, a),
+                ("phi_x_start", self.phi_x_start, a / radius),
+                ("phi_y_start", self.phi_y_start, a / radius),
+            ];
+            for (name, value, limit) in starts {
+                if value.abs() > limit {
+                    return Err(ParamError::new(
+                        name,
+                        value,
+                        fmt(format!(
+                            "in [-{limit:.4e}, {limit:.4e}] (a ball may not be pushed further than \
+                             A = (f_s + f_n - 1)·D_ball = {a:.4e} m into its groove)"
+                        )),
+                    ));
+                }
+            }
         }
         Ok(())
     }

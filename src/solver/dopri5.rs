@@ -115,6 +115,16 @@ impl<const N: usize> Dopri5<N> {
         if t1 == t0 {
             return Ok(stats);
         }
+        // Every step is at most max_step long: a span that needs more steps than allowed is
+        // refused at once rather than after the work.
+        let at_least = (t1 - t0) / self.options.max_step;
+        if at_least > self.options.max_steps as f64 {
+            return Err(SolverError::Budget {
+                unit: "adaptive steps (span / max_step)",
+                needed: at_least,
+                budget: self.options.max_steps,
+            });
+        }
         let mut t = t0;
         let mut cur = *y;
         let mut k = [[0.0_f64; N]; 7];

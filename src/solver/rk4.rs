@@ -20,6 +20,20 @@ impl Rk4 {
         }
     }
 
+    /// Refuses, before any work, a span that would take more than `budget` steps.
+    pub fn check_budget(&self, t0: f64, t1: f64, budget: u64) -> Result<(), SolverError> {
+        check_span(t0, t1)?;
+        let needed = (t1 - t0) / self.max_step;
+        if needed > budget as f64 {
+            return Err(SolverError::Budget {
+                unit: "RK4 steps",
+                needed,
+                budget,
+            });
+        }
+        Ok(())
+    }
+
     /// Advances `y` from `t0` to exactly `t1`. On error `y` keeps its value at `t0`.
     pub fn integrate<S: OdeSystem<N>, const N: usize>(
         &self,
