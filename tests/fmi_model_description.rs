@@ -158,7 +158,7 @@ fn every_params_field_has_a_variable() {
         }
     }
     fields.push(body[start..].trim().split(':').next().unwrap().to_string());
-    assert_eq!(fields.len(), 43, "{fields:?}");
+    assert_eq!(fields.len(), 44, "{fields:?}");
     for f in &fields {
         if f == "start" {
             START_NAMES

@@ -403,7 +403,7 @@ impl Controller {
         let t_k = self.sample_time(k);
         for (name, j) in [("measurement", 1), ("setpoint", 0)] {
             let value = self.input_at(j, t_k);
-            if !(value.abs() <= INPUT_LIMIT) {
+            if value.is_nan() || value.abs() > INPUT_LIMIT {
                 return Err(SolverError::InputRange {
                     name,
                     value,

@@ -345,7 +345,7 @@ pub fn deserialize<M: FmuModel>(bytes: &[u8]) -> Result<Core<M>, StateError> {
         )));
     }
     if let Some(h) = uniform_step {
-        if !(h > 0.0) {
+        if h.is_nan() || h <= 0.0 {
             return Err(StateError::Content(format!(
                 "uniform communication step {h} s is not > 0"
             )));

@@ -422,6 +422,12 @@ impl FmuModel for BallScrewFmu {
         }
         let o = self.outputs();
         let v = domain::check_limit(self.sim.model(), self.sim.state(), o.q_max, o.p_max, k)?;
+        if k == 0 {
+            return Some(format!(
+                "p_max = {:.4e} Pa exceeds p_limit = {:.4e} Pa (outside the model's validity domain)",
+                v.value, v.limit
+            ));
+        }
         Some(format!(
             "outside the model's validity domain: {} = {:.4e} exceeds {:.4e} ({})",
             v.what,

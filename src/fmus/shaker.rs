@@ -250,7 +250,7 @@ impl FmuModel for Shaker {
         // Inputs outside their ranges are refused here too (the instance layer may not check).
         for (j, &(name, limit)) in INPUT_RANGES.iter().enumerate() {
             let value = self.input_now(INPUTS[j]);
-            if !(value.abs() <= limit) {
+            if value.is_nan() || value.abs() > limit {
                 return Err(SolverError::InputRange {
                     name,
                     value,

@@ -174,8 +174,23 @@ pub fn parse(text: &str) -> Result<Frf, CsvError> {
                 return Err(err(line, format!("magnitude {} is negative", v[1])));
             }
             Layout::Magnitude => mags.push(v[1]),
-            Layout::MagnitudeDb => mags.push(10f64.powf(v[1] / 20.0)),
-            Layout::RealImag => cplx.push(Complex::new(v[1], v[2])),
+            Layout::MagnitudeDb => {
+                let m = 10f64.powf(v[1] / 20.0);
+                if !m.is_finite() {
+                    return Err(err(
+                        line,
+                        format!("magnitude_db {} overflows (|H| = {m})", v[1]),
+                    ));
+                }
+                mags.push(m)
+            }
+            Layout::RealImag => {
+                let h = Complex::new(v[1], v[2]);
+                if !h.norm().is_finite() {
+                    return Err(err(line, format!("|H| of {} + {}i overflows", v[1], v[2])));
+                }
+                cplx.push(h)
+            }
             Layout::MagnitudePhase => cplx.push(Complex::from_polar(v[1], v[2].to_radians())),
         }
     }

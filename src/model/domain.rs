@@ -59,7 +59,7 @@ pub fn check_limit(
     let p = model.params();
     let d = model.derived();
     let v = |what, value: f64, limit: f64| {
-        (!(value <= limit)).then_some(Violation {
+        (value.is_nan() || value > limit).then_some(Violation {
             index: k,
             what,
             value,

@@ -8,12 +8,16 @@
 //!                                                    write target/system/rig.{csv,svg}
 //! cargo xtask bench [-- CARGO_BENCH_ARGS...]
 //! cargo xtask figures [-- FIGURES_ARGS...]   regenerate docs/figures/ and docs/paper-comparison.md
+//! cargo xtask fuzz [--seconds N] [TARGET...]  run the cargo-fuzz targets of fuzz/ (nightly)
+//! cargo xtask memcheck                        an fmpy session of every FMU under valgrind
 //! ```
 //!
 //! `cargo xtask` is an alias (see `.cargo/config.toml`) for
 //! `cargo run --quiet --package xtask --`.
 
 mod descriptions;
+mod fuzz;
+mod memcheck;
 mod package;
 mod ssp;
 mod tasks;
@@ -80,6 +84,13 @@ commands:
   figures [-- FIGURES_ARGS...]
         Regenerate docs/figures/ and docs/paper-comparison.md (`ballscrew figures`;
         about 10-15 min at the default resolution, `-- --full` for full resolution).
+  fuzz  [--seconds N] [TARGET...]
+        Build the cargo-fuzz targets of fuzz/ (nightly toolchain, cargo-fuzz) and run each
+        (deserialize_state, frf_csv, fmi_calls; or those named) for N seconds (default 60)
+        from its seed corpus fuzz/corpus/<target>/; fail on a crash, a hang or a leak.
+  memcheck
+        Package all FMUs and run tools/memcheck_session.py (fmpy) on them under valgrind
+        memcheck; fail on an invalid access or a definite leak in the FMUs' library.
   help  Show this message.
 ";
 
@@ -148,6 +159,11 @@ fn dispatch(args: &[String]) -> Result<()> {
             ws.system()
         }
         "bench" => ws.bench(rest),
+        "fuzz" => ws.fuzz(&fuzz::FuzzOpts::parse(rest)?),
+        "memcheck" => match rest.first() {
+            Some(a) => err(format!("memcheck: unexpected argument `{a}`")),
+            None => ws.memcheck(),
+        },
         "figures" => {
             let extra = rest.strip_prefix(&["--".to_string()][..]).unwrap_or(rest);
             run(ws
