@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BallScrew" guid="{b8db7701-c035-028d-a63b-ea474b1bd435}" description="Nonlinear 5-DOF dynamic model of a preloaded single-nut ball screw (exact Hertz contact of every ball, held deflection angle, harmonic excitation)" version="0.1.0" generationTool="ballscrew 0.1.0 (Rust, quick-xml)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BallScrew" guid="{5f7625dc-0482-6e2e-ad3c-e4161545d8e9}" description="Nonlinear 5-DOF dynamic model of a preloaded single-nut ball screw (exact Hertz contact of every ball, held deflection angle, harmonic excitation)" version="0.1.0" generationTool="ballscrew 0.1.0 (Rust, quick-xml)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="BallScrew" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -140,10 +140,10 @@
       <Real unit="m" displayUnit="mm" min="0" max="1" start="0.016"/>
     </ScalarVariable>
     <ScalarVariable name="D_ball" valueReference="25" description="ball diameter" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="0" max="0.1" start="0.007144"/>
+      <Real unit="m" displayUnit="mm" min="0.0001" max="0.1" start="0.007144"/>
     </ScalarVariable>
     <ScalarVariable name="alpha_0" valueReference="26" description="initial contact angle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="0" max="1.5707963267948966" start="0.7853981633974483"/>
+      <Real unit="rad" displayUnit="deg" min="0.1" max="1.4" start="0.7853981633974483"/>
     </ScalarVariable>
     <ScalarVariable name="L_nut" valueReference="27" description="nut length" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0" max="10" start="0.144"/>
@@ -155,13 +155,13 @@
       <Integer min="3" max="10000" start="23"/>
     </ScalarVariable>
     <ScalarVariable name="m" valueReference="30" description="shaft mass" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0" max="1000000" start="5.84"/>
+      <Real unit="kg" min="0.001" max="1000000" start="5.84"/>
     </ScalarVariable>
     <ScalarVariable name="I_x" valueReference="31" description="rocking inertia about x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0" max="1000000" start="0.296"/>
+      <Real unit="kg.m2" min="1e-9" max="1000000" start="0.296"/>
     </ScalarVariable>
     <ScalarVariable name="I_y" valueReference="32" description="rocking inertia about y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0" max="1000000" start="0.296"/>
+      <Real unit="kg.m2" min="1e-9" max="1000000" start="0.296"/>
     </ScalarVariable>
     <ScalarVariable name="F_preload" valueReference="33" description="preload of each nut section" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0" max="100000000" start="1690"/>
@@ -254,13 +254,13 @@
       <Real unit="s" min="1e-9" max="1" start="5e-6"/>
     </ScalarVariable>
     <ScalarVariable name="max_step" valueReference="63" description="largest step of the adaptive solver" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0" max="10" start="0.001"/>
+      <Real unit="s" min="1e-9" max="10" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="rel_tol" valueReference="64" description="relative tolerance of the adaptive solver" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="1" start="1e-8"/>
+      <Real min="1e-14" max="0.1" start="1e-8"/>
     </ScalarVariable>
     <ScalarVariable name="abs_tol" valueReference="65" description="absolute tolerance of the adaptive solver (rotations scaled by d_m/2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" max="1" start="1e-12"/>
+      <Real unit="m" min="1e-20" max="0.001" start="1e-12"/>
     </ScalarVariable>
     <ScalarVariable name="A" valueReference="66" description="distance between the raceway curvature centres, (f_s + f_n - 1) D_ball" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm"/>

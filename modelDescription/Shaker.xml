@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Shaker" guid="{f8e692b7-dcfd-8017-8d93-44fc9a2e7587}" description="Electrodynamic shaker (RL coil with back-EMF, armature on a suspension, stinger to the load)" version="0.1.0" generationTool="ballscrew 0.1.0 (Rust, quick-xml)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Shaker" guid="{a2db11bc-605d-6529-6b60-a7d00941b2f2}" description="Electrodynamic shaker (RL coil with back-EMF, armature on a suspension, stinger to the load)" version="0.1.0" generationTool="ballscrew 0.1.0 (Rust, quick-xml)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Shaker" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N/A">
@@ -60,16 +60,16 @@
   <DefaultExperiment startTime="0" stopTime="0.1" stepSize="0.0001"/>
   <ModelVariables>
     <ScalarVariable name="Bl" valueReference="0" description="force constant (also the back-EMF constant, V·s/m)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/A" min="0" max="10000" start="13"/>
+      <Real unit="N/A" min="0.001" max="10000" start="13"/>
     </ScalarVariable>
     <ScalarVariable name="R" valueReference="1" description="coil resistance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Ohm" min="0" max="10000" start="0.6"/>
+      <Real unit="Ohm" min="0.001" max="10000" start="0.6"/>
     </ScalarVariable>
     <ScalarVariable name="L" valueReference="2" description="coil inductance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="H" min="0" max="10" start="0.0003"/>
+      <Real unit="H" min="1e-7" max="10" start="0.0003"/>
     </ScalarVariable>
     <ScalarVariable name="m_a" valueReference="3" description="moving mass: armature, table and force sensor" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0" max="10000" start="1.2"/>
+      <Real unit="kg" min="0.001" max="10000" start="1.2"/>
     </ScalarVariable>
     <ScalarVariable name="f_susp" valueReference="4" description="suspension resonance of the free armature" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" min="0" max="100000" start="20"/>

@@ -6,7 +6,8 @@ non-finite input, a corrupted state), terminate, free. Exits 0 unless the FMU mi
 import sys
 
 from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave, FMICallException
+from fmpy.fmi1 import FMICallException
+from fmpy.fmi2 import FMU2Slave
 
 
 def refused(call, *args):

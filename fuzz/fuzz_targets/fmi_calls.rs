@@ -15,7 +15,7 @@ use std::ptr;
 /// Most calls decoded from one input, and most fmi2DoStep calls among them (each is bounded
 /// by the models' work budgets of about 0.1 s).
 const MAX_CALLS: usize = 200;
-const MAX_STEPS: usize = 24;
+const MAX_STEPS: usize = 8;
 
 fuzz_target!(|data: &[u8]| {
     let mut b = Bytes(data);

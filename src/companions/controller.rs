@@ -378,7 +378,7 @@ impl Controller {
         if n > max_samples {
             return Err(SolverError::Budget {
                 unit: "controller samples",
-                needed: n as f64,
+                needed: (n as f64).max((t_end - t0) / self.params.Ts),
                 budget: max_samples,
             });
         }

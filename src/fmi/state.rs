@@ -317,6 +317,9 @@ pub fn deserialize<M: FmuModel>(bytes: &[u8]) -> Result<Core<M>, StateError> {
     for v in &mut inputs {
         *v = r.finite("input")?;
     }
+    for (i, &v) in inputs.iter().enumerate() {
+        M::check_input(i, v).map_err(StateError::Content)?;
+    }
     let mut input_rates = vec![0.0; M::N_INPUTS];
     for v in &mut input_rates {
         *v = r.finite("input derivative")?;

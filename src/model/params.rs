@@ -4,7 +4,7 @@
 
 use super::decl::{check_ranges, Code, Range};
 use std::borrow::Cow;
-use std::f64::consts::{FRAC_PI_2, FRAC_PI_4};
+use std::f64::consts::FRAC_PI_4;
 use thiserror::Error;
 
 /// How the balls of a section are placed around the screw.
@@ -67,14 +67,14 @@ crate::declare_params! {
     pub struct Params;
     real d_m: f64 = 0.042, vr 23, "m", "mm", Fixed, Range::closed(1e-3, 1.0), "pitch circle diameter";
     real lead: f64 = 0.016, vr 24, "m", "mm", Fixed, Range::left_open(0.0, 1.0), "lead P";
-    real D_ball: f64 = 0.007144, vr 25, "m", "mm", Fixed, Range::left_open(0.0, 0.1), "ball diameter";
-    real alpha_0: f64 = FRAC_PI_4, vr 26, "rad", "deg", Fixed, Range::open(0.0, FRAC_PI_2), "initial contact angle";
+    real D_ball: f64 = 0.007144, vr 25, "m", "mm", Fixed, Range::closed(1e-4, 0.1), "ball diameter";
+    real alpha_0: f64 = FRAC_PI_4, vr 26, "rad", "deg", Fixed, Range::closed(0.1, 1.4), "initial contact angle";
     real L_nut: f64 = 0.144, vr 27, "m", "mm", Fixed, Range::left_open(0.0, 10.0), "nut length";
     real N_c: f64 = 2.5, vr 28, "", "", Fixed, Range::closed(0.25, 100.0), "number of loaded circles";
     int N_balls: i32 = 23, vr 29, "", "", Fixed, Range::closed(3.0, MAX_BALLS as f64), "balls per section (the paper's N), at least 3";
-    real m: f64 = 5.84, vr 30, "kg", "", Fixed, Range::left_open(0.0, 1e6), "shaft mass";
-    real I_x: f64 = 0.296, vr 31, "kg.m2", "", Fixed, Range::left_open(0.0, 1e6), "rocking inertia about x";
-    real I_y: f64 = 0.296, vr 32, "kg.m2", "", Fixed, Range::left_open(0.0, 1e6), "rocking inertia about y";
+    real m: f64 = 5.84, vr 30, "kg", "", Fixed, Range::closed(1e-3, 1e6), "shaft mass";
+    real I_x: f64 = 0.296, vr 31, "kg.m2", "", Fixed, Range::closed(1e-9, 1e6), "rocking inertia about x";
+    real I_y: f64 = 0.296, vr 32, "kg.m2", "", Fixed, Range::closed(1e-9, 1e6), "rocking inertia about y";
     real F_preload: f64 = 1690.0, vr 33, "N", "", Fixed, Range::closed(0.0, 1e8), "preload of each nut section";
     real f_s: f64 = 0.55, vr 34, "", "", Fixed, Range::left_open(0.5, 1.0), "screw groove conformity ratio (groove radius / ball diameter)";
     real f_n: f64 = 0.55, vr 35, "", "", Fixed, Range::left_open(0.5, 1.0), "nut groove conformity ratio (groove radius / ball diameter)";
@@ -105,9 +105,9 @@ crate::declare_params! {
     real w_y_start: f64 = 0.0, vr 60, "rad/s", "", Fixed, Range::closed(-1e5, 1e5), "start value of w_y (if start_at_equilibrium is false)";
     code solver: SolverKind = SolverKind::Adaptive, vr 61, "", "", Fixed, Range::closed(1.0, 2.0), "integrator: 1 = fixed-step classical RK4, 2 = adaptive Dormand-Prince 5(4)";
     real step_size: f64 = 5e-6, vr 62, "s", "", Fixed, Range::closed(1e-9, 1.0), "RK4 step (the largest step that divides the communication step is used)";
-    real max_step: f64 = 1e-3, vr 63, "s", "", Fixed, Range::left_open(0.0, 10.0), "largest step of the adaptive solver";
-    real rel_tol: f64 = 1e-8, vr 64, "", "", Fixed, Range::left_open(0.0, 1.0), "relative tolerance of the adaptive solver";
-    real abs_tol: f64 = 1e-12, vr 65, "m", "", Fixed, Range::left_open(0.0, 1.0), "absolute tolerance of the adaptive solver (rotations scaled by d_m/2)";
+    real max_step: f64 = 1e-3, vr 63, "s", "", Fixed, Range::closed(1e-9, 10.0), "largest step of the adaptive solver";
+    real rel_tol: f64 = 1e-8, vr 64, "", "", Fixed, Range::closed(1e-14, 0.1), "relative tolerance of the adaptive solver";
+    real abs_tol: f64 = 1e-12, vr 65, "m", "", Fixed, Range::closed(1e-20, 1e-3), "absolute tolerance of the adaptive solver (rotations scaled by d_m/2)";
     code on_invalid: OnInvalid = OnInvalid::Warn, vr 79, "", "", Fixed, Range::closed(0.0, 2.0), "leaving the validity domain (p_max > p_limit, |phi| > 0.05 rad, delta_max > 0.1 A, speed > 1 % of the wave speed): 0 = ignore, 1 = warn once, 2 = error";
 }
 
