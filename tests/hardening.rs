@@ -337,7 +337,7 @@ fn ballscrew_parameter_probes_are_refused_with_name_value_and_range() {
         ("L_nut", 1e300, "(0, 10]"),
         ("E", 1e300, "[1000000, 1e13]"),
         ("f_s", 0.5, "(0.5, 1]"),
-        ("m", 0.0, "(0, 1000000]"),
+        ("m", 0.0, "[0.001, 1000000]"),
     ];
     for (name, v, range) in cases {
         let f = Inst::new("BallScrew");

@@ -50,7 +50,7 @@ pub struct Var {
     pub input: Option<usize>,
 }
 
-fn vars_of<P, O>(table: &[Variable<P, O>]) -> Vec<Var> {
+fn vars_of<P: Default, O: Copy>(table: &[Variable<P, O>]) -> Vec<Var> {
     let mut inputs = 0;
     table
         .iter()

@@ -47,7 +47,7 @@ pub const N_SHAKER: usize = 3;
 crate::declare_params! {
     /// Parameters of the shaker. Field names are the FMI variable names.
     pub struct ShakerParams;
-    real Bl: f64 = 13.0, vr 0, "N/A", "", Fixed, Range::closed(1e-3, 1e4), "force constant (also the back-EMF constant, V·s/m)";
+    real Bl: f64 = 13.0, vr 0, "N/A", "", Fixed, Range::left_open(0.0, 1e4), "force constant (also the back-EMF constant, V·s/m)";
     real R: f64 = 0.6, vr 1, "Ohm", "", Fixed, Range::closed(1e-3, 1e4), "coil resistance";
     real L: f64 = 3e-4, vr 2, "H", "", Fixed, Range::closed(1e-7, 10.0), "coil inductance";
     real m_a: f64 = 1.2, vr 3, "kg", "", Fixed, Range::closed(1e-3, 1e4), "moving mass: armature, table and force sensor";
