@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BallScrew" guid="{88995a57-91ac-b67d-733c-81909b4b5f19}" description="Nonlinear 5-DOF dynamic model of a preloaded single-nut ball screw (exact Hertz contact of every ball, held deflection angle, harmonic excitation)" version="0.1.0" generationTool="ballscrew 0.1.0 (Rust, quick-xml)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BallScrew" guid="{2dc5f061-0849-b435-bf2e-aacfe2de740f}" description="Nonlinear 5-DOF dynamic model of a preloaded single-nut ball screw (exact Hertz contact of every ball, held deflection angle, harmonic excitation)" version="0.1.0" generationTool="ballscrew 0.1.0 (Rust, quick-xml)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="BallScrew" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="BallScrew" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -60,7 +60,7 @@
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="lifecycle events: instantiation, initialization, termination, reset, state restore"/>
-    <Category name="logStatusWarning" description="warnings, e.g. p_max exceeding p_limit"/>
+    <Category name="logStatusWarning" description="warnings: the run left the model&apos;s validity domain (p_max &gt; p_limit, |phi| &gt; 0.05 rad, delta_max &gt; 0.1 A, contact-point speed &gt; 1 % of the wave speed)"/>
     <Category name="logStatusDiscard" description="failed integration steps (fmi2Discard)"/>
     <Category name="logStatusError" description="refused calls (fmi2Error); always logged"/>
     <Category name="logStatusFatal" description="internal failures (fmi2Fatal); always logged"/>
@@ -99,19 +99,19 @@
       <Real unit="rad" displayUnit="deg" nominal="0.00030163392998614125"/>
     </ScalarVariable>
     <ScalarVariable name="v_x" valueReference="10" description="velocity along x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" nominal="0.06291468151763897"/>
+      <Real unit="m/s" nominal="0.06291468151763896"/>
     </ScalarVariable>
     <ScalarVariable name="v_y" valueReference="11" description="velocity along y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" nominal="0.06291468151763897"/>
+      <Real unit="m/s" nominal="0.06291468151763896"/>
     </ScalarVariable>
     <ScalarVariable name="v_z" valueReference="12" description="velocity along z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" nominal="0.06291468151763897"/>
+      <Real unit="m/s" nominal="0.06291468151763896"/>
     </ScalarVariable>
     <ScalarVariable name="w_x" valueReference="13" description="angular velocity about x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" nominal="2.9959372151256654"/>
+      <Real unit="rad/s" nominal="2.995937215125665"/>
     </ScalarVariable>
     <ScalarVariable name="w_y" valueReference="14" description="angular velocity about y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" nominal="2.9959372151256654"/>
+      <Real unit="rad/s" nominal="2.995937215125665"/>
     </ScalarVariable>
     <ScalarVariable name="F_Nx" valueReference="15" description="restoring force of the nut on the shaft along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
@@ -144,28 +144,28 @@
       <Real unit="m" displayUnit="mm" min="0" max="1" start="0.016"/>
     </ScalarVariable>
     <ScalarVariable name="D_ball" valueReference="25" description="ball diameter" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="0" max="0.1" start="0.007144"/>
+      <Real unit="m" displayUnit="mm" min="0.0001" max="0.1" start="0.007144"/>
     </ScalarVariable>
     <ScalarVariable name="alpha_0" valueReference="26" description="initial contact angle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="0" max="1.5707963267948966" start="0.7853981633974483"/>
+      <Real unit="rad" displayUnit="deg" min="0.1" max="1.4" start="0.7853981633974483"/>
     </ScalarVariable>
     <ScalarVariable name="L_nut" valueReference="27" description="nut length" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0" max="10" start="0.144"/>
     </ScalarVariable>
     <ScalarVariable name="N_c" valueReference="28" description="number of loaded circles" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="1000" start="2.5"/>
+      <Real min="0.25" max="100" start="2.5"/>
     </ScalarVariable>
     <ScalarVariable name="N_balls" valueReference="29" description="balls per section (the paper&apos;s N), at least 3" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="10000" start="23"/>
     </ScalarVariable>
     <ScalarVariable name="m" valueReference="30" description="shaft mass" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0" max="1000000" start="5.84"/>
+      <Real unit="kg" min="0.001" max="1000000" start="5.84"/>
     </ScalarVariable>
     <ScalarVariable name="I_x" valueReference="31" description="rocking inertia about x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0" max="1000000" start="0.296"/>
+      <Real unit="kg.m2" min="1e-9" max="1000000" start="0.296"/>
     </ScalarVariable>
     <ScalarVariable name="I_y" valueReference="32" description="rocking inertia about y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0" max="1000000" start="0.296"/>
+      <Real unit="kg.m2" min="1e-9" max="1000000" start="0.296"/>
     </ScalarVariable>
     <ScalarVariable name="F_preload" valueReference="33" description="preload of each nut section" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0" max="100000000" start="1690"/>
@@ -258,13 +258,13 @@
       <Real unit="s" min="1e-9" max="1" start="5e-6"/>
     </ScalarVariable>
     <ScalarVariable name="max_step" valueReference="63" description="largest step of the adaptive solver" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0" max="10" start="0.001"/>
+      <Real unit="s" min="1e-9" max="10" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="rel_tol" valueReference="64" description="relative tolerance of the adaptive solver" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="1" start="1e-8"/>
+      <Real min="1e-14" max="0.1" start="1e-8"/>
     </ScalarVariable>
     <ScalarVariable name="abs_tol" valueReference="65" description="absolute tolerance of the adaptive solver (rotations scaled by d_m/2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" max="1" start="1e-12"/>
+      <Real unit="m" min="1e-20" max="0.001" start="1e-12"/>
     </ScalarVariable>
     <ScalarVariable name="A" valueReference="66" description="distance between the raceway curvature centres, (f_s + f_n - 1) D_ball" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
@@ -340,6 +340,9 @@
     </ScalarVariable>
     <ScalarVariable name="der(exc_phase)" valueReference="90" description="time derivative of exc_phase (= exc_omega)" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" derivative="80"/>
+    </ScalarVariable>
+    <ScalarVariable name="on_invalid" valueReference="91" description="leaving the validity domain (p_max &gt; p_limit, |phi| &gt; 0.05 rad, delta_max &gt; 0.1 A, speed &gt; 1 % of the wave speed): 0 = ignore, 1 = warn once, 2 = error" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

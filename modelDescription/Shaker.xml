@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Shaker" guid="{2dba6d2a-0a7a-1491-30fa-c0b78ad13f50}" description="Electrodynamic shaker (RL coil with back-EMF, armature on a suspension, stinger to the load)" version="0.1.0" generationTool="ballscrew 0.1.0 (Rust, quick-xml)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Shaker" guid="{2bc34322-5ac6-e933-6a76-a443dd62e994}" description="Electrodynamic shaker (RL coil with back-EMF, armature on a suspension, stinger to the load)" version="0.1.0" generationTool="ballscrew 0.1.0 (Rust, quick-xml)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="Shaker" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="Shaker" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -70,13 +70,13 @@
       <Real unit="N/A" min="0" max="10000" start="13"/>
     </ScalarVariable>
     <ScalarVariable name="R" valueReference="1" description="coil resistance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Ohm" min="0" max="10000" start="0.6"/>
+      <Real unit="Ohm" min="0.001" max="10000" start="0.6"/>
     </ScalarVariable>
     <ScalarVariable name="L" valueReference="2" description="coil inductance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="H" min="0" max="10" start="0.0003"/>
+      <Real unit="H" min="1e-7" max="10" start="0.0003"/>
     </ScalarVariable>
     <ScalarVariable name="m_a" valueReference="3" description="moving mass: armature, table and force sensor" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0" max="10000" start="1.2"/>
+      <Real unit="kg" min="0.001" max="10000" start="1.2"/>
     </ScalarVariable>
     <ScalarVariable name="f_susp" valueReference="4" description="suspension resonance of the free armature" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" min="0" max="100000" start="20"/>

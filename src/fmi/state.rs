@@ -317,6 +317,9 @@ pub fn deserialize<M: FmuModel>(bytes: &[u8]) -> Result<Core<M>, StateError> {
     for v in &mut inputs {
         *v = r.finite("input")?;
     }
+    for (i, &v) in inputs.iter().enumerate() {
+        M::check_input(i, v).map_err(StateError::Content)?;
+    }
     let mut input_rates = vec![0.0; M::N_INPUTS];
     for v in &mut input_rates {
         *v = r.finite("input derivative")?;
@@ -343,6 +346,31 @@ pub fn deserialize<M: FmuModel>(bytes: &[u8]) -> Result<Core<M>, StateError> {
             "{} unexpected bytes after the last field",
             body.len() - r.pos
         )));
+    }
+    if let Some(h) = uniform_step {
+        if h.is_nan() || h <= 0.0 {
+            return Err(StateError::Content(format!(
+                "uniform communication step {h} s is not > 0"
+            )));
+        }
+    }
+    if let Some(stop) = stop_time {
+        if stop < start_time {
+            return Err(StateError::Content(format!(
+                "stop time {stop} s is before the start time {start_time} s"
+            )));
+        }
+    }
+    if let Some(sim) = &sim {
+        let t = sim.time();
+        let tol = 1e-9 * t.abs().max(1.0);
+        let late = stop_time.is_some_and(|stop| t > stop + tol);
+        if t < start_time - tol || late {
+            return Err(StateError::Content(format!(
+                "the run's time {t} s is outside [start time, stop time] = [{start_time}, {}] s",
+                stop_time.map_or("none".to_string(), |s| s.to_string())
+            )));
+        }
     }
     let needs_sim = matches!(
         phase,

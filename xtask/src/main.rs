@@ -9,6 +9,8 @@
 //! cargo xtask bench [-- CARGO_BENCH_ARGS...]
 //! cargo xtask crosscheck                          target/crosscheck/fmus/2.0/{cs,me}/… (FMI cross-check layout)
 //! cargo xtask figures [-- FIGURES_ARGS...]   regenerate docs/figures/ and docs/paper-comparison.md
+//! cargo xtask fuzz [--seconds N] [TARGET...]  run the cargo-fuzz targets of fuzz/ (nightly)
+//! cargo xtask memcheck                        an fmpy session of every FMU under valgrind
 //! ```
 //!
 //! `cargo xtask` is an alias (see `.cargo/config.toml`) for
@@ -16,6 +18,8 @@
 
 mod crosscheck;
 mod descriptions;
+mod fuzz;
+mod memcheck;
 mod package;
 mod ssp;
 mod tasks;
@@ -86,6 +90,13 @@ commands:
         Package BallScrew.fmu and write target/crosscheck/fmus/2.0/{cs,me}/linux64/ballscrew/
         <version>/BallScrew/ (FMU, _ref.csv from the library, _in.csv, _ref.opt, ReadMe.md)
         in the layout of the FMI cross-check repositories.
+  fuzz  [--seconds N] [TARGET...]
+        Build the cargo-fuzz targets of fuzz/ (nightly toolchain, cargo-fuzz) and run each
+        (deserialize_state, frf_csv, fmi_calls; or those named) for N seconds (default 60)
+        from its seed corpus fuzz/corpus/<target>/; fail on a crash, a hang or a leak.
+  memcheck
+        Package all FMUs and run tools/memcheck_session.py (fmpy) on them under valgrind
+        memcheck; fail on an invalid access or a definite leak in the FMUs' library.
   help  Show this message.
 ";
 
@@ -158,6 +169,11 @@ fn dispatch(args: &[String]) -> Result<()> {
             crosscheck::parse(rest)?;
             ws.crosscheck()
         }
+        "fuzz" => ws.fuzz(&fuzz::FuzzOpts::parse(rest)?),
+        "memcheck" => match rest.first() {
+            Some(a) => err(format!("memcheck: unexpected argument `{a}`")),
+            None => ws.memcheck(),
+        },
         "figures" => {
             let extra = rest.strip_prefix(&["--".to_string()][..]).unwrap_or(rest);
             run(ws

@@ -640,7 +640,10 @@ mod tests {
         assert!((first[1].1 - 4.8).abs() < 1e-12);
         assert_eq!(first[2].1, 0.0);
         assert_eq!(series[1].points[0].1 - 12.0, 3.0);
-        assert!(text.contains("100 dB") && text.contains("1.00 µm"), "{text}");
+        assert!(
+            text.contains("100 dB") && text.contains("1.00 µm"),
+            "{text}"
+        );
         let (lin, _) = waterfall(&spectra[..10], 3.0, None, "µm");
         assert_eq!(lin.len(), 10);
         assert!((lin[0].points[1].1 - 3e-3).abs() < 1e-15);
