@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Shaker" guid="{a2db11bc-605d-6529-6b60-a7d00941b2f2}" description="Electrodynamic shaker (RL coil with back-EMF, armature on a suspension, stinger to the load)" version="0.1.0" generationTool="ballscrew 0.1.0 (Rust, quick-xml)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Shaker" guid="{f9a62424-1e5c-6e30-281c-5cf3b9092093}" description="Electrodynamic shaker (RL coil with back-EMF, armature on a suspension, stinger to the load)" version="0.1.0" generationTool="ballscrew 0.1.0 (Rust, quick-xml)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Shaker" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N/A">
@@ -60,7 +60,7 @@
   <DefaultExperiment startTime="0" stopTime="0.1" stepSize="0.0001"/>
   <ModelVariables>
     <ScalarVariable name="Bl" valueReference="0" description="force constant (also the back-EMF constant, V·s/m)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/A" min="0.001" max="10000" start="13"/>
+      <Real unit="N/A" min="0" max="10000" start="13"/>
     </ScalarVariable>
     <ScalarVariable name="R" valueReference="1" description="coil resistance" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Ohm" min="0.001" max="10000" start="0.6"/>
