@@ -405,15 +405,26 @@ fn variable_step_sizes_accumulate() {
 #[test]
 fn failed_integration_returns_discard_and_keeps_the_last_successful_time() {
     let fmu = Fmu::new();
-    fmu.init();
+    assert_eq!(fmu.setup(0.0, None), OK);
+    assert_eq!(fmu.enter(), OK);
+    // Leaving the validity domain is an error, not a warning, in this run.
+    assert_eq!(fmu.set_integer("on_invalid", 2), OK);
+    assert_eq!(fmu.exit(), OK);
     fmu.run(0.0, H, 3);
     let before: Vec<f64> = fmu.reals(&real_outputs());
-    // An absurd but finite force: the state overflows within the step.
-    assert_eq!(fmu.set_real("F_x", 1e300), OK);
+    // A force the equations cannot take finitely is refused when set, nothing changed.
+    assert_eq!(fmu.set_real("F_x", 1e300), ERROR);
+    assert!(
+        fmu.logged(&["F_x", "outside its range"]),
+        "{:?}",
+        fmu.messages()
+    );
+    // The largest force in range still drives the state far out within the step.
+    assert_eq!(fmu.set_real("F_x", 1e9), OK);
     assert_eq!(fmu.step(3.0 * H, H), fmi2Status::fmi2Discard);
     assert!(fmu.entries().iter().any(|e| e.0 == fmi2Status::fmi2Discard
         && e.1 == "logStatusDiscard"
-        && e.2.contains("fmi2DoStep: integration failed")));
+        && e.2.contains("fmi2DoStep:")));
     assert_eq!(fmu.last_successful_time(), 3.0 * H);
     let after: Vec<f64> = fmu.reals(&real_outputs());
     assert_eq!(

@@ -67,10 +67,15 @@ fn get_and_set_state_continue_bit_for_bit() {
 #[test]
 fn a_restored_state_recovers_from_a_failed_step() {
     let fmu = Fmu::new();
-    fmu.init();
+    assert_eq!(fmu.setup(0.0, None), OK);
+    assert_eq!(fmu.enter(), OK);
+    assert_eq!(fmu.set_integer("on_invalid", 2), OK);
+    assert_eq!(fmu.exit(), OK);
     fmu.run(0.0, H, 2);
     let saved = fmu.get_state();
-    assert_eq!(fmu.set_real("F_x", 1e300), OK);
+    // The largest force in range drives the state out of the validity domain within the
+    // step; with on_invalid = 2 that is a failed step.
+    assert_eq!(fmu.set_real("F_x", 1e9), OK);
     assert_eq!(fmu.step(2.0 * H, H), fmi2Status::fmi2Discard);
     assert_eq!(unsafe { fmi2SetFMUstate(fmu.c, saved) }, OK);
     assert_eq!(fmu.real("F_x"), 0.0);

@@ -249,16 +249,12 @@ fn controller_refuses_an_overflowing_measurement_and_recovers() {
         assert_eq!(f.exit(), OK);
         let before = controller_run(&f, 0, 300);
         let saved = f.get_state();
-        // A wild measurement: accepted by SetReal (finite), refused by the step.
-        assert_eq!(f.set("measurement", 1e308), OK);
-        let st = f.step(300.0 * 1e-4, 1e-4);
+        // A wild measurement is refused when it is set, naming the input and its range; the
+        // controller's state and output are untouched.
+        assert!(refused(f.set("measurement", 1e308)), "mode {mode}");
+        f.last_says(&["measurement", "1e308", "outside its range"]);
         let (get, u) = f.try_get("u");
         assert_eq!(get, OK);
-        assert!(u.is_finite(), "mode {mode}: u = {u}");
-        assert_eq!(st, DISCARD, "mode {mode}");
-        f.last_says(&["measurement", "1e308", "keeps its last state"]);
-        // Stepping on is refused until the host restores a state (fmi2Discard semantics).
-        assert!(refused(f.step(300.0 * 1e-4, 1e-4)));
         assert_eq!(u.to_bits(), before[299].to_bits(), "the state is kept");
         // Back to the saved state, sane inputs: the run continues as one that never saw it.
         assert_eq!(f.set_state(saved), OK);
@@ -299,7 +295,6 @@ fn shaker_refuses_overflowing_inputs_and_keeps_its_state() {
 }
 
 #[test]
-#[ignore = "needs the FMI instance layer to call FmuModel::check_input in fmi2SetReal (hand-off)"]
 fn shaker_outputs_are_never_non_finite_with_ok() {
     let f = Inst::new("Shaker");
     f.init();

@@ -238,7 +238,17 @@ impl<M: FmuModel> Instance<M> {
         self.require(api)?;
         for (i, &vr) in vrs.iter().enumerate() {
             let var = Self::variable(vr, kind)?;
-            put(i, self.value(var)?);
+            let value = self.value(var)?;
+            // The last guard: no non-finite Real ever leaves with fmi2OK.
+            if let Value::Real(x) = value {
+                if !x.is_finite() {
+                    return invalid(format!(
+                        "`{}` evaluated to {x}: the model left the range it can compute",
+                        var.name
+                    ));
+                }
+            }
+            put(i, value);
         }
         Ok(Status::Ok)
     }
@@ -294,6 +304,8 @@ impl<M: FmuModel> Instance<M> {
                 }
             }
             if let (Access::Input(i), Value::Real(x)) = (var.access, value) {
+                // The model's input range (a value the equations cannot take finitely).
+                M::check_input(i, x).map_err(FmiError::Invalid)?;
                 inputs[i] = x;
                 inputs_set[i] = true;
                 continue;
