@@ -84,7 +84,7 @@ thread_local! {
 
 /// Keeps panics inside FMI calls off stderr (their message is logged instead); other panics of
 /// the process still reach the previous hook.
-fn install_panic_hook() {
+pub(super) fn install_panic_hook() {
     static HOOK: Once = Once::new();
     HOOK.call_once(|| {
         let previous = panic::take_hook();
@@ -99,7 +99,7 @@ fn install_panic_hook() {
 }
 
 /// Runs `f` inside the panic boundary, with the hook diverting panic messages.
-fn guarded<T>(f: impl FnOnce() -> T) -> Result<T, String> {
+pub(super) fn guarded<T>(f: impl FnOnce() -> T) -> Result<T, String> {
     IN_FMI_CALL.with(|d| d.set(d.get() + 1));
     let result = catch_unwind(AssertUnwindSafe(f));
     IN_FMI_CALL.with(|d| d.set(d.get() - 1));

@@ -16,6 +16,7 @@
 //! one line to [`crate::fmus::MODELS`].
 
 pub mod export;
+pub mod export3;
 pub mod export_me;
 pub mod instance;
 pub mod model;
@@ -23,6 +24,7 @@ pub mod state;
 pub mod types;
 pub mod variables;
 pub mod xml;
+pub mod xml3;
 
 pub use model::{FmuModel, ModelInfo};
 

@@ -171,6 +171,12 @@ pub trait FmuModel: Sized + Clone + fmt::Debug + 'static {
         None
     }
 
+    /// The elements of the Real array output `name` now (FMI 3.0 arrays, e.g. the ball
+    /// screw's per-ball loads); `None` if the model has no such array.
+    fn array_output(&mut self, _name: &str) -> Option<Vec<f64>> {
+        None
+    }
+
     /// The name of the Real parameter that fmi2SetupExperiment's tolerance sets, unless the
     /// parameter was set explicitly; `None`: the tolerance is not used.
     fn tolerance_parameter() -> Option<&'static str> {

@@ -558,6 +558,17 @@ impl FmuModel for BallScrewFmu {
         }
     }
 
+    fn array_output(&mut self, name: &str) -> Option<Vec<f64>> {
+        let y = self.sim.state();
+        let q = [y[0], y[1], y[2], y[3], y[4]];
+        let balls = self.sim.model().balls().per_ball(&q);
+        match name {
+            "delta" => Some(balls.map(|(delta, _)| delta).collect()),
+            "Q" => Some(balls.map(|(_, load)| load).collect()),
+            _ => None,
+        }
+    }
+
     fn tolerance_parameter() -> Option<&'static str> {
         Some("rel_tol")
     }

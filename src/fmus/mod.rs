@@ -13,6 +13,7 @@
 
 pub mod ballscrew;
 pub mod controller;
+pub mod fmi3;
 pub mod shaker;
 
 use crate::fmi::{self, Entry};

@@ -216,6 +216,23 @@ impl BallSet {
         )
     }
 
+    /// Deflection δ_j = ρ_j − A (m; negative: the gap of an unloaded ball) and normal load
+    /// Q_j = K·δ_j^1.5 for δ_j > 0, else 0 (N), of every ball: the first section's N_balls,
+    /// then the second's. The per-ball view of [`BallSet::state`], by the same formulas.
+    pub fn per_ball(&self, q: &Coords) -> impl Iterator<Item = (f64, f64)> + '_ {
+        let q = *q;
+        (0..self.count).map(move |j| {
+            let (r, sa, _, _) = self.ball(j, &q);
+            let delta = (r * r + sa * sa).sqrt() - self.a_dist;
+            let load = if delta > 0.0 {
+                self.k_hertz * delta * delta.sqrt()
+            } else {
+                0.0
+            };
+            (delta, load)
+        })
+    }
+
     /// Forces, moments, contact count, largest ball load and potential energy (outputs path).
     pub fn state(&self, q: &Coords) -> ContactState {
         let mut out = ContactState::default();

@@ -32,6 +32,18 @@ impl Workspace {
                     generated: without_commit(&(e.model_description)()),
                 }
             })
+            .chain(ballscrew::fmus::fmi3::MODELS3.iter().map(|e| {
+                // The FMI 3.0 descriptions, under modelDescription/fmi3/.
+                let rel = format!("{MODEL_DESCRIPTION_DIR}/fmi3/{}.xml", e.entry.identifier);
+                let committed = fs::read_to_string(self.root.join(&rel))
+                    .ok()
+                    .map(|s| without_commit(&s));
+                Pair {
+                    rel,
+                    committed,
+                    generated: without_commit(&(e.model_description)()),
+                }
+            }))
             .collect()
     }
 

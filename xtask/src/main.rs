@@ -16,6 +16,7 @@
 
 mod crosscheck;
 mod descriptions;
+mod fmi3;
 mod package;
 mod ssp;
 mod tasks;
@@ -136,6 +137,8 @@ fn dispatch(args: &[String]) -> Result<()> {
             for id in ids {
                 fmus.push(ws.package_fmu(id, opts.release_binaries.as_deref())?);
             }
+            // The FMI 3.0 FMUs of all three models, from the same library.
+            fmus.extend(ws.package_fmi3_all()?);
             if opts.all {
                 // With all three FMUs fresh, the rig's package too (the system tests run it).
                 ssp::write_rig_ssp(&ws.root.join(RIG_SSD), &ws.target).map_err(util::Error)?;

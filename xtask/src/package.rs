@@ -125,7 +125,8 @@ impl Workspace {
         ballscrew::fmus::MODELS
             .iter()
             .map(|e| self.package_fmu(e.identifier, None))
-            .collect()
+            .collect::<Result<Vec<_>>>()
+            .and_then(|fmus| self.package_fmi3_all().map(|_| fmus))
     }
 }
 

@@ -84,6 +84,8 @@ pub trait Component: super::me::ModelExchange {
     fn no_status(&mut self, api: Api, kind: i32) -> Result<Status, FmiError>;
     /// fmi2CancelStep: steps are synchronous, so this is always an illegal call.
     fn cancel_step(&mut self) -> Result<Status, FmiError>;
+    /// The elements of a Real array output (FMI 3.0), readable where fmi2GetReal is.
+    fn array_values(&mut self, name: &str) -> Result<Vec<f64>, FmiError>;
     /// fmi2GetFMUstate.
     fn get_fmu_state(&self) -> Result<FmuState, FmiError>;
     /// fmi2SetFMUstate.
@@ -420,6 +422,13 @@ impl<M: FmuModel> Component for Instance<M> {
     fn cancel_step(&mut self) -> Result<Status, FmiError> {
         self.require(Api::CancelStep)?;
         Ok(Status::Ok)
+    }
+
+    fn array_values(&mut self, name: &str) -> Result<Vec<f64>, FmiError> {
+        self.require(Api::GetReal)?;
+        self.simulation_mut()?.array_output(name).ok_or_else(|| {
+            FmiError::Invalid(format!("{} has no array `{name}`", M::INFO.identifier))
+        })
     }
 
     fn get_fmu_state(&self) -> Result<FmuState, FmiError> {

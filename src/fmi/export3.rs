@@ -1,0 +1,1466 @@
+//! The FMI 3.0 C API in the same shared library as the FMI 2.0 one (the `fmi3` names differ
+//! from the `fmi2` ones), over the same safe instances and state machine ([`Component`]).
+//!
+//! Each function is a short shim like those of [`super::export`]: the panic boundary, the
+//! instance and pointer checks, one call of a safe [`Component`] method, and the status.
+//! Refused calls are logged here under their FMI 3.0 name. Mapping onto the FMI 2.0 machine:
+//! fmi3EnterInitializationMode = fmi2SetupExperiment + fmi2EnterInitializationMode; Step Mode
+//! is the co-simulation `StepComplete` phase; Model Exchange's Event and Continuous-Time Modes
+//! are the same as in FMI 2.0. Variables are scalars, so every `nValues` must equal `nvr`.
+//!
+//! Configuration Mode sets the structural parameters (the ball screw's `N_balls`, which sizes
+//! the per-ball arrays `delta` and `Q`); fmi3GetFloat64 returns arrays element by element.
+//!
+//! Not offered (each present, refusing with fmi3Error and a logged reason): scheduled
+//! execution, clocks, event mode in
+//! co-simulation (`hasEventMode="false"`; `eventModeUsed` is refused), early return
+//! (`earlyReturnAllowed` is ignored, `*earlyReturn` is always false), intermediate update,
+//! variable types other than Float64, Int32 and Boolean, variable dependencies at run time.
+#![allow(non_snake_case, non_camel_case_types, clippy::missing_safety_doc)]
+#![allow(unsafe_code)]
+#![deny(unsafe_op_in_unsafe_fn)]
+
+use super::export::{guarded, install_panic_hook, out, slice, slice_mut};
+use super::instance::{Api, Component, EventInfo, FmiError, FmuState, Logger, Phase, Status};
+use crate::fmus::fmi3::{model3_by_token, Entry3, MODELS3};
+use std::ffi::{c_char, c_void, CStr, CString};
+use std::ptr;
+
+/// `fmi3Instance`.
+pub type fmi3Instance = *mut c_void;
+/// `fmi3InstanceEnvironment`.
+pub type fmi3InstanceEnvironment = *mut c_void;
+/// `fmi3FMUState`.
+pub type fmi3FMUState = *mut c_void;
+/// `fmi3ValueReference`.
+pub type fmi3ValueReference = u32;
+/// `fmi3String`.
+pub type fmi3String = *const c_char;
+/// `fmi3Boolean` (C `bool`, one byte); read as a byte so any non-zero value is true.
+pub type fmi3Boolean = bool;
+
+/// `fmi3Status`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub enum fmi3Status {
+    /// All well.
+    fmi3OK = 0,
+    /// Done, with a warning logged.
+    fmi3Warning = 1,
+    /// The step was not completed.
+    fmi3Discard = 2,
+    /// The call was refused.
+    fmi3Error = 3,
+    /// The instance is unusable.
+    fmi3Fatal = 4,
+}
+
+/// `fmi3LogMessageCallback`: not variadic, the message is plain text.
+pub type fmi3LogMessageCallback =
+    unsafe extern "C" fn(fmi3InstanceEnvironment, fmi3Status, fmi3String, fmi3String);
+
+/// Marks a live FMI 3.0 instance (different from the FMI 2.0 tag, so a handle of one API is
+/// refused by the other).
+const INSTANCE3_TAG: u64 = 0x4253_4633_494e_5354;
+/// Marks a live FMI 3.0 FMU state.
+const STATE3_TAG: u64 = 0x4253_4633_5354_4154;
+
+/// What an fmi3Instance points to.
+struct Handle3 {
+    tag: u64,
+    instance: Box<dyn Component>,
+    /// A copy of the logger, for the messages logged under FMI 3.0 names.
+    logger: CallbackLogger3,
+    entry: &'static Entry3,
+    /// Between fmi3EnterConfigurationMode and fmi3ExitConfigurationMode.
+    configuration: bool,
+}
+
+/// What may be called in Configuration Mode.
+const IN_CONFIGURATION: &[&str] = &[
+    "fmi3SetInt32",
+    "fmi3GetInt32",
+    "fmi3ExitConfigurationMode",
+    "fmi3SetDebugLogging",
+    "fmi3Reset",
+];
+
+/// What an fmi3FMUState points to.
+struct SavedState3 {
+    tag: u64,
+    state: FmuState,
+}
+
+/// The importer's log callback with its environment.
+#[derive(Clone)]
+struct CallbackLogger3 {
+    callback: fmi3LogMessageCallback,
+    environment: fmi3InstanceEnvironment,
+}
+
+fn c_text(s: &str) -> CString {
+    CString::new(s.replace('\0', " ")).unwrap_or_default()
+}
+
+impl Logger for CallbackLogger3 {
+    fn log(&self, status: Status, category: &'static str, message: &str) {
+        let category = c_text(category);
+        let message = c_text(message);
+        // SAFETY: the callback and its environment were given to fmi3Instantiate* for this
+        // instance's lifetime; both strings are NUL-terminated and outlive the call.
+        unsafe {
+            (self.callback)(
+                self.environment,
+                to_c(status),
+                category.as_ptr(),
+                message.as_ptr(),
+            )
+        }
+    }
+}
+
+fn to_c(status: Status) -> fmi3Status {
+    match status {
+        Status::Ok => fmi3Status::fmi3OK,
+        Status::Warning => fmi3Status::fmi3Warning,
+        Status::Discard => fmi3Status::fmi3Discard,
+        Status::Error => fmi3Status::fmi3Error,
+        Status::Fatal => fmi3Status::fmi3Fatal,
+    }
+}
+
+/// The FMI 3.0 name of the FMI 2.0 [`Api`] a call maps to, for messages.
+fn message(name: &str, error: &FmiError) -> String {
+    match error {
+        FmiError::IllegalCall { phase, .. } => {
+            format!("Illegal call sequence: {name} called in state {phase}")
+        }
+        FmiError::WrongInterface { model_exchange, .. } => format!(
+            "{name} is not available: this instance was instantiated for {}",
+            if *model_exchange {
+                "Model Exchange"
+            } else {
+                "co-simulation"
+            }
+        ),
+        _ => format!("{name}: {error}"),
+    }
+}
+
+/// The instance behind `c`, if it is one.
+///
+/// # Safety
+/// `c` is NULL or a pointer the importer got from fmi3Instantiate* (FMI contract).
+unsafe fn handle<'a>(c: fmi3Instance) -> Option<&'a mut Handle3> {
+    // SAFETY: see the function's contract; the tag check refuses foreign pointers that still
+    // point to readable memory (a freed handle has its tag cleared).
+    let h = unsafe { (c as *mut Handle3).as_mut() }?;
+    (h.tag == INSTANCE3_TAG).then_some(h)
+}
+
+/// The panic boundary and error mapping of every instance function: NULL or foreign
+/// instance → fmi3Error; `Err` → one logged message under `name`; panic → fmi3Fatal and the
+/// instance unusable.
+fn with3(
+    c: fmi3Instance,
+    api: Api,
+    name: &'static str,
+    body: impl FnOnce(&mut dyn Component, &'static Entry3) -> Result<Status, FmiError>,
+) -> fmi3Status {
+    // SAFETY: a non-NULL instance is a pointer returned by fmi3Instantiate* (FMI contract).
+    let Some(h) = (unsafe { handle(c) }) else {
+        return fmi3Status::fmi3Error;
+    };
+    let entry = h.entry;
+    let logger = h.logger.clone();
+    if h.configuration && !IN_CONFIGURATION.contains(&name) {
+        logger.log(
+            Status::Error,
+            "logStatusError",
+            &format!("Illegal call sequence: {name} called in state ConfigurationMode"),
+        );
+        return fmi3Status::fmi3Error;
+    }
+    let instance: *mut dyn Component = &mut *h.instance;
+    let outcome = guarded(|| {
+        // SAFETY: `instance` is valid for this call and only this reference is used.
+        let instance = unsafe { &mut *instance };
+        match body(instance, entry) {
+            Ok(status) => status,
+            Err(error) => {
+                let status = error.status();
+                let category = if status == Status::Discard {
+                    "logStatusDiscard"
+                } else {
+                    "logStatusError"
+                };
+                logger.log(status, category, &message(name, &error));
+                status
+            }
+        }
+    });
+    match outcome {
+        Ok(status) => to_c(status),
+        Err(why) => {
+            // SAFETY: as above; the panicked call's reference is gone.
+            let _ = guarded(|| unsafe { &mut *instance }.set_fatal(api, &why));
+            fmi3Status::fmi3Fatal
+        }
+    }
+}
+
+/// Refuses a function this FMU does not offer, with the reason logged.
+fn unsupported(c: fmi3Instance, name: &'static str, why: &str) -> fmi3Status {
+    with3(c, Api::SetDebugLogging, name, |_, _| {
+        Err(FmiError::Invalid(why.to_string()))
+    })
+}
+
+fn equal_counts(nvr: usize, n_values: usize) -> Result<(), FmiError> {
+    if nvr == n_values {
+        Ok(())
+    } else {
+        Err(FmiError::Invalid(format!(
+            "nValues = {n_values}, but the {nvr} variables are scalars (nValues must equal nvr)"
+        )))
+    }
+}
+
+/// The saved state behind `s`, if it is one.
+///
+/// # Safety
+/// `s` is NULL or a pointer from fmi3GetFMUState / fmi3DeserializeFMUState.
+unsafe fn saved<'a>(s: fmi3FMUState) -> Result<&'a mut SavedState3, FmiError> {
+    // SAFETY: see the function's contract; the tag refuses foreign pointers.
+    match unsafe { (s as *mut SavedState3).as_mut() } {
+        None => Err(FmiError::Null("FMUState")),
+        Some(st) if st.tag == STATE3_TAG => Ok(st),
+        Some(_) => Err(FmiError::Invalid(
+            "FMUState is not a state of this FMU".into(),
+        )),
+    }
+}
+
+fn new_state(state: FmuState) -> fmi3FMUState {
+    Box::into_raw(Box::new(SavedState3 {
+        tag: STATE3_TAG,
+        state,
+    })) as fmi3FMUState
+}
+
+// ---------------------------------------------------------------------------------------------
+// Inquiry, logging, instantiation.
+
+/// fmi3GetVersion: "3.0".
+#[no_mangle]
+pub extern "C" fn fmi3GetVersion() -> *const c_char {
+    c"3.0".as_ptr()
+}
+
+/// fmi3SetDebugLogging: switch log categories on or off (none listed: all).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetDebugLogging(
+    c: fmi3Instance,
+    loggingOn: fmi3Boolean,
+    nCategories: usize,
+    categories: *const fmi3String,
+) -> fmi3Status {
+    with3(c, Api::SetDebugLogging, "fmi3SetDebugLogging", |inst, _| {
+        // SAFETY: the importer passes nCategories strings at categories (FMI contract).
+        let ptrs = unsafe { slice(categories, nCategories, "categories") }?;
+        let mut names = Vec::with_capacity(ptrs.len());
+        for &p in ptrs {
+            if p.is_null() {
+                return Err(FmiError::Null("categories[i]"));
+            }
+            // SAFETY: a non-NULL category is a NUL-terminated string (FMI contract).
+            let name = unsafe { CStr::from_ptr(p) };
+            names.push(
+                name.to_str()
+                    .map_err(|_| FmiError::Invalid("category is not UTF-8".into()))?,
+            );
+        }
+        inst.set_debug_logging(loggingOn, &names)
+    })
+}
+
+/// The common part of fmi3InstantiateCoSimulation and fmi3InstantiateModelExchange.
+///
+/// # Safety
+/// The strings are NULL or NUL-terminated; the callback is NULL or valid (FMI contract).
+unsafe fn instantiate(
+    function: &str,
+    instanceName: fmi3String,
+    instantiationToken: fmi3String,
+    loggingOn: bool,
+    environment: fmi3InstanceEnvironment,
+    logMessage: Option<fmi3LogMessageCallback>,
+    model_exchange: bool,
+    event_mode_used: bool,
+) -> fmi3Instance {
+    install_panic_hook();
+    guarded(|| {
+        // Without a logger nothing could ever be reported: refuse.
+        let Some(callback) = logMessage else {
+            return ptr::null_mut();
+        };
+        let logger = CallbackLogger3 {
+            callback,
+            environment,
+        };
+        let refuse = |message: String| {
+            logger.log(
+                Status::Error,
+                "logStatusError",
+                &format!("{function}: {message}"),
+            );
+            ptr::null_mut()
+        };
+        let name = (!instanceName.is_null()).then(|| {
+            // SAFETY: a non-NULL name is NUL-terminated (FMI contract).
+            unsafe { CStr::from_ptr(instanceName) }
+                .to_string_lossy()
+                .into_owned()
+        });
+        let name = match name {
+            Some(n) if !n.is_empty() => n,
+            _ => return refuse("instanceName must be a non-empty string".into()),
+        };
+        let known = || {
+            MODELS3
+                .iter()
+                .map(|e| format!("{} {}", e.entry.identifier, (e.entry.guid)()))
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        if instantiationToken.is_null() {
+            return refuse(format!(
+                "instantiationToken must not be NULL (expected one of: {})",
+                known()
+            ));
+        }
+        // SAFETY: non-NULL, NUL-terminated (FMI contract).
+        let given = unsafe { CStr::from_ptr(instantiationToken) }.to_string_lossy();
+        let Some(entry) = model3_by_token(&given) else {
+            return refuse(format!(
+                "instantiationToken {given} does not match any model of this binary ({}): \
+                 the modelDescription.xml belongs to another build",
+                known()
+            ));
+        };
+        if model_exchange && entry.n_states == 0 {
+            return refuse(format!(
+                "{} is a co-simulation FMU only: Model Exchange is not supported",
+                entry.entry.identifier
+            ));
+        }
+        if event_mode_used {
+            return refuse(
+                "eventModeUsed = true is not supported (hasEventMode=\"false\": the models \
+                 have no events)"
+                    .into(),
+            );
+        }
+        let mut instance = (entry.entry.instantiate)(&name, Box::new(logger.clone()), loggingOn);
+        if model_exchange {
+            if let Err(e) = instance.use_model_exchange() {
+                return refuse(e.to_string());
+            }
+        }
+        Box::into_raw(Box::new(Handle3 {
+            tag: INSTANCE3_TAG,
+            instance,
+            logger,
+            entry,
+            configuration: false,
+        })) as fmi3Instance
+    })
+    .unwrap_or(ptr::null_mut())
+}
+
+/// fmi3InstantiateCoSimulation: a co-simulation instance of the model whose
+/// instantiationToken is given, or NULL (logged). Early return is never used
+/// (`earlyReturnAllowed` is ignored); event mode is not supported.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
+    instanceName: fmi3String,
+    instantiationToken: fmi3String,
+    _resourcePath: fmi3String,
+    _visible: fmi3Boolean,
+    loggingOn: fmi3Boolean,
+    eventModeUsed: fmi3Boolean,
+    _earlyReturnAllowed: fmi3Boolean,
+    _requiredIntermediateVariables: *const fmi3ValueReference,
+    _nRequiredIntermediateVariables: usize,
+    instanceEnvironment: fmi3InstanceEnvironment,
+    logMessage: Option<fmi3LogMessageCallback>,
+    _intermediateUpdate: *const c_void,
+) -> fmi3Instance {
+    // SAFETY: the arguments come from the importer as the FMI contract says.
+    unsafe {
+        instantiate(
+            "fmi3InstantiateCoSimulation",
+            instanceName,
+            instantiationToken,
+            loggingOn,
+            instanceEnvironment,
+            logMessage,
+            false,
+            eventModeUsed,
+        )
+    }
+}
+
+/// fmi3InstantiateModelExchange: a Model Exchange instance (BallScrew and Shaker), or NULL.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3InstantiateModelExchange(
+    instanceName: fmi3String,
+    instantiationToken: fmi3String,
+    _resourcePath: fmi3String,
+    _visible: fmi3Boolean,
+    loggingOn: fmi3Boolean,
+    instanceEnvironment: fmi3InstanceEnvironment,
+    logMessage: Option<fmi3LogMessageCallback>,
+) -> fmi3Instance {
+    // SAFETY: the arguments come from the importer as the FMI contract says.
+    unsafe {
+        instantiate(
+            "fmi3InstantiateModelExchange",
+            instanceName,
+            instantiationToken,
+            loggingOn,
+            instanceEnvironment,
+            logMessage,
+            true,
+            false,
+        )
+    }
+}
+
+/// fmi3InstantiateScheduledExecution: not supported; logs and returns NULL.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
+    _instanceName: fmi3String,
+    _instantiationToken: fmi3String,
+    _resourcePath: fmi3String,
+    _visible: fmi3Boolean,
+    _loggingOn: fmi3Boolean,
+    instanceEnvironment: fmi3InstanceEnvironment,
+    logMessage: Option<fmi3LogMessageCallback>,
+    _clockUpdate: *const c_void,
+    _lockPreemption: *const c_void,
+    _unlockPreemption: *const c_void,
+) -> fmi3Instance {
+    if let Some(callback) = logMessage {
+        let logger = CallbackLogger3 {
+            callback,
+            environment: instanceEnvironment,
+        };
+        let _ = guarded(|| {
+            logger.log(
+                Status::Error,
+                "logStatusError",
+                "fmi3InstantiateScheduledExecution: scheduled execution is not supported",
+            )
+        });
+    }
+    ptr::null_mut()
+}
+
+/// fmi3FreeInstance: releases the instance (NULL is ignored).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3FreeInstance(c: fmi3Instance) {
+    // SAFETY: NULL or a pointer from fmi3Instantiate* (FMI contract).
+    if let Some(h) = unsafe { handle(c) } {
+        h.tag = 0;
+        // SAFETY: the handle was created by Box::into_raw in `instantiate` and is freed once
+        // (its tag is now cleared).
+        let boxed = unsafe { Box::from_raw(h as *mut Handle3) };
+        let _ = guarded(move || drop(boxed));
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Lifecycle.
+
+/// fmi3EnterInitializationMode: tolerance (sets the model's tolerance parameter unless set
+/// explicitly), start and stop time, then Initialization Mode.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3EnterInitializationMode(
+    c: fmi3Instance,
+    toleranceDefined: fmi3Boolean,
+    tolerance: f64,
+    startTime: f64,
+    stopTimeDefined: fmi3Boolean,
+    stopTime: f64,
+) -> fmi3Status {
+    with3(
+        c,
+        Api::EnterInitializationMode,
+        "fmi3EnterInitializationMode",
+        |inst, _| {
+            if toleranceDefined && !(tolerance.is_finite() && tolerance > 0.0) {
+                return Err(FmiError::Invalid(format!(
+                    "tolerance = {tolerance} must be finite and > 0"
+                )));
+            }
+            let tolerance = toleranceDefined.then_some(tolerance);
+            let stop = stopTimeDefined.then_some(stopTime);
+            inst.setup_experiment(tolerance, startTime, stop)?;
+            inst.enter_initialization_mode()
+        },
+    )
+}
+
+/// fmi3ExitInitializationMode: co-simulation → Step Mode, Model Exchange → Event Mode.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3ExitInitializationMode(c: fmi3Instance) -> fmi3Status {
+    with3(
+        c,
+        Api::ExitInitializationMode,
+        "fmi3ExitInitializationMode",
+        |inst, _| inst.exit_initialization_mode(),
+    )
+}
+
+/// fmi3EnterEventMode: Model Exchange only (co-simulation has no event mode here).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3EnterEventMode(c: fmi3Instance) -> fmi3Status {
+    with3(c, Api::EnterEventMode, "fmi3EnterEventMode", |inst, _| {
+        inst.enter_event_mode()
+    })
+}
+
+/// fmi3Terminate.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3Terminate(c: fmi3Instance) -> fmi3Status {
+    with3(c, Api::Terminate, "fmi3Terminate", |inst, _| {
+        inst.terminate()
+    })
+}
+
+/// fmi3Reset: back to Instantiated with the start values (and out of Configuration Mode).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3Reset(c: fmi3Instance) -> fmi3Status {
+    let status = with3(c, Api::Reset, "fmi3Reset", |inst, _| inst.reset());
+    // SAFETY: NULL or a pointer from fmi3Instantiate* (FMI contract).
+    if let (fmi3Status::fmi3OK, Some(h)) = (status, unsafe { handle(c) }) {
+        h.configuration = false;
+    }
+    status
+}
+
+/// Switches Configuration Mode on or off: allowed from Instantiated (on) and from
+/// Configuration Mode (off), for a model with structural parameters.
+///
+/// # Safety
+/// `c` is NULL or a pointer from fmi3Instantiate* (FMI contract).
+unsafe fn configuration(c: fmi3Instance, on: bool, name: &'static str) -> fmi3Status {
+    // SAFETY: see the function's contract.
+    let Some(h) = (unsafe { handle(c) }) else {
+        return fmi3Status::fmi3Error;
+    };
+    if h.entry.structural_vrs.is_empty() {
+        h.logger.log(
+            Status::Error,
+            "logStatusError",
+            &format!(
+                "{name}: {} has no structural parameters to set in Configuration Mode",
+                h.entry.entry.identifier
+            ),
+        );
+        return fmi3Status::fmi3Error;
+    }
+    let phase = h.instance.phase();
+    if on == h.configuration || phase != Phase::Instantiated {
+        let state = if h.configuration {
+            "ConfigurationMode".to_string()
+        } else {
+            phase.to_string()
+        };
+        h.logger.log(
+            Status::Error,
+            "logStatusError",
+            &format!("Illegal call sequence: {name} called in state {state}"),
+        );
+        return fmi3Status::fmi3Error;
+    }
+    h.configuration = on;
+    fmi3Status::fmi3OK
+}
+
+// ---------------------------------------------------------------------------------------------
+// Getting and setting values (Float64, Int32, Boolean; scalars, so nValues = nvr).
+
+/// fmi3GetFloat64.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetFloat64(
+    c: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut f64,
+    nValues: usize,
+) -> fmi3Status {
+    with3(c, Api::GetReal, "fmi3GetFloat64", |inst, entry| {
+        // SAFETY: the importer passes nvr references and nValues writable values (FMI
+        // contract); NULL is refused.
+        let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
+        // SAFETY: as above.
+        let values = unsafe { slice_mut(values, nValues, "values") }?;
+        if !vrs.iter().any(|&vr| entry.array(vr).is_some()) {
+            equal_counts(nValueReferences, nValues)?;
+            return inst.get_real(vrs, values);
+        }
+        // Arrays among the references: their elements in row-major order, in place; the
+        // output is written only once every value is known.
+        let mut all = Vec::with_capacity(nValues.min(1 << 16));
+        for &vr in vrs {
+            match entry.array(vr) {
+                Some(array) => all.extend(inst.array_values(array.name)?),
+                None => {
+                    let mut one = [0.0];
+                    inst.get_real(&[vr], &mut one)?;
+                    all.push(one[0]);
+                }
+            }
+        }
+        if all.len() != nValues {
+            return Err(FmiError::Invalid(format!(
+                "nValues = {nValues}, but the variables have {} values (arrays follow the \
+                 structural parameters)",
+                all.len()
+            )));
+        }
+        values.copy_from_slice(&all);
+        Ok(Status::Ok)
+    })
+}
+
+/// fmi3GetInt32.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetInt32(
+    c: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut i32,
+    nValues: usize,
+) -> fmi3Status {
+    with3(c, Api::GetInteger, "fmi3GetInt32", |inst, _| {
+        equal_counts(nValueReferences, nValues)?;
+        // SAFETY: the importer passes nvr references and nValues writable values (FMI
+        // contract); NULL is refused.
+        let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
+        // SAFETY: as above.
+        let values = unsafe { slice_mut(values, nValues, "values") }?;
+        inst.get_integer(vrs, values)
+    })
+}
+
+/// fmi3GetBoolean.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetBoolean(
+    c: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut fmi3Boolean,
+    nValues: usize,
+) -> fmi3Status {
+    with3(c, Api::GetBoolean, "fmi3GetBoolean", |inst, _| {
+        equal_counts(nValueReferences, nValues)?;
+        // SAFETY: the importer passes nvr references and nValues writable values (FMI
+        // contract); NULL is refused.
+        let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
+        // SAFETY: as above; written as whole `bool`s, read back nowhere as bytes.
+        let values = unsafe { slice_mut(values, nValues, "values") }?;
+        let mut ints = vec![0i32; vrs.len()];
+        let status = inst.get_boolean(vrs, &mut ints)?;
+        for (v, i) in values.iter_mut().zip(ints) {
+            *v = i != 0;
+        }
+        Ok(status)
+    })
+}
+
+/// fmi3SetFloat64.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetFloat64(
+    c: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const f64,
+    nValues: usize,
+) -> fmi3Status {
+    with3(c, Api::SetReal, "fmi3SetFloat64", |inst, _| {
+        equal_counts(nValueReferences, nValues)?;
+        // SAFETY: the importer passes nvr references and nValues values (FMI contract);
+        // NULL is refused.
+        let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
+        // SAFETY: as above.
+        let values = unsafe { slice(values, nValues, "values") }?;
+        inst.set_real(vrs, values)
+    })
+}
+
+/// fmi3SetInt32.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetInt32(
+    c: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const i32,
+    nValues: usize,
+) -> fmi3Status {
+    // SAFETY: NULL or a pointer from fmi3Instantiate* (FMI contract).
+    let in_configuration = unsafe { handle(c) }.is_some_and(|h| h.configuration);
+    with3(c, Api::SetInteger, "fmi3SetInt32", |inst, entry| {
+        equal_counts(nValueReferences, nValues)?;
+        // SAFETY: the importer passes nvr references and nValues values (FMI contract);
+        // NULL is refused.
+        let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
+        for &vr in vrs {
+            let structural = entry.structural_vrs.contains(&vr);
+            if structural && !in_configuration {
+                return Err(FmiError::Invalid(format!(
+                    "value reference {vr} is a structural parameter: set it in Configuration \
+                     Mode (fmi3EnterConfigurationMode)"
+                )));
+            }
+            if !structural && in_configuration {
+                return Err(FmiError::Invalid(format!(
+                    "value reference {vr} is not a structural parameter: only those are set \
+                     in Configuration Mode"
+                )));
+            }
+        }
+        // SAFETY: as above.
+        let values = unsafe { slice(values, nValues, "values") }?;
+        inst.set_integer(vrs, values)
+    })
+}
+
+/// fmi3SetBoolean: the values are read as bytes, any non-zero byte is true.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetBoolean(
+    c: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const fmi3Boolean,
+    nValues: usize,
+) -> fmi3Status {
+    with3(c, Api::SetBoolean, "fmi3SetBoolean", |inst, _| {
+        equal_counts(nValueReferences, nValues)?;
+        // SAFETY: the importer passes nvr references and nValues values (FMI contract);
+        // NULL is refused.
+        let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
+        // SAFETY: as above; a C bool is one byte, read as u8 so no byte value is invalid.
+        let bytes = unsafe { slice(values as *const u8, nValues, "values") }?;
+        let ints: Vec<i32> = bytes.iter().map(|&b| (b != 0) as i32).collect();
+        inst.set_boolean(vrs, &ints)
+    })
+}
+
+/// The getters and setters of the types no variable has: nvr = 0 is fine, anything else is
+/// refused (an unknown value reference, or a variable of another type).
+macro_rules! no_variables_of_type {
+    ($($name:ident, $api:expr, $type:literal;)*) => {$(
+        #[doc = concat!("`", stringify!($name), "`: there are no ", $type, " variables.")]
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            c: fmi3Instance,
+            valueReferences: *const fmi3ValueReference,
+            nValueReferences: usize,
+            _values: *mut c_void,
+            _nValues: usize,
+        ) -> fmi3Status {
+            with3(c, $api, stringify!($name), |inst, _| {
+                // SAFETY: the importer passes nvr references (FMI contract); NULL is refused.
+                let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
+                match vrs.first() {
+                    None => Ok(Status::Ok),
+                    Some(&vr) => {
+                        // Let the getter name the variable's own type (or report an
+                        // unknown reference); nothing is read or written.
+                        let mut probe = [0.0];
+                        match inst.get_real(&[vr], &mut probe) {
+                            Err(e) => Err(e),
+                            Ok(_) => Err(FmiError::Invalid(format!(
+                                "value reference {vr} is a Float64, not a {}", $type
+                            ))),
+                        }
+                    }
+                }
+            })
+        }
+    )*};
+}
+
+no_variables_of_type! {
+    fmi3GetFloat32, Api::GetReal, "Float32";
+    fmi3GetInt8, Api::GetInteger, "Int8";
+    fmi3GetUInt8, Api::GetInteger, "UInt8";
+    fmi3GetInt16, Api::GetInteger, "Int16";
+    fmi3GetUInt16, Api::GetInteger, "UInt16";
+    fmi3GetUInt32, Api::GetInteger, "UInt32";
+    fmi3GetInt64, Api::GetInteger, "Int64";
+    fmi3GetUInt64, Api::GetInteger, "UInt64";
+    fmi3GetString, Api::GetString, "String";
+    fmi3SetFloat32, Api::SetReal, "Float32";
+    fmi3SetInt8, Api::SetInteger, "Int8";
+    fmi3SetUInt8, Api::SetInteger, "UInt8";
+    fmi3SetInt16, Api::SetInteger, "Int16";
+    fmi3SetUInt16, Api::SetInteger, "UInt16";
+    fmi3SetUInt32, Api::SetInteger, "UInt32";
+    fmi3SetInt64, Api::SetInteger, "Int64";
+    fmi3SetUInt64, Api::SetInteger, "UInt64";
+    fmi3SetString, Api::SetString, "String";
+}
+
+/// fmi3GetBinary: there are no Binary variables.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetBinary(
+    c: fmi3Instance,
+    _valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    _valueSizes: *mut usize,
+    _values: *mut c_void,
+    _nValues: usize,
+) -> fmi3Status {
+    if nValueReferences == 0 {
+        return with3(c, Api::GetReal, "fmi3GetBinary", |_, _| Ok(Status::Ok));
+    }
+    unsupported(c, "fmi3GetBinary", "there are no Binary variables")
+}
+
+/// fmi3SetBinary: there are no Binary variables.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetBinary(
+    c: fmi3Instance,
+    _valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    _valueSizes: *const usize,
+    _values: *const c_void,
+    _nValues: usize,
+) -> fmi3Status {
+    if nValueReferences == 0 {
+        return with3(c, Api::SetReal, "fmi3SetBinary", |_, _| Ok(Status::Ok));
+    }
+    unsupported(c, "fmi3SetBinary", "there are no Binary variables")
+}
+
+// ---------------------------------------------------------------------------------------------
+// FMU state.
+
+/// fmi3GetFMUState: a new state, or the given one overwritten.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetFMUState(
+    c: fmi3Instance,
+    FMUState: *mut fmi3FMUState,
+) -> fmi3Status {
+    with3(c, Api::GetFMUstate, "fmi3GetFMUState", |inst, _| {
+        // SAFETY: a writable slot from the importer (FMI contract); NULL is refused.
+        let slot = unsafe { out(FMUState, "FMUState") }?;
+        let state = inst.get_fmu_state()?;
+        if slot.is_null() {
+            *slot = new_state(state);
+        } else {
+            // SAFETY: a non-NULL slot holds a state of this FMU (checked by its tag).
+            unsafe { saved(*slot) }?.state = state;
+        }
+        Ok(Status::Ok)
+    })
+}
+
+/// fmi3SetFMUState.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetFMUState(c: fmi3Instance, FMUState: fmi3FMUState) -> fmi3Status {
+    with3(c, Api::SetFMUstate, "fmi3SetFMUState", |inst, _| {
+        // SAFETY: a state from fmi3GetFMUState (FMI contract), checked by its tag.
+        let st = unsafe { saved(FMUState) }?;
+        inst.set_fmu_state(&st.state)
+    })
+}
+
+/// fmi3FreeFMUState: frees `*FMUState` and sets it to NULL (NULL is ignored).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3FreeFMUState(
+    c: fmi3Instance,
+    FMUState: *mut fmi3FMUState,
+) -> fmi3Status {
+    with3(c, Api::FreeFMUstate, "fmi3FreeFMUState", |inst, _| {
+        inst.free_fmu_state()?;
+        // SAFETY: NULL or a writable slot from the importer (FMI contract).
+        let Some(slot) = (unsafe { FMUState.as_mut() }) else {
+            return Ok(Status::Ok);
+        };
+        if slot.is_null() {
+            return Ok(Status::Ok);
+        }
+        // SAFETY: a state of this FMU, checked by its tag.
+        let st = unsafe { saved(*slot) }?;
+        st.tag = 0;
+        // SAFETY: created by Box::into_raw in `new_state`, freed once (tag cleared).
+        drop(unsafe { Box::from_raw(st as *mut SavedState3) });
+        *slot = ptr::null_mut();
+        Ok(Status::Ok)
+    })
+}
+
+/// fmi3SerializedFMUStateSize.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
+    c: fmi3Instance,
+    FMUState: fmi3FMUState,
+    size: *mut usize,
+) -> fmi3Status {
+    with3(
+        c,
+        Api::SerializedFMUstateSize,
+        "fmi3SerializedFMUStateSize",
+        |inst, _| {
+            // SAFETY: a writable out-parameter (FMI contract); NULL is refused.
+            let size = unsafe { out(size, "size") }?;
+            // SAFETY: a state of this FMU, checked by its tag.
+            let st = unsafe { saved(FMUState) }?;
+            *size = inst
+                .serialize_fmu_state(Api::SerializedFMUstateSize, &st.state)?
+                .len();
+            Ok(Status::Ok)
+        },
+    )
+}
+
+/// fmi3SerializeFMUState: writes the state into `serializedState` (at least
+/// fmi3SerializedFMUStateSize bytes). The bytes are those of the FMI 2.0 API.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SerializeFMUState(
+    c: fmi3Instance,
+    FMUState: fmi3FMUState,
+    serializedState: *mut u8,
+    size: usize,
+) -> fmi3Status {
+    with3(
+        c,
+        Api::SerializeFMUstate,
+        "fmi3SerializeFMUState",
+        |inst, _| {
+            // SAFETY: a state of this FMU, checked by its tag.
+            let st = unsafe { saved(FMUState) }?;
+            let bytes = inst.serialize_fmu_state(Api::SerializeFMUstate, &st.state)?;
+            if size < bytes.len() {
+                return Err(FmiError::Invalid(format!(
+                    "buffer of {size} bytes is too small: {} needed",
+                    bytes.len()
+                )));
+            }
+            // SAFETY: the importer's buffer holds `size` >= bytes.len() bytes; NULL is refused.
+            let buffer = unsafe { slice_mut(serializedState, bytes.len(), "serializedState") }?;
+            buffer.copy_from_slice(&bytes);
+            Ok(Status::Ok)
+        },
+    )
+}
+
+/// fmi3DeserializeFMUState: validates the bytes and returns a new state in `*FMUState`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3DeserializeFMUState(
+    c: fmi3Instance,
+    serializedState: *const u8,
+    size: usize,
+    FMUState: *mut fmi3FMUState,
+) -> fmi3Status {
+    with3(
+        c,
+        Api::DeSerializeFMUstate,
+        "fmi3DeserializeFMUState",
+        |inst, _| {
+            // SAFETY: a writable slot (FMI contract); NULL is refused.
+            let slot = unsafe { out(FMUState, "FMUState") }?;
+            // SAFETY: `size` readable bytes (FMI contract); NULL is refused.
+            let bytes = unsafe { slice(serializedState, size, "serializedState") }?;
+            *slot = new_state(inst.deserialize_fmu_state(bytes)?);
+            Ok(Status::Ok)
+        },
+    )
+}
+
+// ---------------------------------------------------------------------------------------------
+// Partial derivatives.
+
+/// fmi3GetDirectionalDerivative: `sensitivity = J·seed` from the analytic Jacobian (scalars:
+/// nSeed = nKnowns, nSensitivity = nUnknowns).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
+    c: fmi3Instance,
+    unknowns: *const fmi3ValueReference,
+    nUnknowns: usize,
+    knowns: *const fmi3ValueReference,
+    nKnowns: usize,
+    seed: *const f64,
+    nSeed: usize,
+    sensitivity: *mut f64,
+    nSensitivity: usize,
+) -> fmi3Status {
+    with3(
+        c,
+        Api::GetDirectionalDerivative,
+        "fmi3GetDirectionalDerivative",
+        |inst, _| {
+            equal_counts(nKnowns, nSeed)?;
+            equal_counts(nUnknowns, nSensitivity)?;
+            // SAFETY: arrays of the given lengths from the importer (FMI contract); NULL is
+            // refused.
+            let unknowns = unsafe { slice(unknowns, nUnknowns, "unknowns") }?;
+            // SAFETY: as above.
+            let knowns = unsafe { slice(knowns, nKnowns, "knowns") }?;
+            // SAFETY: as above.
+            let seed = unsafe { slice(seed, nSeed, "seed") }?;
+            // SAFETY: as above, writable.
+            let out = unsafe { slice_mut(sensitivity, nSensitivity, "sensitivity") }?;
+            inst.get_directional_derivative(unknowns, knowns, seed, out)
+        },
+    )
+}
+
+/// fmi3GetAdjointDerivative: `sensitivity = seedᵀ·J` (nSeed = nUnknowns, nSensitivity =
+/// nKnowns), one column of J per known from the same analytic Jacobian.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetAdjointDerivative(
+    c: fmi3Instance,
+    unknowns: *const fmi3ValueReference,
+    nUnknowns: usize,
+    knowns: *const fmi3ValueReference,
+    nKnowns: usize,
+    seed: *const f64,
+    nSeed: usize,
+    sensitivity: *mut f64,
+    nSensitivity: usize,
+) -> fmi3Status {
+    with3(
+        c,
+        Api::GetDirectionalDerivative,
+        "fmi3GetAdjointDerivative",
+        |inst, _| {
+            equal_counts(nUnknowns, nSeed)?;
+            equal_counts(nKnowns, nSensitivity)?;
+            // SAFETY: arrays of the given lengths from the importer (FMI contract); NULL is
+            // refused.
+            let unknowns = unsafe { slice(unknowns, nUnknowns, "unknowns") }?;
+            // SAFETY: as above.
+            let knowns = unsafe { slice(knowns, nKnowns, "knowns") }?;
+            // SAFETY: as above.
+            let seed = unsafe { slice(seed, nSeed, "seed") }?;
+            // SAFETY: as above, writable.
+            let out = unsafe { slice_mut(sensitivity, nSensitivity, "sensitivity") }?;
+            if let Some(k) = seed.iter().position(|v| !v.is_finite()) {
+                return Err(FmiError::Invalid(format!(
+                    "seed[{k}] = {} is not finite",
+                    seed[k]
+                )));
+            }
+            let mut column = vec![0.0; unknowns.len()];
+            let mut result = vec![0.0; knowns.len()];
+            for (j, &known) in knowns.iter().enumerate() {
+                inst.get_directional_derivative(unknowns, &[known], &[1.0], &mut column)?;
+                result[j] = column.iter().zip(seed).map(|(a, s)| a * s).sum();
+            }
+            out.copy_from_slice(&result);
+            Ok(Status::Ok)
+        },
+    )
+}
+
+/// fmi3GetOutputDerivatives: order 1, as the model provides them (co-simulation).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetOutputDerivatives(
+    c: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    orders: *const i32,
+    values: *mut f64,
+    nValues: usize,
+) -> fmi3Status {
+    with3(
+        c,
+        Api::GetRealOutputDerivatives,
+        "fmi3GetOutputDerivatives",
+        |inst, _| {
+            equal_counts(nValueReferences, nValues)?;
+            // SAFETY: arrays of the given lengths from the importer (FMI contract); NULL is
+            // refused.
+            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
+            // SAFETY: as above.
+            let orders = unsafe { slice(orders, nValueReferences, "orders") }?;
+            // SAFETY: as above, writable.
+            let values = unsafe { slice_mut(values, nValues, "values") }?;
+            inst.get_output_derivatives(vrs, orders, values)
+        },
+    )
+}
+
+// ---------------------------------------------------------------------------------------------
+// Co-simulation.
+
+/// fmi3DoStep: advances to the next communication point; never returns early and never
+/// asks for event handling or termination.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3DoStep(
+    c: fmi3Instance,
+    currentCommunicationPoint: f64,
+    communicationStepSize: f64,
+    _noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
+    eventHandlingNeeded: *mut fmi3Boolean,
+    terminateSimulation: *mut fmi3Boolean,
+    earlyReturn: *mut fmi3Boolean,
+    lastSuccessfulTime: *mut f64,
+) -> fmi3Status {
+    with3(c, Api::DoStep, "fmi3DoStep", |inst, _| {
+        // SAFETY: writable out-parameters (FMI contract); NULL is refused.
+        let event = unsafe { out(eventHandlingNeeded, "eventHandlingNeeded") }?;
+        // SAFETY: as above.
+        let terminate = unsafe { out(terminateSimulation, "terminateSimulation") }?;
+        // SAFETY: as above.
+        let early = unsafe { out(earlyReturn, "earlyReturn") }?;
+        // SAFETY: as above.
+        let last = unsafe { out(lastSuccessfulTime, "lastSuccessfulTime") }?;
+        *event = false;
+        *terminate = false;
+        *early = false;
+        let result = inst.do_step(currentCommunicationPoint, communicationStepSize);
+        // Whether the step succeeded or not, the FMU is at its last successful time.
+        *last = inst.real_status(2).unwrap_or(currentCommunicationPoint);
+        result
+    })
+}
+
+/// fmi3EnterStepMode: only after event mode, which co-simulation does not offer here.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3EnterStepMode(c: fmi3Instance) -> fmi3Status {
+    unsupported(
+        c,
+        "fmi3EnterStepMode",
+        "event mode is not used in co-simulation (hasEventMode=\"false\"): the instance \
+         enters Step Mode at fmi3ExitInitializationMode",
+    )
+}
+
+// ---------------------------------------------------------------------------------------------
+// Model Exchange.
+
+/// fmi3SetTime.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetTime(c: fmi3Instance, time: f64) -> fmi3Status {
+    with3(c, Api::SetTime, "fmi3SetTime", |inst, _| {
+        inst.set_time(time)
+    })
+}
+
+/// fmi3SetContinuousStates: all nx states at once.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetContinuousStates(
+    c: fmi3Instance,
+    x: *const f64,
+    nx: usize,
+) -> fmi3Status {
+    with3(
+        c,
+        Api::SetContinuousStates,
+        "fmi3SetContinuousStates",
+        |inst, _| {
+            // SAFETY: nx readable values at x (FMI contract); NULL is refused.
+            let x = unsafe { slice(x, nx, "continuousStates") }?;
+            inst.set_continuous_states(x)
+        },
+    )
+}
+
+/// fmi3GetContinuousStates.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetContinuousStates(
+    c: fmi3Instance,
+    x: *mut f64,
+    nx: usize,
+) -> fmi3Status {
+    with3(
+        c,
+        Api::GetContinuousStates,
+        "fmi3GetContinuousStates",
+        |inst, _| {
+            // SAFETY: nx writable values at x (FMI contract); NULL is refused.
+            let x = unsafe { slice_mut(x, nx, "continuousStates") }?;
+            inst.get_continuous_states(x)
+        },
+    )
+}
+
+/// fmi3GetContinuousStateDerivatives.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
+    c: fmi3Instance,
+    derivatives: *mut f64,
+    nx: usize,
+) -> fmi3Status {
+    with3(
+        c,
+        Api::GetDerivatives,
+        "fmi3GetContinuousStateDerivatives",
+        |inst, _| {
+            // SAFETY: nx writable values (FMI contract); NULL is refused.
+            let dx = unsafe { slice_mut(derivatives, nx, "derivatives") }?;
+            inst.get_derivatives(dx)
+        },
+    )
+}
+
+/// fmi3GetNominalsOfContinuousStates.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
+    c: fmi3Instance,
+    nominals: *mut f64,
+    nx: usize,
+) -> fmi3Status {
+    with3(
+        c,
+        Api::GetNominalsOfContinuousStates,
+        "fmi3GetNominalsOfContinuousStates",
+        |inst, _| {
+            // SAFETY: nx writable values (FMI contract); NULL is refused.
+            let x = unsafe { slice_mut(nominals, nx, "nominals") }?;
+            inst.get_nominals(x)
+        },
+    )
+}
+
+/// fmi3GetEventIndicators: there are none (ni must be 0).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetEventIndicators(
+    c: fmi3Instance,
+    _eventIndicators: *mut f64,
+    ni: usize,
+) -> fmi3Status {
+    with3(
+        c,
+        Api::GetEventIndicators,
+        "fmi3GetEventIndicators",
+        |inst, _| inst.get_event_indicators(ni),
+    )
+}
+
+/// fmi3GetNumberOfEventIndicators: 0.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(
+    c: fmi3Instance,
+    nEventIndicators: *mut usize,
+) -> fmi3Status {
+    with3(
+        c,
+        Api::SetDebugLogging,
+        "fmi3GetNumberOfEventIndicators",
+        |_, _| {
+            // SAFETY: a writable out-parameter (FMI contract); NULL is refused.
+            *unsafe { out(nEventIndicators, "nEventIndicators") }? = 0;
+            Ok(Status::Ok)
+        },
+    )
+}
+
+/// fmi3GetNumberOfContinuousStates: the model's number of states (0 for co-simulation-only
+/// models).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(
+    c: fmi3Instance,
+    nContinuousStates: *mut usize,
+) -> fmi3Status {
+    with3(
+        c,
+        Api::SetDebugLogging,
+        "fmi3GetNumberOfContinuousStates",
+        |_, entry| {
+            // SAFETY: a writable out-parameter (FMI contract); NULL is refused.
+            *unsafe { out(nContinuousStates, "nContinuousStates") }? = entry.n_states;
+            Ok(Status::Ok)
+        },
+    )
+}
+
+/// fmi3EnterContinuousTimeMode.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(c: fmi3Instance) -> fmi3Status {
+    with3(
+        c,
+        Api::EnterContinuousTimeMode,
+        "fmi3EnterContinuousTimeMode",
+        |inst, _| inst.enter_continuous_time_mode(),
+    )
+}
+
+/// fmi3CompletedIntegratorStep: checks the model's limits; never asks for an event or for
+/// termination.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
+    c: fmi3Instance,
+    _noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
+    enterEventMode: *mut fmi3Boolean,
+    terminateSimulation: *mut fmi3Boolean,
+) -> fmi3Status {
+    with3(
+        c,
+        Api::CompletedIntegratorStep,
+        "fmi3CompletedIntegratorStep",
+        |inst, _| {
+            // SAFETY: writable out-parameters (FMI contract); NULL is refused.
+            let enter = unsafe { out(enterEventMode, "enterEventMode") }?;
+            // SAFETY: as above.
+            let terminate = unsafe { out(terminateSimulation, "terminateSimulation") }?;
+            let (status, e, t) = inst.completed_integrator_step()?;
+            *enter = e;
+            *terminate = t;
+            Ok(status)
+        },
+    )
+}
+
+/// fmi3UpdateDiscreteStates: there are no discrete states; nothing is ever pending.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
+    c: fmi3Instance,
+    discreteStatesNeedUpdate: *mut fmi3Boolean,
+    terminateSimulation: *mut fmi3Boolean,
+    nominalsOfContinuousStatesChanged: *mut fmi3Boolean,
+    valuesOfContinuousStatesChanged: *mut fmi3Boolean,
+    nextEventTimeDefined: *mut fmi3Boolean,
+    nextEventTime: *mut f64,
+) -> fmi3Status {
+    with3(
+        c,
+        Api::NewDiscreteStates,
+        "fmi3UpdateDiscreteStates",
+        |inst, _| {
+            let mut info = EventInfo::default();
+            let status = inst.new_discrete_states(&mut info)?;
+            // SAFETY: writable out-parameters (FMI contract); NULL is refused.
+            unsafe {
+                *out(discreteStatesNeedUpdate, "discreteStatesNeedUpdate")? =
+                    info.new_discrete_states_needed;
+                *out(terminateSimulation, "terminateSimulation")? = info.terminate_simulation;
+                *out(
+                    nominalsOfContinuousStatesChanged,
+                    "nominalsOfContinuousStatesChanged",
+                )? = info.nominals_of_continuous_states_changed;
+                *out(
+                    valuesOfContinuousStatesChanged,
+                    "valuesOfContinuousStatesChanged",
+                )? = info.values_of_continuous_states_changed;
+                *out(nextEventTimeDefined, "nextEventTimeDefined")? =
+                    info.next_event_time.is_some();
+                *out(nextEventTime, "nextEventTime")? = info.next_event_time.unwrap_or(0.0);
+            }
+            Ok(status)
+        },
+    )
+}
+
+// ---------------------------------------------------------------------------------------------
+// Not offered: configuration mode, clocks, scheduled execution, run-time dependencies.
+
+const NO_CLOCKS: &str = "the models have no clocks";
+
+/// fmi3EnterConfigurationMode: from Instantiated, for models with structural parameters
+/// (the ball screw's `N_balls`).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3EnterConfigurationMode(c: fmi3Instance) -> fmi3Status {
+    // SAFETY: NULL or a pointer from fmi3Instantiate* (FMI contract).
+    unsafe { configuration(c, true, "fmi3EnterConfigurationMode") }
+}
+
+/// fmi3ExitConfigurationMode: back to Instantiated.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3ExitConfigurationMode(c: fmi3Instance) -> fmi3Status {
+    // SAFETY: NULL or a pointer from fmi3Instantiate* (FMI contract).
+    unsafe { configuration(c, false, "fmi3ExitConfigurationMode") }
+}
+
+/// fmi3EvaluateDiscreteStates: not offered (providesEvaluateDiscreteStates = false).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(c: fmi3Instance) -> fmi3Status {
+    unsupported(
+        c,
+        "fmi3EvaluateDiscreteStates",
+        "not provided (providesEvaluateDiscreteStates=\"false\")",
+    )
+}
+
+/// fmi3GetNumberOfVariableDependencies: not offered (the ModelStructure lists them).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(
+    c: fmi3Instance,
+    _valueReference: fmi3ValueReference,
+    _nDependencies: *mut usize,
+) -> fmi3Status {
+    unsupported(
+        c,
+        "fmi3GetNumberOfVariableDependencies",
+        "not provided: the ModelStructure of the modelDescription lists the dependencies",
+    )
+}
+
+/// fmi3GetVariableDependencies: not offered (the ModelStructure lists them).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetVariableDependencies(
+    c: fmi3Instance,
+    _dependent: fmi3ValueReference,
+    _elementIndicesOfDependent: *mut usize,
+    _independents: *mut fmi3ValueReference,
+    _elementIndicesOfIndependents: *mut usize,
+    _dependencyKinds: *mut c_void,
+    _nDependencies: usize,
+) -> fmi3Status {
+    unsupported(
+        c,
+        "fmi3GetVariableDependencies",
+        "not provided: the ModelStructure of the modelDescription lists the dependencies",
+    )
+}
+
+/// Clock functions: there are no clocks.
+macro_rules! no_clocks {
+    ($($name:ident;)*) => {$(
+        #[doc = concat!("`", stringify!($name), "`: there are no clocks.")]
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            c: fmi3Instance,
+            _valueReferences: *const fmi3ValueReference,
+            _nValueReferences: usize,
+            _a: *mut c_void,
+            _b: *mut c_void,
+        ) -> fmi3Status {
+            unsupported(c, stringify!($name), NO_CLOCKS)
+        }
+    )*};
+}
+
+no_clocks! {
+    fmi3GetClock;
+    fmi3SetClock;
+    fmi3GetIntervalDecimal;
+    fmi3GetIntervalFraction;
+    fmi3GetShiftDecimal;
+    fmi3GetShiftFraction;
+    fmi3SetIntervalDecimal;
+    fmi3SetIntervalFraction;
+    fmi3SetShiftDecimal;
+    fmi3SetShiftFraction;
+}
+
+/// fmi3ActivateModelPartition: scheduled execution is not offered.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3ActivateModelPartition(
+    c: fmi3Instance,
+    _clockReference: fmi3ValueReference,
+    _activationTime: f64,
+) -> fmi3Status {
+    unsupported(
+        c,
+        "fmi3ActivateModelPartition",
+        "scheduled execution is not supported",
+    )
+}

@@ -1,0 +1,121 @@
+//! The FMI 3.0 registry of the shared library: the same three models as [`super::MODELS`],
+//! with their FMI 3.0 descriptions and terminals. fmi3Instantiate* picks a model by the
+//! instantiationToken, which is the model's GUID.
+
+use super::ballscrew::BallScrewFmu;
+use super::controller::ControllerFmu;
+use super::shaker::ShakerFmu;
+use crate::fmi::xml3::{self, ArrayOutput, Dim, Extras, Terminal, NO_EXTRAS};
+use crate::fmi::{Entry, FmuModel};
+
+/// One model as FMI 3.0 serves it.
+#[derive(Clone, Copy)]
+pub struct Entry3 {
+    /// The FMI 2.0 entry (identifier, GUID, constructor, documentation).
+    pub entry: Entry,
+    /// Number of continuous states (0: co-simulation only).
+    pub n_states: usize,
+    /// The FMI 3.0 modelDescription.xml.
+    pub model_description: fn() -> String,
+    /// terminalsAndIcons/terminalsAndIcons.xml, if the model has terminals.
+    pub terminals: Option<fn() -> String>,
+    /// The structural parameters and arrays of the FMI 3.0 description.
+    pub extras: &'static Extras,
+    /// The value references of the structural parameters (set in Configuration Mode only).
+    pub structural_vrs: &'static [u32],
+}
+
+impl Entry3 {
+    const fn of<M: FmuModel>(
+        model_description: fn() -> String,
+        terminals: Option<fn() -> String>,
+        extras: &'static Extras,
+        structural_vrs: &'static [u32],
+    ) -> Entry3 {
+        Entry3 {
+            entry: Entry::of::<M>(),
+            n_states: M::N_STATES,
+            model_description,
+            terminals,
+            extras,
+            structural_vrs,
+        }
+    }
+
+    /// The array output with value reference `vr`, if it is one.
+    pub fn array(&self, vr: u32) -> Option<&'static ArrayOutput> {
+        self.extras.arrays.iter().find(|a| a.vr == vr)
+    }
+}
+
+/// The value reference of `N_balls`, the ball screw's structural parameter.
+pub const N_BALLS_VR: u32 = 29;
+
+/// The ball screw's FMI 3.0 additions: `N_balls` is structural, and the per-ball deflection
+/// and normal load are 2 × N_balls arrays (the two nut sections).
+pub const BALLSCREW_EXTRAS: Extras = Extras {
+    structural: &["N_balls"],
+    arrays: &[
+        ArrayOutput {
+            name: "delta",
+            vr: 100,
+            unit: Some("m"),
+            description: "deflection of each ball, rho - A (negative: the gap of an unloaded ball); [section][ball]",
+            dims: &[Dim::Fixed(2), Dim::Of(N_BALLS_VR)],
+        },
+        ArrayOutput {
+            name: "Q",
+            vr: 101,
+            unit: Some("N"),
+            description: "normal load of each ball, K delta^1.5 (0 without contact); [section][ball]",
+            dims: &[Dim::Fixed(2), Dim::Of(N_BALLS_VR)],
+        },
+    ],
+};
+
+fn ballscrew_description() -> String {
+    xml3::model_description_with::<BallScrewFmu>(&BALLSCREW_EXTRAS)
+}
+
+/// The ball screw's mechanical port: the loads on the shaft in, its motion out.
+pub const BALLSCREW_TERMINALS: &[Terminal] = &[Terminal {
+    name: "shaft",
+    matching_rule: "bus",
+    kind: "ballscrew.mechanical5dof",
+    description: "mechanical port of the shaft: forces and moments in, displacements, rotations and velocities out",
+    members: &[
+        "F_x", "F_y", "F_z", "M_x", "M_y", "x", "y", "z", "phi_x", "phi_y", "v_x", "v_y", "v_z",
+        "w_x", "w_y",
+    ],
+}];
+
+fn ballscrew_terminals() -> String {
+    xml3::terminals_and_icons::<BallScrewFmu>(BALLSCREW_TERMINALS)
+}
+
+/// Every model of the shared library, as FMI 3.0 serves it.
+pub const MODELS3: &[Entry3] = &[
+    Entry3::of::<BallScrewFmu>(
+        ballscrew_description,
+        Some(ballscrew_terminals),
+        &BALLSCREW_EXTRAS,
+        &[N_BALLS_VR],
+    ),
+    Entry3::of::<ShakerFmu>(xml3::model_description::<ShakerFmu>, None, &NO_EXTRAS, &[]),
+    Entry3::of::<ControllerFmu>(
+        xml3::model_description::<ControllerFmu>,
+        None,
+        &NO_EXTRAS,
+        &[],
+    ),
+];
+
+/// The model with this modelIdentifier.
+pub fn model3(identifier: &str) -> Option<&'static Entry3> {
+    MODELS3.iter().find(|e| e.entry.identifier == identifier)
+}
+
+/// The model whose instantiationToken (GUID) this is.
+pub fn model3_by_token(token: &str) -> Option<&'static Entry3> {
+    MODELS3.iter().find(|e| (e.entry.guid)() == token)
+}

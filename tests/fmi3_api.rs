@@ -1,0 +1,583 @@
+//! The FMI 3.0 C API called through the rlib: co-simulation bit for bit against the library,
+//! illegal calls refused and logged under their FMI 3.0 names, FMU state round trips, Model
+//! Exchange with directional and adjoint derivatives, and the FMI 3.0 modelDescription.
+
+use ballscrew::fmi::export3::*;
+use ballscrew::fmus;
+use ballscrew::model::{Model, Params};
+use ballscrew::simulation::Simulation;
+use std::ffi::{c_char, c_void, CStr, CString};
+use std::ptr;
+use std::sync::Mutex;
+
+const OK: fmi3Status = fmi3Status::fmi3OK;
+const ERROR: fmi3Status = fmi3Status::fmi3Error;
+const H: f64 = 1e-4;
+
+/// Messages logged through an instance, as (status, message).
+type Log = Mutex<Vec<(fmi3Status, String)>>;
+
+unsafe extern "C" fn log_message(
+    env: *mut c_void,
+    status: fmi3Status,
+    _category: *const c_char,
+    message: *const c_char,
+) {
+    let log = unsafe { &*(env as *const Log) };
+    let text = unsafe { CStr::from_ptr(message) }
+        .to_string_lossy()
+        .into_owned();
+    log.lock().unwrap().push((status, text));
+}
+
+struct Fmu {
+    c: fmi3Instance,
+    log: Box<Log>,
+}
+
+fn token(identifier: &str) -> CString {
+    let entry = fmus::fmi3::model3(identifier).unwrap();
+    CString::new((entry.entry.guid)()).unwrap()
+}
+
+impl Fmu {
+    fn new(identifier: &str, model_exchange: bool) -> Option<Fmu> {
+        let log: Box<Log> = Box::new(Mutex::new(Vec::new()));
+        let env = &*log as *const Log as *mut c_void;
+        let name = c"test";
+        let tok = token(identifier);
+        let c = unsafe {
+            if model_exchange {
+                fmi3InstantiateModelExchange(
+                    name.as_ptr(),
+                    tok.as_ptr(),
+                    ptr::null(),
+                    false,
+                    false,
+                    env,
+                    Some(log_message),
+                )
+            } else {
+                fmi3InstantiateCoSimulation(
+                    name.as_ptr(),
+                    tok.as_ptr(),
+                    ptr::null(),
+                    false,
+                    false,
+                    false,
+                    true,
+                    ptr::null(),
+                    0,
+                    env,
+                    Some(log_message),
+                    ptr::null(),
+                )
+            }
+        };
+        (!c.is_null()).then_some(Fmu { c, log })
+    }
+
+    fn vr(name: &str) -> u32 {
+        fmus::ballscrew::by_name(name).unwrap().vr
+    }
+
+    fn init(&self, f_z: f64) {
+        unsafe {
+            assert_eq!(
+                fmi3EnterInitializationMode(self.c, false, 0.0, 0.0, false, 0.0),
+                OK
+            );
+            assert_eq!(fmi3SetFloat64(self.c, &Self::vr("F_z"), 1, &f_z, 1), OK);
+            assert_eq!(fmi3ExitInitializationMode(self.c), OK);
+        }
+    }
+
+    fn reals(&self, vrs: &[u32]) -> Vec<f64> {
+        let mut out = vec![0.0; vrs.len()];
+        let status =
+            unsafe { fmi3GetFloat64(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), out.len()) };
+        assert_eq!(status, OK);
+        out
+    }
+
+    fn step(&self, t: f64, h: f64) -> (fmi3Status, f64) {
+        let (mut event, mut terminate, mut early, mut last) = (true, true, true, -1.0);
+        let status = unsafe {
+            fmi3DoStep(
+                self.c,
+                t,
+                h,
+                false,
+                &mut event,
+                &mut terminate,
+                &mut early,
+                &mut last,
+            )
+        };
+        assert!(!event && !terminate && !early);
+        (status, last)
+    }
+
+    fn last_message(&self) -> String {
+        self.log
+            .lock()
+            .unwrap()
+            .last()
+            .map(|m| m.1.clone())
+            .unwrap_or_default()
+    }
+}
+
+impl Drop for Fmu {
+    fn drop(&mut self) {
+        unsafe { fmi3FreeInstance(self.c) };
+    }
+}
+
+const STATES: [&str; 10] = [
+    "x", "y", "z", "phi_x", "phi_y", "v_x", "v_y", "v_z", "w_x", "w_y",
+];
+
+fn state_vrs() -> Vec<u32> {
+    STATES.iter().map(|n| Fmu::vr(n)).collect()
+}
+
+#[test]
+fn co_simulation_matches_the_library_bit_for_bit() {
+    let fmu = Fmu::new("BallScrew", false).unwrap();
+    fmu.init(500.0);
+    let mut sim = Simulation::new(Model::new(Params::default()).unwrap(), 0.0);
+    sim.set_input(2, 500.0);
+    for n in 0..100 {
+        let (status, last) = fmu.step(n as f64 * H, H);
+        assert_eq!(status, OK);
+        sim.advance((n + 1) as f64 * H).unwrap();
+        assert_eq!(last, (n + 1) as f64 * H, "t0 + n h exactly");
+        let got: Vec<u64> = fmu
+            .reals(&state_vrs())
+            .iter()
+            .map(|v| v.to_bits())
+            .collect();
+        let want: Vec<u64> = sim.state()[..10].iter().map(|v| v.to_bits()).collect();
+        assert_eq!(got, want, "step {n}");
+    }
+    let z = fmu.reals(&[Fmu::vr("z")])[0];
+    assert!(z > 1e-7 && z < 1e-5, "z = {z}");
+    let mut n_contact = 0;
+    let vr = Fmu::vr("n_contact");
+    assert_eq!(
+        unsafe { fmi3GetInt32(fmu.c, &vr, 1, &mut n_contact, 1) },
+        OK
+    );
+    assert_eq!(n_contact, sim.outputs().n_contact);
+    assert_eq!(unsafe { fmi3Terminate(fmu.c) }, OK);
+    assert_eq!(fmu.step(100.0 * H, H).0, ERROR);
+    assert!(
+        fmu.last_message()
+            .contains("fmi3DoStep called in state Terminated"),
+        "{}",
+        fmu.last_message()
+    );
+}
+
+#[test]
+fn illegal_calls_are_refused_and_logged_under_fmi3_names() {
+    // Controller is co-simulation only; an unknown token gives no instance.
+    assert!(Fmu::new("Controller", true).is_none());
+    assert!(Fmu::new("Controller", false).is_some());
+    let bad = unsafe {
+        fmi3InstantiateCoSimulation(
+            c"x".as_ptr(),
+            c"{00000000-0000-0000-0000-000000000000}".as_ptr(),
+            ptr::null(),
+            false,
+            false,
+            false,
+            false,
+            ptr::null(),
+            0,
+            ptr::null_mut(),
+            None,
+            ptr::null(),
+        )
+    };
+    assert!(bad.is_null());
+
+    let fmu = Fmu::new("BallScrew", false).unwrap();
+    assert_eq!(fmu.step(0.0, H).0, ERROR, "no step before initialization");
+    assert!(
+        fmu.last_message().contains("fmi3DoStep"),
+        "{}",
+        fmu.last_message()
+    );
+    unsafe {
+        // Configuration Mode only for models with structural parameters.
+        let controller = Fmu::new("Controller", false).unwrap();
+        assert_eq!(fmi3EnterConfigurationMode(controller.c), ERROR);
+        assert!(controller
+            .last_message()
+            .contains("no structural parameters"));
+        assert_eq!(fmi3EnterStepMode(fmu.c), ERROR);
+        assert_eq!(
+            fmi3GetClock(fmu.c, ptr::null(), 0, ptr::null_mut(), ptr::null_mut()),
+            ERROR
+        );
+        assert!(fmu.last_message().contains("clocks"));
+    }
+    fmu.init(0.0);
+    unsafe {
+        // Configuration Mode is entered from Instantiated only.
+        assert_eq!(fmi3EnterConfigurationMode(fmu.c), ERROR);
+        // nValues must equal nvr (scalars).
+        let vrs = [Fmu::vr("x"), Fmu::vr("y")];
+        let mut out = [0.0; 3];
+        assert_eq!(
+            fmi3GetFloat64(fmu.c, vrs.as_ptr(), 2, out.as_mut_ptr(), 3),
+            ERROR
+        );
+        // Model Exchange functions on a co-simulation instance.
+        let x = [0.0; 11];
+        assert_eq!(fmi3SetContinuousStates(fmu.c, x.as_ptr(), 11), ERROR);
+        assert!(fmu.last_message().contains("fmi3SetContinuousStates"));
+        // Outputs cannot be set; a fixed parameter cannot change in Step Mode.
+        assert_eq!(fmi3SetFloat64(fmu.c, &Fmu::vr("x"), 1, &1.0, 1), ERROR);
+        let n = 30;
+        assert_eq!(fmi3SetInt32(fmu.c, &Fmu::vr("N_balls"), 1, &n, 1), ERROR);
+        assert!(fmu.last_message().contains("structural parameter"));
+        let code = 1;
+        assert_eq!(fmi3SetInt32(fmu.c, &Fmu::vr("solver"), 1, &code, 1), ERROR);
+        assert!(
+            fmu.last_message().contains("fixed"),
+            "{}",
+            fmu.last_message()
+        );
+        // A Float64 read through the Int32 getter, and an unknown reference.
+        let mut i = 0;
+        assert_eq!(fmi3GetInt32(fmu.c, &Fmu::vr("x"), 1, &mut i, 1), ERROR);
+        let mut v = 0.0;
+        assert_eq!(fmi3GetFloat64(fmu.c, &9999, 1, &mut v, 1), ERROR);
+        assert!(fmu.last_message().contains("9999"));
+        // Types without variables: nvr = 0 is fine.
+        assert_eq!(fmi3GetUInt8(fmu.c, ptr::null(), 0, ptr::null_mut(), 0), OK);
+        assert_eq!(
+            fmi3GetString(fmu.c, &Fmu::vr("x"), 1, ptr::null_mut(), 1),
+            ERROR
+        );
+    }
+    // A NULL or foreign instance.
+    assert_eq!(unsafe { fmi3Terminate(ptr::null_mut()) }, ERROR);
+}
+
+#[test]
+fn fmu_state_round_trips_through_bytes() {
+    let fmu = Fmu::new("BallScrew", false).unwrap();
+    fmu.init(300.0);
+    for n in 0..20 {
+        assert_eq!(fmu.step(n as f64 * H, H).0, OK);
+    }
+    let mut state: fmi3FMUState = ptr::null_mut();
+    let mut size = 0;
+    unsafe {
+        assert_eq!(fmi3GetFMUState(fmu.c, &mut state), OK);
+        assert_eq!(fmi3SerializedFMUStateSize(fmu.c, state, &mut size), OK);
+    }
+    assert!(size > 100, "size {size}");
+    let mut bytes = vec![0u8; size];
+    unsafe {
+        assert_eq!(
+            fmi3SerializeFMUState(fmu.c, state, bytes.as_mut_ptr(), size),
+            OK
+        );
+        assert_eq!(fmi3FreeFMUState(fmu.c, &mut state), OK);
+    }
+    assert!(state.is_null());
+    let run = |fmu: &Fmu| {
+        for n in 20..40 {
+            assert_eq!(fmu.step(n as f64 * H, H).0, OK);
+        }
+        fmu.reals(&state_vrs())
+    };
+    let first = run(&fmu);
+    let mut restored: fmi3FMUState = ptr::null_mut();
+    unsafe {
+        assert_eq!(
+            fmi3DeserializeFMUState(fmu.c, bytes.as_ptr(), size, &mut restored),
+            OK
+        );
+        assert_eq!(fmi3SetFMUState(fmu.c, restored), OK);
+        assert_eq!(fmi3FreeFMUState(fmu.c, &mut restored), OK);
+    }
+    assert_eq!(fmu.reals(&[Fmu::vr("z")]).len(), 1);
+    let second = run(&fmu);
+    assert_eq!(
+        first.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+        second.iter().map(|v| v.to_bits()).collect::<Vec<_>>()
+    );
+    assert!(first[2] != 0.0);
+    // A truncated state is refused.
+    let mut bad: fmi3FMUState = ptr::null_mut();
+    assert_eq!(
+        unsafe { fmi3DeserializeFMUState(fmu.c, bytes.as_ptr(), size / 2, &mut bad) },
+        ERROR
+    );
+}
+
+#[test]
+fn model_exchange_derivatives_and_their_jacobian() {
+    let fmu = Fmu::new("BallScrew", true).unwrap();
+    fmu.init(400.0);
+    let mut nx = 0;
+    let mut ni = 7;
+    unsafe {
+        assert_eq!(fmi3GetNumberOfContinuousStates(fmu.c, &mut nx), OK);
+        assert_eq!(fmi3GetNumberOfEventIndicators(fmu.c, &mut ni), OK);
+    }
+    assert_eq!((nx, ni), (11, 0));
+    let (mut a, mut b, mut c, mut d, mut e, mut t) = (true, true, true, true, true, 1.0);
+    unsafe {
+        assert_eq!(
+            fmi3UpdateDiscreteStates(fmu.c, &mut a, &mut b, &mut c, &mut d, &mut e, &mut t),
+            OK
+        );
+        assert!(!(a || b || c || d || e));
+        assert_eq!(fmi3EnterContinuousTimeMode(fmu.c), OK);
+        assert_eq!(fmu.step(0.0, H).0, ERROR, "no DoStep in Model Exchange");
+    }
+    let mut x = vec![0.0; nx];
+    let mut dx = vec![0.0; nx];
+    unsafe {
+        assert_eq!(fmi3GetContinuousStates(fmu.c, x.as_mut_ptr(), nx), OK);
+        assert_eq!(
+            fmi3GetContinuousStateDerivatives(fmu.c, dx.as_mut_ptr(), nx),
+            OK
+        );
+    }
+    // The state derivative's value references, in state order.
+    let derivs: Vec<u32> = (0..nx)
+        .map(|k| {
+            let name = if k < 10 {
+                format!("der({})", STATES[k])
+            } else {
+                "der(exc_phase)".into()
+            };
+            Fmu::vr(&name)
+        })
+        .collect();
+    let mut states = state_vrs();
+    states.push(Fmu::vr("exc_phase"));
+    // Directional derivative columns against adjoint rows: the same Jacobian.
+    let mut jac = vec![vec![0.0; nx]; nx];
+    for j in 0..nx {
+        let mut column = vec![0.0; nx];
+        let status = unsafe {
+            fmi3GetDirectionalDerivative(
+                fmu.c,
+                derivs.as_ptr(),
+                nx,
+                &states[j],
+                1,
+                &1.0,
+                1,
+                column.as_mut_ptr(),
+                nx,
+            )
+        };
+        assert_eq!(status, OK);
+        for i in 0..nx {
+            jac[i][j] = column[i];
+        }
+    }
+    for i in 0..nx {
+        let mut seed = vec![0.0; nx];
+        seed[i] = 1.0;
+        let mut row = vec![0.0; nx];
+        let status = unsafe {
+            fmi3GetAdjointDerivative(
+                fmu.c,
+                derivs.as_ptr(),
+                nx,
+                states.as_ptr(),
+                nx,
+                seed.as_ptr(),
+                nx,
+                row.as_mut_ptr(),
+                nx,
+            )
+        };
+        assert_eq!(status, OK);
+        assert_eq!(row, jac[i], "row {i}");
+    }
+    // der(z) = v_z exactly.
+    assert_eq!(jac[2][7], 1.0);
+    // The axial stiffness term against a central difference of the derivatives in z.
+    let dz = 1e-9;
+    let at = |z: f64| {
+        let mut xs = x.clone();
+        xs[2] = z;
+        let mut out = vec![0.0; nx];
+        unsafe {
+            assert_eq!(fmi3SetContinuousStates(fmu.c, xs.as_ptr(), nx), OK);
+            assert_eq!(
+                fmi3GetContinuousStateDerivatives(fmu.c, out.as_mut_ptr(), nx),
+                OK
+            );
+        }
+        out[7]
+    };
+    let fd = (at(x[2] + dz) - at(x[2] - dz)) / (2.0 * dz);
+    assert!(jac[7][2] < 0.0, "restoring: {}", jac[7][2]);
+    assert!(
+        (fd / jac[7][2] - 1.0).abs() < 1e-4,
+        "d der(v_z)/dz: analytic {} finite difference {fd}",
+        jac[7][2]
+    );
+    // Event mode and back.
+    let (mut enter, mut term) = (true, true);
+    unsafe {
+        assert_eq!(
+            fmi3CompletedIntegratorStep(fmu.c, true, &mut enter, &mut term),
+            OK
+        );
+        assert!(!enter && !term);
+        assert_eq!(fmi3EnterEventMode(fmu.c), OK);
+        assert_eq!(fmi3SetContinuousStates(fmu.c, x.as_ptr(), nx), ERROR);
+        assert!(fmu.last_message().contains("called in state EventMode"));
+    }
+}
+
+#[test]
+fn the_fmi3_model_description_follows_the_same_table() {
+    for entry in fmus::fmi3::MODELS3 {
+        let xml = (entry.model_description)();
+        assert!(xml.contains("fmiVersion=\"3.0\""));
+        assert!(xml.contains(&format!("instantiationToken=\"{}\"", (entry.entry.guid)())));
+        assert!(!xml.contains("ScalarVariable"));
+        assert_eq!(
+            xml.contains("<ModelExchange"),
+            entry.n_states > 0,
+            "{}",
+            entry.entry.identifier
+        );
+        // One element per table row, and one ContinuousStateDerivative per state.
+        let rows = fmus::MODELS
+            .iter()
+            .find(|e| e.identifier == entry.entry.identifier)
+            .map(|e| (e.model_description)().matches("<ScalarVariable").count())
+            .unwrap();
+        let elements = ["<Float64 ", "<Int32 ", "<Boolean "]
+            .iter()
+            .map(|t| xml.matches(t).count())
+            .sum::<usize>();
+        // The table's rows, the independent variable `time` and the FMI 3.0 arrays.
+        assert_eq!(
+            elements,
+            rows + 1 + entry.extras.arrays.len(),
+            "{}",
+            entry.entry.identifier
+        );
+        assert_eq!(xml.matches("causality=\"independent\"").count(), 1);
+        assert_eq!(
+            xml.matches("<ContinuousStateDerivative ").count(),
+            entry.n_states
+        );
+        assert_eq!(xml.matches(" derivative=\"").count(), entry.n_states);
+    }
+    let xml = (fmus::fmi3::model3("BallScrew").unwrap().model_description)();
+    // der(z) (82) is the derivative of z (7) and depends on the states and F_z (2).
+    assert!(xml.contains("name=\"der(z)\" valueReference=\"82\""));
+    let line = xml.lines().find(|l| l.contains("name=\"der(z)\"")).unwrap();
+    assert!(line.contains("derivative=\"7\""), "{line}");
+    // N_balls is structural; Q and delta are [2][N_balls].
+    let line = xml
+        .lines()
+        .find(|l| l.contains("name=\"N_balls\""))
+        .unwrap();
+    assert!(line.contains("causality=\"structuralParameter\" variability=\"fixed\""));
+    assert_eq!(
+        xml.matches("<Dimension start=\"2\"/>\n      <Dimension valueReference=\"29\"/>")
+            .count(),
+        2,
+        "{xml}"
+    );
+    let terminals = (fmus::fmi3::model3("BallScrew").unwrap().terminals.unwrap())();
+    assert_eq!(terminals.matches("<TerminalMemberVariable ").count(), 15);
+    assert!(
+        terminals.contains("variableName=\"F_x\"") && terminals.contains("variableName=\"w_y\"")
+    );
+}
+
+#[test]
+fn per_ball_arrays_follow_n_balls_set_in_configuration_mode() {
+    let fmu = Fmu::new("BallScrew", false).unwrap();
+    let n_balls = Fmu::vr("N_balls");
+    let n = 12;
+    unsafe {
+        // A structural parameter: refused outside Configuration Mode.
+        assert_eq!(fmi3SetInt32(fmu.c, &n_balls, 1, &n, 1), ERROR);
+        assert!(fmu.last_message().contains("Configuration Mode"));
+        assert_eq!(fmi3EnterConfigurationMode(fmu.c), OK);
+        // Only structural parameters in Configuration Mode; no initialization from there.
+        assert_eq!(fmi3SetInt32(fmu.c, &Fmu::vr("solver"), 1, &n, 1), ERROR);
+        assert_eq!(fmi3SetFloat64(fmu.c, &Fmu::vr("F_z"), 1, &1.0, 1), ERROR);
+        assert!(fmu
+            .last_message()
+            .contains("called in state ConfigurationMode"));
+        assert_eq!(
+            fmi3EnterInitializationMode(fmu.c, false, 0.0, 0.0, false, 0.0),
+            ERROR
+        );
+        assert_eq!(fmi3SetInt32(fmu.c, &n_balls, 1, &n, 1), OK);
+        assert_eq!(fmi3ExitConfigurationMode(fmu.c), OK);
+        assert_eq!(fmi3ExitConfigurationMode(fmu.c), ERROR);
+    }
+    fmu.init(500.0);
+    for k in 0..50 {
+        assert_eq!(fmu.step(k as f64 * H, H).0, OK);
+    }
+    let (delta_vr, q_vr) = (100u32, 101u32);
+    let total = 2 * n as usize;
+    let read = |vrs: &[u32], n_values: usize| {
+        let mut out = vec![0.0; n_values];
+        let status =
+            unsafe { fmi3GetFloat64(fmu.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), n_values) };
+        (status, out)
+    };
+    // The default 23 balls per section no longer fit.
+    assert_eq!(read(&[q_vr], 46).0, ERROR);
+    assert!(
+        fmu.last_message().contains("24 values"),
+        "{}",
+        fmu.last_message()
+    );
+    let (status, all) = read(&[Fmu::vr("x"), delta_vr, q_vr, Fmu::vr("z")], 2 + 2 * total);
+    assert_eq!(status, OK);
+    let scalars = fmu.reals(&[Fmu::vr("x"), Fmu::vr("z"), Fmu::vr("Q_max")]);
+    assert_eq!(all[0], scalars[0]);
+    assert_eq!(all[1 + 2 * total], scalars[1]);
+    let delta = &all[1..1 + total];
+    let q = &all[1 + total..1 + 2 * total];
+    // The same formulas as the scalar outputs: the largest load is Q_max to the bit, the
+    // balls with δ > 0 are n_contact, and Q = 0 exactly where δ <= 0.
+    let q_max = q.iter().cloned().fold(0.0, f64::max);
+    assert_eq!(q_max, scalars[2]);
+    let mut n_contact = 0;
+    let vr = Fmu::vr("n_contact");
+    assert_eq!(
+        unsafe { fmi3GetInt32(fmu.c, &vr, 1, &mut n_contact, 1) },
+        OK
+    );
+    assert_eq!(
+        delta.iter().filter(|d| **d > 0.0).count(),
+        n_contact as usize
+    );
+    for (d, l) in delta.iter().zip(q) {
+        assert_eq!(*d <= 0.0, *l == 0.0);
+    }
+    // Preloaded: every ball carries load at this small force.
+    assert_eq!(n_contact as usize, total);
+    // Q = K δ^1.5 with K the calculated parameter.
+    let k = fmu.reals(&[Fmu::vr("K")])[0];
+    for (d, l) in delta.iter().zip(q) {
+        assert!((k * d.powf(1.5) / l - 1.0).abs() < 1e-12);
+    }
+}
