@@ -6,14 +6,14 @@
 //! Refused calls are logged here under their FMI 3.0 name. Mapping onto the FMI 2.0 machine:
 //! fmi3EnterInitializationMode = fmi2SetupExperiment + fmi2EnterInitializationMode; Step Mode
 //! is the co-simulation `StepComplete` phase; Model Exchange's Event and Continuous-Time Modes
-//! are the same as in FMI 2.0. Variables are scalars, so every `nValues` must equal `nvr`.
+//! are the same as in FMI 2.0. A scalar has one value, so without arrays `nValues` = `nvr`.
 //!
 //! Configuration Mode sets the structural parameters (the ball screw's `N_balls`, which sizes
 //! the per-ball arrays `delta` and `Q`); fmi3GetFloat64 returns arrays element by element.
 //!
 //! Not offered (each present, refusing with fmi3Error and a logged reason): scheduled
-//! execution, clocks, event mode in
-//! co-simulation (`hasEventMode="false"`; `eventModeUsed` is refused), early return
+//! execution, clocks, event mode in co-simulation (`hasEventMode="false"`; `eventModeUsed`
+//! is refused), early return
 //! (`earlyReturnAllowed` is ignored, `*earlyReturn` is always false), intermediate update,
 //! variable types other than Float64, Int32 and Boolean, variable dependencies at run time.
 #![allow(non_snake_case, non_camel_case_types, clippy::missing_safety_doc)]
@@ -288,6 +288,7 @@ pub unsafe extern "C" fn fmi3SetDebugLogging(
 ///
 /// # Safety
 /// The strings are NULL or NUL-terminated; the callback is NULL or valid (FMI contract).
+#[allow(clippy::too_many_arguments)] // the FMI arguments both instantiate functions share
 unsafe fn instantiate(
     function: &str,
     instanceName: fmi3String,

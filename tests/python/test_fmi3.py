@@ -4,6 +4,8 @@ the FMI 2.0 Model Exchange run, and the terminal of the ball screw's mechanical 
 """
 
 import pathlib
+import subprocess
+import sys
 import zipfile
 import xml.etree.ElementTree as ET
 
@@ -139,3 +141,34 @@ def test_per_ball_arrays_follow_n_balls(fmu_path, n_balls):
         fmu.terminate()
     finally:
         fmu.freeInstance()
+
+
+def fmutool_check(path):
+    """`fmutool -input PATH -check` of the FMU Manipulation Toolbox: (exit status, output)."""
+    fmutool = pathlib.Path(sys.executable).with_name("fmutool")
+    done = subprocess.run([str(fmutool), "-input", str(path), "-check"], capture_output=True,
+                          text=True, timeout=300)
+    return done.returncode, done.stdout + done.stderr
+
+
+@pytest.mark.parametrize("identifier", IDENTIFIERS)
+def test_fmutool_check_is_clean(fmu_path, identifier):
+    status, output = fmutool_check(fmi3_path(fmu_path, identifier))
+    assert status == 0, output
+    assert "compliant with FMI-3.0" in output and "No semantic error" in output, output
+
+
+def test_fmutool_check_finds_a_broken_derivative(fmu_path, tmp_path):
+    """The check can fail: the same FMU with der(z) pointing at no variable is refused."""
+    broken = tmp_path / "BallScrew.fmu"
+    with zipfile.ZipFile(fmi3_path(fmu_path, "BallScrew")) as src, \
+            zipfile.ZipFile(broken, "w", zipfile.ZIP_DEFLATED) as dst:
+        for item in src.infolist():
+            data = src.read(item)
+            if item.filename == "modelDescription.xml":
+                text = data.decode()
+                assert text.count('derivative="7"') == 1
+                data = text.replace('derivative="7"', 'derivative="9999"').encode()
+            dst.writestr(item, data)
+    status, output = fmutool_check(broken)
+    assert status != 0 and "derivative='9999' is not a valueReference" in output, output
