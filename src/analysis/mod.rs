@@ -16,9 +16,7 @@ pub mod sweep;
 pub mod verdict;
 
 /// Names of the ten state components, in state order (the CSV column names).
-pub const STATE_NAMES: [&str; 10] = [
-    "x", "y", "z", "phi_x", "phi_y", "v_x", "v_y", "v_z", "w_x", "w_y",
-];
+pub use crate::model::STATE_NAMES;
 
 /// Index of a state component by its name.
 pub fn state_index(name: &str) -> Option<usize> {

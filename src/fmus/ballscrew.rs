@@ -6,7 +6,9 @@ use crate::fmi::model::{FmuModel, ModelInfo};
 use crate::fmi::state::{Reader, StateError, Writer};
 use crate::fmi::variables::{self as v, base, si, variable, Access, Kind, Unit, Value, Variable};
 use crate::model::domain::{self, Violation};
-use crate::model::{Derived, Model, OnInvalid, ParamError, Params, SolverKind, N_STATE};
+use crate::model::{
+    Derived, Model, OnInvalid, ParamError, Params, SolverKind, N_STATE, STATE_NAMES,
+};
 use crate::simulation::{Outputs, Simulation, Snapshot};
 use crate::solver::SolverError;
 use std::sync::LazyLock;
@@ -133,16 +135,16 @@ const OTHERS: [Var; 48] = [
     variable("M_x", 3, Input, Continuous, NM, NONE, "external moment on the shaft about x", Access::Input(3)),
     variable("M_y", 4, Input, Continuous, NM, NONE, "external moment on the shaft about y", Access::Input(4)),
     // State outputs.
-    variable("x", 5, Output, Continuous, M, UM, "radial displacement of the shaft along x", Access::Output(Kind::Real, Out::State(0))),
-    variable("y", 6, Output, Continuous, M, UM, "radial displacement of the shaft along y", Access::Output(Kind::Real, Out::State(1))),
-    variable("z", 7, Output, Continuous, M, UM, "axial displacement of the shaft", Access::Output(Kind::Real, Out::State(2))),
-    variable("phi_x", 8, Output, Continuous, RAD, DEG, "rotation of the shaft about x", Access::Output(Kind::Real, Out::State(3))),
-    variable("phi_y", 9, Output, Continuous, RAD, DEG, "rotation of the shaft about y", Access::Output(Kind::Real, Out::State(4))),
-    variable("v_x", 10, Output, Continuous, MPS, NONE, "velocity along x", Access::Output(Kind::Real, Out::State(5))),
-    variable("v_y", 11, Output, Continuous, MPS, NONE, "velocity along y", Access::Output(Kind::Real, Out::State(6))),
-    variable("v_z", 12, Output, Continuous, MPS, NONE, "velocity along z", Access::Output(Kind::Real, Out::State(7))),
-    variable("w_x", 13, Output, Continuous, RADPS, NONE, "angular velocity about x", Access::Output(Kind::Real, Out::State(8))),
-    variable("w_y", 14, Output, Continuous, RADPS, NONE, "angular velocity about y", Access::Output(Kind::Real, Out::State(9))),
+    variable(STATE_NAMES[0], 5, Output, Continuous, M, UM, "radial displacement of the shaft along x", Access::Output(Kind::Real, Out::State(0))),
+    variable(STATE_NAMES[1], 6, Output, Continuous, M, UM, "radial displacement of the shaft along y", Access::Output(Kind::Real, Out::State(1))),
+    variable(STATE_NAMES[2], 7, Output, Continuous, M, UM, "axial displacement of the shaft", Access::Output(Kind::Real, Out::State(2))),
+    variable(STATE_NAMES[3], 8, Output, Continuous, RAD, DEG, "rotation of the shaft about x", Access::Output(Kind::Real, Out::State(3))),
+    variable(STATE_NAMES[4], 9, Output, Continuous, RAD, DEG, "rotation of the shaft about y", Access::Output(Kind::Real, Out::State(4))),
+    variable(STATE_NAMES[5], 10, Output, Continuous, MPS, NONE, "velocity along x", Access::Output(Kind::Real, Out::State(5))),
+    variable(STATE_NAMES[6], 11, Output, Continuous, MPS, NONE, "velocity along y", Access::Output(Kind::Real, Out::State(6))),
+    variable(STATE_NAMES[7], 12, Output, Continuous, MPS, NONE, "velocity along z", Access::Output(Kind::Real, Out::State(7))),
+    variable(STATE_NAMES[8], 13, Output, Continuous, RADPS, NONE, "angular velocity about x", Access::Output(Kind::Real, Out::State(8))),
+    variable(STATE_NAMES[9], 14, Output, Continuous, RADPS, NONE, "angular velocity about y", Access::Output(Kind::Real, Out::State(9))),
     // Further outputs.
     variable("F_Nx", 15, Output, Continuous, N, NONE, "restoring force of the nut on the shaft along x", Access::Output(Kind::Real, Out::Load(0))),
     variable("F_Ny", 16, Output, Continuous, N, NONE, "restoring force of the nut on the shaft along y", Access::Output(Kind::Real, Out::Load(1))),

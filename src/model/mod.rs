@@ -10,6 +10,12 @@ mod statics;
 
 pub use contact::{BallSet, ContactState, Coords};
 pub use hertz::{BallContact, ContactSide, HertzContact};
+/// Names of the ten state components x … w_y, in state order: the FMU's state outputs, the
+/// command's CSV columns, and with `_start` the start-value parameters.
+pub const STATE_NAMES: [&str; N_STATE] = [
+    "x", "y", "z", "phi_x", "phi_y", "v_x", "v_y", "v_z", "w_x", "w_y",
+];
+
 pub use params::{BallLayout, OnInvalid, ParamError, Params, SolverKind, START_NAMES};
 
 use nalgebra::{Matrix5, SymmetricEigen};

@@ -314,3 +314,19 @@ impl Params {
         ] = *y;
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn start_names_are_the_state_names_with_start_and_each_is_declared() {
+        for (start, state) in START_NAMES.iter().zip(crate::model::STATE_NAMES) {
+            assert_eq!(*start, format!("{state}_start"));
+            assert!(
+                crate::model::decl::find(Params::DECLS, start).is_some(),
+                "{start}"
+            );
+        }
+    }
+}

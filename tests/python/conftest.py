@@ -16,8 +16,20 @@ import sys
 import pytest
 
 # tools/system_master.py (the rig's fmpy master, also run by `cargo xtask system`) is
-# imported by the system tests.
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "tools"))
+# imported by the system tests as `system_master`. It is loaded from its file rather than by
+# putting tools/ on sys.path, where the folder tools/ballscrew_dask/ would shadow the installed
+# ballscrew_dask package as an empty namespace package.
+def _load_system_master():
+    import importlib.util
+
+    path = pathlib.Path(__file__).resolve().parents[2] / "tools" / "system_master.py"
+    spec = importlib.util.spec_from_file_location("system_master", path)
+    module = importlib.util.module_from_spec(spec)
+    sys.modules["system_master"] = module
+    spec.loader.exec_module(module)
+
+
+_load_system_master()
 
 
 def _required_file(var: str, what: str) -> str:
