@@ -17,7 +17,8 @@ pub fn format_real(v: f64) -> String {
     }
 }
 
-fn format_value(v: Value) -> String {
+/// A start value as the modelDescription writes it (FMI 2.0 and 3.0 alike).
+pub(super) fn format_value(v: Value) -> String {
     match v {
         Value::Real(x) => format_real(x),
         Value::Integer(n) => n.to_string(),
@@ -167,7 +168,8 @@ pub fn range_attributes<P: Default, O: Copy>(
     (range.min_value().map(text), range.max_value().map(text))
 }
 
-fn unit_definitions<M: FmuModel>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+/// The UnitDefinitions element from the model's unit table (FMI 2.0 and 3.0 alike).
+pub(super) fn unit_definitions<M: FmuModel>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     const BASE_NAMES: [&str; 8] = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"];
     w.create_element("UnitDefinitions")
         .write_inner_content(|w| {

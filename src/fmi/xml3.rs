@@ -9,9 +9,10 @@
 
 use super::instance::log_categories;
 use super::model::FmuModel;
-use super::variables::{find, Access, Causality, Initial, Kind, Value, Variable};
+use super::variables::{find, Access, Causality, Initial, Kind, Variable};
 use super::xml::{
-    causality_name, format_real, generation_tool, initial_name, range_attributes, variability_name,
+    causality_name, format_real, format_value, generation_tool, initial_name, range_attributes,
+    unit_definitions, variability_name,
 };
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
@@ -62,14 +63,6 @@ pub const NO_EXTRAS: Extras = Extras {
     structural: &[],
     arrays: &[],
 };
-
-fn format_value(v: Value) -> String {
-    match v {
-        Value::Real(x) => format_real(x),
-        Value::Integer(n) => n.to_string(),
-        Value::Boolean(b) => b.to_string(),
-    }
-}
 
 fn join(mut vrs: Vec<u32>) -> String {
     vrs.sort_unstable();
@@ -171,43 +164,6 @@ fn variable<M: FmuModel>(
         el = el.with_attribute(("start", start.as_str()));
     }
     el.write_empty()?;
-    Ok(())
-}
-
-fn unit_definitions<M: FmuModel>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
-    const BASE_NAMES: [&str; 8] = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"];
-    w.create_element("UnitDefinitions")
-        .write_inner_content(|w| {
-            for unit in M::INFO.units {
-                let element = w.create_element("Unit").with_attribute(("name", unit.name));
-                if unit.base.is_none() && unit.display.is_empty() {
-                    element.write_empty()?;
-                    continue;
-                }
-                element.write_inner_content(|w| {
-                    if let Some(exponents) = unit.base {
-                        let values: Vec<(&str, String)> = BASE_NAMES
-                            .iter()
-                            .zip(exponents)
-                            .filter(|(_, e)| *e != 0)
-                            .map(|(n, e)| (*n, e.to_string()))
-                            .collect();
-                        w.create_element("BaseUnit")
-                            .with_attributes(values.iter().map(|(n, e)| (*n, e.as_str())))
-                            .write_empty()?;
-                    }
-                    for (name, factor) in unit.display {
-                        let factor = format_real(*factor);
-                        w.create_element("DisplayUnit")
-                            .with_attribute(("name", *name))
-                            .with_attribute(("factor", factor.as_str()))
-                            .write_empty()?;
-                    }
-                    Ok(())
-                })?;
-            }
-            Ok(())
-        })?;
     Ok(())
 }
 
