@@ -38,12 +38,55 @@ struct SavedState {
 /// The live handles this library gave out: every instance (by address) with the FMU states
 /// it created, so that only live handles are ever dereferenced and fmi2FreeInstance can free
 /// the states a host forgot.
+/// The FMI 3.0 boundary keeps one of its own, so a handle of one API is refused by the other.
 #[derive(Default)]
-struct Registry {
+pub(super) struct Registry {
     /// Live instance address → addresses of the live FMU states it created.
     instances: HashMap<usize, Vec<usize>>,
     /// Live FMU state address → the instance that created it.
     states: HashMap<usize, usize>,
+}
+
+impl Registry {
+    /// Records a new live instance.
+    pub(super) fn add_instance(&mut self, c: usize) {
+        self.instances.insert(c, Vec::new());
+    }
+
+    /// Whether `c` is a live instance.
+    pub(super) fn is_instance(&self, c: usize) -> bool {
+        self.instances.contains_key(&c)
+    }
+
+    /// Unregisters instance `c`, returning the live states it created (`None` if `c` was not
+    /// live).
+    pub(super) fn remove_instance(&mut self, c: usize) -> Option<Vec<usize>> {
+        self.instances.remove(&c)
+    }
+
+    /// Records a new live state of instance `owner`.
+    pub(super) fn add_state(&mut self, s: usize, owner: usize) {
+        self.states.insert(s, owner);
+        if let Some(owned) = self.instances.get_mut(&owner) {
+            owned.push(s);
+        }
+    }
+
+    /// Whether `s` is a live state.
+    pub(super) fn is_state(&self, s: usize) -> bool {
+        self.states.contains_key(&s)
+    }
+
+    /// Unregisters state `s`; `false` if it was not live.
+    pub(super) fn remove_state(&mut self, s: usize) -> bool {
+        let Some(owner) = self.states.remove(&s) else {
+            return false;
+        };
+        if let Some(owned) = self.instances.get_mut(&owner) {
+            owned.retain(|&x| x != s);
+        }
+        true
+    }
 }
 
 static REGISTRY: LazyLock<Mutex<Registry>> = LazyLock::new(Mutex::default);
@@ -56,7 +99,7 @@ fn registry() -> MutexGuard<'static, Registry> {
 
 /// Whether `c` is a live instance of this library.
 pub fn is_live_instance(c: fmi2Component) -> bool {
-    registry().instances.contains_key(&(c as usize))
+    registry().is_instance(c as usize)
 }
 
 /// The importer's logger callback with its environment and the instance name.
@@ -230,7 +273,7 @@ fn saved<'a>(s: fmi2FMUstate) -> Result<&'a mut SavedState, FmiError> {
     if s.is_null() {
         return Err(FmiError::Null("FMUstate"));
     }
-    if !registry().states.contains_key(&(s as usize)) {
+    if !registry().is_state(s as usize) {
         return Err(FmiError::Invalid(
             "FMUstate is not a live state of this FMU (never created, freed, or foreign)".into(),
         ));
@@ -243,24 +286,15 @@ fn saved<'a>(s: fmi2FMUstate) -> Result<&'a mut SavedState, FmiError> {
 /// A new FMU state owned by instance `owner`, registered as live.
 fn new_state(owner: fmi2Component, state: FmuState) -> fmi2FMUstate {
     let s = Box::into_raw(Box::new(SavedState { state })) as fmi2FMUstate;
-    let mut reg = registry();
-    reg.states.insert(s as usize, owner as usize);
-    if let Some(owned) = reg.instances.get_mut(&(owner as usize)) {
-        owned.push(s as usize);
-    }
+    registry().add_state(s as usize, owner as usize);
     s
 }
 
 /// Frees FMU state `s` if it is live (unregistering it first); `false` if it was not.
 fn free_state(s: fmi2FMUstate) -> bool {
-    let mut reg = registry();
-    let Some(owner) = reg.states.remove(&(s as usize)) else {
+    if !registry().remove_state(s as usize) {
         return false;
-    };
-    if let Some(owned) = reg.instances.get_mut(&owner) {
-        owned.retain(|&x| x != s as usize);
     }
-    drop(reg);
     // SAFETY: `s` was live (just unregistered, so no later call can reach it) and was made by
     // Box::into_raw in new_state.
     drop(unsafe { Box::from_raw(s as *mut SavedState) });
@@ -381,7 +415,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             return ptr::null_mut();
         }
         let c = Box::into_raw(Box::new(Handle { instance })) as fmi2Component;
-        registry().instances.insert(c as usize, Vec::new());
+        registry().add_instance(c as usize);
         c
     })
     .unwrap_or(ptr::null_mut())
@@ -391,7 +425,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
 /// not freed (NULL, freed and foreign pointers are ignored: there is no status to return).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-    let Some(states) = registry().instances.remove(&(c as usize)) else {
+    let Some(states) = registry().remove_instance(c as usize) else {
         return;
     };
     for s in states {
@@ -864,7 +898,7 @@ mod tests {
                 "p", Box::new(Recorder(messages.clone())), false
             ));
         let c = Box::into_raw(Box::new(Handle { instance })) as fmi2Component;
-        registry().instances.insert(c as usize, Vec::new());
+        registry().add_instance(c as usize);
         let status = with_instance(c, Api::DoStep, |_| panic!("boom in the model"));
         assert_eq!(status, fmi2Status::fmi2Fatal);
         let logged = messages.borrow().last().cloned().unwrap();

@@ -59,19 +59,13 @@ pub enum fmi3Status {
 pub type fmi3LogMessageCallback =
     unsafe extern "C" fn(fmi3InstanceEnvironment, fmi3Status, fmi3String, fmi3String);
 
-/// The live FMI 3.0 handles (an FMI 2.0 handle is not among them, so a handle of one API is
-/// refused by the other): instance address → the states it created; state address → its
-/// instance. Only registered addresses are ever dereferenced.
-#[derive(Default)]
-struct Registry3 {
-    instances: std::collections::HashMap<usize, Vec<usize>>,
-    states: std::collections::HashMap<usize, usize>,
-}
-
-static REGISTRY3: std::sync::LazyLock<std::sync::Mutex<Registry3>> =
+/// The live FMI 3.0 handles, in a registry of their own (an FMI 2.0 handle is not among them,
+/// so a handle of one API is refused by the other). Only registered addresses are ever
+/// dereferenced.
+static REGISTRY3: std::sync::LazyLock<std::sync::Mutex<super::export::Registry>> =
     std::sync::LazyLock::new(Default::default);
 
-fn registry3() -> std::sync::MutexGuard<'static, Registry3> {
+fn registry3() -> std::sync::MutexGuard<'static, super::export::Registry> {
     REGISTRY3.lock().unwrap_or_else(|e| e.into_inner())
 }
 
@@ -168,7 +162,7 @@ fn message(name: &str, error: &FmiError) -> String {
 /// The importer does not use or free the instance from another thread during the call (FMI
 /// contract).
 unsafe fn handle<'a>(c: fmi3Instance) -> Option<&'a mut Handle3> {
-    if !registry3().instances.contains_key(&(c as usize)) {
+    if !registry3().is_instance(c as usize) {
         return None;
     }
     // SAFETY: registered addresses are boxed Handle3s made by `instantiate` and not yet freed.
@@ -252,7 +246,7 @@ unsafe fn saved<'a>(s: fmi3FMUState) -> Result<&'a mut SavedState3, FmiError> {
     if s.is_null() {
         return Err(FmiError::Null("FMUState"));
     }
-    if !registry3().states.contains_key(&(s as usize)) {
+    if !registry3().is_state(s as usize) {
         return Err(FmiError::Invalid(
             "FMUState is not a live state of this FMU (never created, freed, or foreign)".into(),
         ));
@@ -274,24 +268,15 @@ fn new_state(owner: fmi3Instance, state: FmuState) -> fmi3FMUState {
         tag: STATE3_TAG,
         state,
     })) as fmi3FMUState;
-    let mut reg = registry3();
-    reg.states.insert(s as usize, owner as usize);
-    if let Some(owned) = reg.instances.get_mut(&(owner as usize)) {
-        owned.push(s as usize);
-    }
+    registry3().add_state(s as usize, owner as usize);
     s
 }
 
 /// Frees state `s` if it is live (unregistering it first); `false` if it was not.
 fn free_state(s: fmi3FMUState) -> bool {
-    let mut reg = registry3();
-    let Some(owner) = reg.states.remove(&(s as usize)) else {
+    if !registry3().remove_state(s as usize) {
         return false;
-    };
-    if let Some(owned) = reg.instances.get_mut(&owner) {
-        owned.retain(|&x| x != s as usize);
     }
-    drop(reg);
     // SAFETY: `s` was live, is now unregistered, and was made by Box::into_raw in new_state.
     drop(unsafe { Box::from_raw(s as *mut SavedState3) });
     true
@@ -424,7 +409,7 @@ unsafe fn instantiate(
             entry,
             configuration: false,
         })) as fmi3Instance;
-        registry3().instances.insert(c as usize, Vec::new());
+        registry3().add_instance(c as usize);
         c
     })
     .unwrap_or(ptr::null_mut())
@@ -522,7 +507,7 @@ pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
 /// fmi3FreeInstance: releases the instance (NULL is ignored).
 #[no_mangle]
 pub unsafe extern "C" fn fmi3FreeInstance(c: fmi3Instance) {
-    let Some(states) = registry3().instances.remove(&(c as usize)) else {
+    let Some(states) = registry3().remove_instance(c as usize) else {
         return;
     };
     for s in states {
