@@ -588,14 +588,16 @@ fn chaotic_point_is_never_reported_stable() {
     }
 }
 
+/// Runs the `ballscrew` command.
+fn run(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_ballscrew"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
 #[test]
 fn orbit_command_json_and_argument_errors() {
-    let run = |args: &[&str]| {
-        std::process::Command::new(env!("CARGO_BIN_EXE_ballscrew"))
-            .args(args)
-            .output()
-            .unwrap()
-    };
     let out = run(&[
         "orbit",
         "--set",
@@ -627,6 +629,21 @@ fn orbit_command_json_and_argument_errors() {
         ],
         vec!["continue", "--param", "bogus", "--from", "1", "--to", "2"],
         vec![
+            "continue", "--from", "9000", "--to", "12000", "--seeds", "1",
+        ],
+        vec![
+            "continue",
+            "--from",
+            "9000",
+            "--to",
+            "12000",
+            "--stop-unstable",
+            "0",
+        ],
+        vec![
+            "continue", "--from", "9000", "--to", "12000", "--seeds", "4", "--switch",
+        ],
+        vec![
             "continue",
             "--param",
             "N_balls",
@@ -643,4 +660,274 @@ fn orbit_command_json_and_argument_errors() {
         let err = String::from_utf8_lossy(&out.stderr);
         assert_eq!(err.trim().lines().count(), 1, "{bad:?}: {err}");
     }
+}
+
+#[test]
+fn seeded_ballscrew_search_locates_the_resonance_jumps() {
+    // F0 = 6000 N over [9000, 12000] rad/s: the non-resonant branch loses stability at a
+    // Neimark–Sacker point (11737.40 rad/s) and regains it at another (11295.46) before its fold
+    // (10949.83), values of the single-branch continuation (docs/analysis.md).
+    let dir = std::env::temp_dir().join(format!("ballscrew-seeds-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let json = dir.join("b.json");
+    let out = run(&[
+        "continue",
+        "--set",
+        "exc_F0=6000",
+        "--from",
+        "9000",
+        "--to",
+        "12000",
+        "--seeds",
+        "4",
+        "--locate",
+        "stability",
+        "--bifurcations",
+        json.to_str().unwrap(),
+        "--out",
+        dir.join("b.csv").to_str().unwrap(),
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let list: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let located: Vec<(String, f64)> = list
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|b| b["located"] == true)
+        .map(|b| {
+            (
+                b["type"].as_str().unwrap().to_string(),
+                b["param"].as_f64().unwrap(),
+            )
+        })
+        .collect();
+    for (kind, w) in [
+        ("fold", 10949.83),
+        ("neimark_sacker", 11295.46),
+        ("neimark_sacker", 11737.40),
+    ] {
+        assert!(
+            located
+                .iter()
+                .any(|(k, p)| k == kind && (p - w).abs() < 0.05),
+            "{kind} at {w}: {located:?}"
+        );
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// x'' + c·x' + x = F·cos(ω t) beside u' = (p − 1)·u − u³: the orbit with u = 0 exists for
+/// every p; its u-multiplier exp((p − 1)·T) passes +1 at p = 1, where the orbits u = ±√(p − 1)
+/// branch off (a pitchfork). The branch through u = 0 goes on in the same direction there, so
+/// it is a branch point, not a fold.
+#[derive(Clone, Copy)]
+struct Pitchfork {
+    p: f64,
+}
+
+impl ForcedSystem<3> for Pitchfork {
+    fn omega(&self) -> f64 {
+        1.3
+    }
+    fn rhs(&self, t: f64, y: &[f64; 3], dy: &mut [f64; 3]) {
+        dy[0] = y[1];
+        dy[1] = 0.5 * (1.3 * t).cos() - 0.1 * y[1] - y[0];
+        dy[2] = (self.p - 1.0) * y[2] - y[2].powi(3);
+    }
+    fn jacobian(&self, _t: f64, y: &[f64; 3]) -> [[f64; 3]; 3] {
+        [
+            [0.0, 1.0, 0.0],
+            [-1.0, -0.1, 0.0],
+            [0.0, 0.0, self.p - 1.0 - 3.0 * y[2] * y[2]],
+        ]
+    }
+    fn tolerances(&self) -> ([f64; 3], f64) {
+        ([1e-12; 3], 1e-10)
+    }
+    fn weights(&self) -> [f64; 3] {
+        [1.0, 1.0 / 1.3, 1.0]
+    }
+    fn reference(&self) -> [f64; 3] {
+        [0.0; 3]
+    }
+}
+
+struct PitchforkFamily;
+
+impl Family<3> for PitchforkFamily {
+    type System = Pitchfork;
+    fn at(&self, p: f64) -> Result<Pitchfork, String> {
+        Ok(Pitchfork { p })
+    }
+}
+
+#[test]
+fn pitchfork_is_a_branch_point_located_at_its_exact_parameter() {
+    let opts = ContOptions {
+        from: 0.5,
+        to: 1.5,
+        ..ContOptions::default()
+    };
+    let branch = continuation::continue_branch::<_, 3, 12>(
+        &PitchforkFamily,
+        &[0.0, 0.0, 0.0],
+        &opts,
+        &|_| {},
+    )
+    .unwrap();
+    let kinds: Vec<_> = branch
+        .bifurcations
+        .iter()
+        .map(|b| (b.kind, b.param, b.located))
+        .collect();
+    assert_eq!(kinds.len(), 1, "{kinds:?}");
+    let bp = &branch.bifurcations[0];
+    assert_eq!(bp.kind, BifurcationKind::BranchPoint, "{kinds:?}");
+    assert_eq!(bp.kind.name(), "branch_point");
+    assert!(bp.located && (bp.param - 1.0).abs() < 1e-5, "{kinds:?}");
+    // Stable before, unstable after; the branch went on to the end of the range.
+    for p in &branch.points {
+        assert_eq!(p.orbit.stable, p.param < 1.0, "p {}", p.param);
+        assert!(p.orbit.state[2].abs() < 1e-12);
+    }
+    assert!(branch.points.last().unwrap().param > 1.5);
+    // The other branch: u = ±√(p − 1), stable, past the point only.
+    let o = orbit::shoot::<_, 3, 12>(
+        &Pitchfork { p: 1.2 },
+        &[0.0, 0.0, 0.3],
+        &ShootOptions::default(),
+    )
+    .unwrap();
+    assert!(o.converged && o.stable);
+    assert!((o.state[2] - 0.2f64.sqrt()).abs() < 1e-8, "{}", o.state[2]);
+    // A fold of the Duffing branch stays a fold (tested above); the same branch point with the
+    // continuation run backwards is found too.
+    let back = continuation::continue_branch::<_, 3, 12>(
+        &PitchforkFamily,
+        &[0.0, 0.0, 0.0],
+        &ContOptions {
+            from: 1.5,
+            to: 0.5,
+            ..opts
+        },
+        &|_| {},
+    )
+    .unwrap();
+    assert_eq!(back.bifurcations.len(), 1);
+    assert_eq!(back.bifurcations[0].kind, BifurcationKind::BranchPoint);
+    assert!((back.bifurcations[0].param - 1.0).abs() < 1e-5);
+}
+
+#[test]
+fn seeded_search_finds_both_stable_duffing_branches_and_their_folds() {
+    use ballscrew::analysis::branches::{self, SeedOptions, SeedOutcome};
+    let base = Duffing {
+        c: 0.1,
+        k: 1.0,
+        beta: 1.0,
+        f: 0.3,
+        omega: 0.5,
+    };
+    let fam = DuffingFamily(base, Knob::Omega);
+    let opts = ContOptions {
+        from: 0.5,
+        to: 3.5,
+        ..ContOptions::default()
+    };
+    // The reference: one branch through both folds.
+    let one = continuation::continue_branch::<_, 2, 6>(&fam, &[0.0, 0.0], &opts, &|_| {}).unwrap();
+    let folds_ref: Vec<f64> = one
+        .bifurcations
+        .iter()
+        .filter(|b| b.kind == BifurcationKind::Fold)
+        .map(|b| b.param)
+        .collect();
+    assert_eq!(folds_ref.len(), 2);
+    let found = branches::stable_branches::<_, 2, 6>(
+        &fam,
+        &|_| [0.0, 0.0],
+        &SeedOptions {
+            seeds: 7,
+            unstable_span: 0.3,
+            transient_time: 60.0, // three decay times 2/c
+        },
+        &opts,
+        &|_| {},
+    )
+    .unwrap();
+    assert_eq!(found.seeds.len(), 14);
+    let started = found
+        .seeds
+        .iter()
+        .filter(|s| s.1 == SeedOutcome::Started)
+        .count();
+    assert!(started >= 2, "{:?}", found.seeds);
+    assert!(found.seeds.iter().any(|s| s.1 == SeedOutcome::Covered));
+    // Both folds, each where the single branch has it, located.
+    for w in &folds_ref {
+        let hit = found
+            .branches
+            .iter()
+            .flat_map(|b| &b.bifurcations)
+            .find(|b| {
+                b.kind == BifurcationKind::Fold && b.located && (b.param - w).abs() < 1e-6 * w
+            });
+        assert!(hit.is_some(), "fold at {w} not found");
+    }
+    // Every stable point found lies on the single branch: its amplitude is within 2 % of the
+    // reference's, linearly interpolated between two neighbouring reference points that
+    // bracket its ω (the nearest of the branch's stretches there); within 1 % of a fold, where
+    // the curve turns vertical, the interpolation means nothing.
+    for b in &found.branches {
+        for p in b.points.iter().filter(|p| {
+            p.orbit.stable
+                && p.param <= 3.5
+                && folds_ref.iter().all(|w| (p.param - w).abs() > 0.01 * w)
+        }) {
+            let d = one
+                .points
+                .windows(2)
+                .filter(|q| {
+                    let (lo, hi) = (q[0].param.min(q[1].param), q[0].param.max(q[1].param));
+                    lo <= p.param && p.param <= hi && hi > lo
+                })
+                .map(|q| {
+                    let x = (p.param - q[0].param) / (q[1].param - q[0].param);
+                    let a = q[0].orbit.amplitude[0]
+                        + x * (q[1].orbit.amplitude[0] - q[0].orbit.amplitude[0]);
+                    (a - p.orbit.amplitude[0]).abs() / p.orbit.amplitude[0]
+                })
+                .fold(f64::INFINITY, f64::min);
+            assert!(
+                d < 0.02,
+                "ω {} amplitude {} ({d})",
+                p.param,
+                p.orbit.amplitude[0]
+            );
+        }
+    }
+    // The runs stop on the unstable middle branch instead of following it to the other fold.
+    assert!(found
+        .branches
+        .iter()
+        .any(|b| b.stop.starts_with("unstable over more than 0.3")));
+    // Bad settings are refused.
+    let bad = branches::stable_branches::<_, 2, 6>(
+        &fam,
+        &|_| [0.0, 0.0],
+        &SeedOptions {
+            seeds: 1,
+            unstable_span: 0.3,
+            transient_time: 1.0,
+        },
+        &opts,
+        &|_| {},
+    );
+    assert!(bad.is_err());
 }

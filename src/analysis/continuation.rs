@@ -4,14 +4,16 @@
 //!
 //! Unknowns z = (y0, p): the state at forcing phase 0 and the parameter, in scaled coordinates
 //! ŷ_i = w_i·y_i / L_y (w the system's weights, L_y the largest weighted amplitude seen so far)
-//! and p̂ = p / L_p (L_p = |to − from|). Predictor: a step h along the unit tangent; corrector:
+//! and p̂ = p / L_p (L_p = |to − from|, or the width of `bounds` when set). Predictor: a step h along the unit tangent; corrector:
 //! Newton on [φ(y, p) − y = 0, t·(ẑ − ẑ_pred) = 0], with ∂φ/∂y the monodromy matrix from the
 //! variational equations and ∂φ/∂p by central differences (those two integrations run in
 //! parallel with the variational one). The step grows after easy corrections and is halved
 //! after failed ones.
 //!
 //! Test functions between consecutive points: fold, the sign of dp/ds (a real multiplier
-//! through +1); period doubling, the sign of det(Φ + I) (a real multiplier through −1);
+//! through +1 where the branch turns back); branch point, the sign of det(Φ − I) changing while
+//! dp/ds keeps its sign (a real multiplier through +1 where the branch goes on: a pitchfork in a
+//! system with a symmetry, a transcritical point otherwise); period doubling, the sign of det(Φ + I) (a real multiplier through −1);
 //! Neimark–Sacker, a change in the number of non-real multipliers outside the unit circle,
 //! located on the product of |μ| − 1 over the complex pairs. Each is located by the Illinois
 //! variant of regula falsi on the arclength from the previous point.
@@ -52,11 +54,20 @@ pub struct ContOptions {
     pub locate_tol: f64,
     /// Whether to detect and locate bifurcations.
     pub detect: bool,
+    /// Which detected bifurcations are located to `locate_tol`.
+    pub locate: Locate,
     /// Relative step of the central difference ∂φ/∂p (times L_p).
     pub fd_step: f64,
     /// The parameter interval the branch may use (default: between `from` and `to`); the
     /// continuation stops when it leaves it.
     pub bounds: Option<(f64, f64)>,
+    /// Stop once the branch has been unstable without a break over this much scaled arclength
+    /// (a straight run over the whole parameter range is at least 1 long). Where the period-n
+    /// orbit is unstable over a wide band (chaotic or quasi-periodic motion), the branch can
+    /// wind through many folds there at the cost of a brute-force sweep while telling nothing
+    /// about the attractor; this ends the run with the parameter where the stability was lost.
+    /// `None` (default): follow the branch regardless of stability.
+    pub stop_unstable: Option<f64>,
 }
 
 impl Default for ContOptions {
@@ -72,8 +83,10 @@ impl Default for ContOptions {
             shoot: ShootOptions::default(),
             locate_tol: 1e-6,
             detect: true,
+            locate: Locate::All,
             fd_step: 1e-4,
             bounds: None,
+            stop_unstable: None,
         }
     }
 }
@@ -99,11 +112,29 @@ impl ContOptions {
         if !(self.locate_tol > 0.0 && self.locate_tol < 0.1) {
             return bad("--locate-tol must be in (0, 0.1)");
         }
+        if let Some(span) = self.stop_unstable {
+            if !(span > 0.0 && span.is_finite()) {
+                return bad("--stop-unstable must be a positive arclength");
+            }
+        }
         if !(self.fd_step > 0.0 && self.fd_step < 0.01) || self.max_corrector == 0 {
             return bad("the difference step must be in (0, 0.01), corrector iterations >= 1");
         }
         Ok(())
     }
+}
+
+/// Which detected bifurcations are located to `locate_tol`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Locate {
+    /// Every one (the default).
+    All,
+    /// Only those where the orbit gains or loses stability: the jumps and onsets a
+    /// simulation or a test rig can see. A bifurcation between two unstable (or two stable)
+    /// neighbours is reported at the regula-falsi estimate from its two neighbours with
+    /// `located: false`: on a branch that winds through a chaotic band, locating each costs
+    /// more than following the branch.
+    StabilityChanges,
 }
 
 /// One point of a branch.
@@ -124,6 +155,9 @@ pub struct BranchPoint<const N: usize> {
 pub enum BifurcationKind {
     /// A real multiplier through +1 (dp/ds changes sign).
     Fold,
+    /// A real multiplier through +1 while the branch goes on in the same direction (dp/ds keeps
+    /// its sign): another branch crosses this one (pitchfork or transcritical).
+    BranchPoint,
     /// A real multiplier through −1.
     PeriodDoubling,
     /// A complex pair through the unit circle.
@@ -135,6 +169,7 @@ impl BifurcationKind {
     pub fn name(&self) -> &'static str {
         match self {
             BifurcationKind::Fold => "fold",
+            BifurcationKind::BranchPoint => "branch_point",
             BifurcationKind::PeriodDoubling => "period_doubling",
             BifurcationKind::NeimarkSacker => "neimark_sacker",
         }
@@ -355,6 +390,14 @@ fn pd_test(mu: &[Complex<f64>]) -> f64 {
         .re
 }
 
+/// det(Φ − I): the product of (μ − 1) over the multipliers, real. Changes sign when a real
+/// multiplier passes +1 (at a fold and at a branch point alike).
+fn bp_test(mu: &[Complex<f64>]) -> f64 {
+    mu.iter()
+        .fold(Complex::new(1.0, 0.0), |acc, m| acc * (m - 1.0))
+        .re
+}
+
 fn is_complex(m: &Complex<f64>) -> bool {
     m.im.abs() > 1e-9 * m.norm().max(1e-300)
 }
@@ -451,7 +494,11 @@ pub fn continue_branch<F: Family<N>, const N: usize, const M: usize>(
     let mut sc = Scale {
         w: sys0.weights(),
         ly: 0.0,
-        lp: (opts.to - opts.from).abs(),
+        // The parameter scale: the interval the branch may use.
+        lp: match opts.bounds {
+            Some((a, b)) if a != b => (b - a).abs(),
+            _ => (opts.to - opts.from).abs(),
+        },
     };
     let e0 = evaluate::<F, N, M>(fam, &o0.state, opts.from, opts, &mut work)
         .map_err(ContError::Family)?;
@@ -471,9 +518,12 @@ pub fn continue_branch<F: Family<N>, const N: usize, const M: usize>(
         work: Work::default(),
     };
     progress(opts.from);
+    let first_stable = first.orbit.stable;
     let mut cur = first;
     let mut h = opts.h0;
     let mut s = 0.0;
+    // Arclength and parameter where the current unstable stretch began.
+    let mut unstable_since: Option<(f64, f64)> = (!first_stable).then_some((0.0, opts.from));
     let (lo, hi) = match opts.bounds {
         Some((a, b)) => (a.min(b), a.max(b)),
         None => (opts.from.min(opts.to), opts.from.max(opts.to)),
@@ -535,6 +585,18 @@ pub fn continue_branch<F: Family<N>, const N: usize, const M: usize>(
         if p_next < lo || p_next > hi {
             break "reached the end of the parameter range".to_string();
         }
+        if cur.orbit.stable {
+            unstable_since = None;
+        } else if unstable_since.is_none() {
+            unstable_since = Some((s, p_next));
+        }
+        if let (Some(span), Some((s0, p0))) = (opts.stop_unstable, unstable_since) {
+            if s - s0 > span {
+                break format!(
+                    "unstable over more than {span} of arclength, since p = {p0}: no stable orbit on this branch there"
+                );
+            }
+        }
     };
     branch.stop = stop;
     branch.work = work;
@@ -556,11 +618,14 @@ fn locate_all<F: Family<N>, const N: usize, const M: usize>(
     let after = branch.points.len() - 1;
     type Test<const N: usize> = fn(&Node<N>) -> f64;
     let fold: Test<N> = |n| n.t[N];
+    let bp: Test<N> = |n| bp_test(&n.orbit.multipliers);
     let pd: Test<N> = |n| pd_test(&n.orbit.multipliers);
     let ns: Test<N> = |n| ns_test(&n.orbit.multipliers);
     let mut found = Vec::new();
     if fold(a).signum() != fold(b).signum() {
         found.push((BifurcationKind::Fold, fold));
+    } else if bp(a).signum() != bp(b).signum() {
+        found.push((BifurcationKind::BranchPoint, bp));
     }
     if pd(a).signum() != pd(b).signum() {
         found.push((BifurcationKind::PeriodDoubling, pd));
@@ -570,14 +635,42 @@ fn locate_all<F: Family<N>, const N: usize, const M: usize>(
     {
         found.push((BifurcationKind::NeimarkSacker, ns));
     }
+    let skip = opts.locate == Locate::StabilityChanges && a.orbit.stable == b.orbit.stable;
     for (kind, test) in found {
-        let mut bif = locate::<F, N, M>(fam, a, b, h, sc, opts, work, test);
+        let mut bif = if skip {
+            estimate(a, b, test)
+        } else {
+            locate::<F, N, M>(fam, a, b, h, sc, opts, work, test)
+        };
         bif.kind = kind;
         bif.after_point = after;
         if kind == BifurcationKind::PeriodDoubling {
             bif.eigenvector = pd_eigenvector(&bif.orbit.monodromy);
         }
         branch.bifurcations.push(bif);
+    }
+}
+
+/// The bifurcation between `a` and `b` at the linear interpolation of `test`, not located: the
+/// orbit is the nearer neighbour's.
+fn estimate<const N: usize>(a: &Node<N>, b: &Node<N>, test: fn(&Node<N>) -> f64) -> Bifurcation<N> {
+    let (fa, fb) = (test(a), test(b));
+    let x = if fa != fb && (fa - fb).is_finite() {
+        (fa / (fa - fb)).clamp(0.0, 1.0)
+    } else {
+        0.5
+    };
+    Bifurcation {
+        kind: BifurcationKind::Fold,
+        param: a.e.p + x * (b.e.p - a.e.p),
+        orbit: if x < 0.5 {
+            a.orbit.clone()
+        } else {
+            b.orbit.clone()
+        },
+        located: false,
+        after_point: 0,
+        eigenvector: None,
     }
 }
 

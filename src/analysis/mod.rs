@@ -3,6 +3,7 @@
 //! classification and Lyapunov exponents. Pure: no I/O; the CLI (`src/bin/ballscrew.rs`)
 //! does the files, plots and progress bars.
 
+pub mod branches;
 pub mod classify;
 pub mod continuation;
 pub mod lyapunov;

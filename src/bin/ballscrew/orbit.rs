@@ -2,6 +2,7 @@
 //! (a branch of orbits by pseudo-arclength continuation, with its bifurcation points).
 
 use super::{param, params_from, plot_result, run_err, write_file, CliResult, ModelArgs};
+use ballscrew::analysis::branches;
 use ballscrew::analysis::continuation::{
     self, BallScrewFamily, Bifurcation, Branch, ContOptions, Family,
 };
@@ -13,6 +14,17 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use plotters::prelude::*;
 use serde_json::{json, Value};
 use std::fmt::Write as _;
+
+/// `--stop-unstable` with `--seeds` when not given: the unstable arclength after which a run
+/// from a seed ends (the unstable stretch of a hysteresis loop between two Neimark–Sacker points
+/// of the F0 = 6000 N resonance is about 0.25 long).
+const DEFAULT_UNSTABLE_SPAN: f64 = 0.3;
+
+/// The default seed transient: 2.5 times the slowest linear decay time 2m/c_r, so a start
+/// error decays by e^(−2.5) at least.
+pub fn seed_transient(model: &Model) -> f64 {
+    2.5 * 2.0 * model.params().m / model.derived().c_r
+}
 
 #[derive(Args, Clone)]
 pub struct ShootArgs {
@@ -78,6 +90,28 @@ pub struct ContinueArgs {
     /// Bifurcation points located to this relative accuracy in the parameter.
     #[arg(long, default_value_t = 1e-6)]
     locate_tol: f64,
+    /// Stop once the branch has been unstable without a break over this scaled arclength
+    /// (a straight run over the whole range is at least 1 long); by default the branch is
+    /// followed whatever its stability.
+    #[arg(long, value_name = "ARCLENGTH")]
+    stop_unstable: Option<f64>,
+    /// Multi-start: shoot at this many parameter values evenly spaced over [--from, --to] and
+    /// continue the stable branches from each stable orbit not already on one, both ways, each
+    /// run ending at the range's ends or after --stop-unstable (default 0.3) of unstable
+    /// branch. Finds the stable periodic branches where one branch from --from would wind
+    /// through a chaotic band.
+    #[arg(long, value_name = "N")]
+    seeds: Option<usize>,
+    /// With --seeds: the transient before shooting at each seed, in seconds (at least
+    /// --transient-periods periods, at most 10000); the default is 2.5 times the slowest
+    /// linear decay time 2m/c_r of the model.
+    #[arg(long, value_name = "SECONDS")]
+    seed_transient: Option<f64>,
+    /// Which bifurcations to locate to --locate-tol: `all`, or `stability` (only where the
+    /// orbit gains or loses stability; the others are reported at an estimate between their
+    /// neighbours with "located": false, much faster through a chaotic band).
+    #[arg(long, default_value = "all", value_parser = ["all", "stability"])]
+    locate: String,
     /// Do not detect bifurcations.
     #[arg(long)]
     no_detect: bool,
@@ -302,6 +336,12 @@ pub fn run_continue(a: ContinueArgs) -> CliResult {
         shoot,
         locate_tol: a.locate_tol,
         detect: !a.no_detect,
+        stop_unstable: a.stop_unstable,
+        locate: if a.locate == "stability" {
+            continuation::Locate::StabilityChanges
+        } else {
+            continuation::Locate::All
+        },
         ..ContOptions::default()
     };
     opts.check().or_else(param)?;
@@ -329,10 +369,51 @@ pub fn run_continue(a: ContinueArgs) -> CliResult {
         bar.set_message(format!("{name} = {p:.6e}"));
     };
     let t0 = std::time::Instant::now();
-    let main =
-        continuation::continue_branch::<_, N_STATE, BALLSCREW_AUG>(&fam, &start, &opts, &tick)
-            .map_err(run_err)?;
-    let mut branches = vec![main];
+    let mut branches = match a.seeds {
+        Some(n) => {
+            if a.shoot.start.is_some() || a.switch {
+                return param(
+                    "--seeds starts from each seed's equilibrium: no --start or --switch",
+                );
+            }
+            let found = branches::stable_branches::<_, N_STATE, BALLSCREW_AUG>(
+                &fam,
+                &|s: &orbit::BallScrew| s.equilibrium(),
+                &branches::SeedOptions {
+                    seeds: n,
+                    unstable_span: DEFAULT_UNSTABLE_SPAN,
+                    transient_time: a
+                        .seed_transient
+                        .unwrap_or_else(|| seed_transient(sys0.model())),
+                },
+                &opts,
+                &tick,
+            )
+            .map_err(|e| match e {
+                continuation::ContError::Orbit(o) => super::CliError::Param(o.to_string()),
+                e => run_err(e),
+            })?;
+            let started = found
+                .seeds
+                .iter()
+                .filter(|s| s.1 == branches::SeedOutcome::Started)
+                .count();
+            eprintln!(
+                "{n} seeds: {started} started branches; {}",
+                found
+                    .seeds
+                    .iter()
+                    .map(|(p, o)| format!("{p:.6e} {}", o.name()))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            );
+            found.branches
+        }
+        None => vec![continuation::continue_branch::<_, N_STATE, BALLSCREW_AUG>(
+            &fam, &start, &opts, &tick,
+        )
+        .map_err(run_err)?],
+    };
     if a.switch {
         let pd = branches[0]
             .bifurcations
@@ -518,8 +599,11 @@ where
     DB::ErrorType: 'static,
 {
     root.fill(&WHITE)?;
+    // Display units: µm, deg, … for the coordinate; rad/s, deg, N, mm for the parameter.
+    let (ys_, yunit) = super::plot::state_unit(cname);
+    let (xs_, xlabel) = super::plot::param_axis(pname);
     let value = |o: &Orbit<N_STATE>| {
-        if rms {
+        ys_ * if rms {
             o.rms[coord]
         } else {
             o.amplitude[coord]
@@ -529,15 +613,15 @@ where
     let mut ys: Vec<f64> = Vec::new();
     for b in branches {
         for p in &b.points {
-            xs.push(p.param);
+            xs.push(xs_ * p.param);
             ys.push(value(&p.orbit));
         }
     }
     if let Some(ov) = overlay {
         for (_, pts) in ov {
             for &(x, y) in pts {
-                xs.push(x);
-                ys.push(y);
+                xs.push(xs_ * x);
+                ys.push(ys_ * y);
             }
         }
     }
@@ -566,14 +650,19 @@ where
         )
         .margin(10)
         .x_label_area_size(40)
-        .y_label_area_size(80)
+        .y_label_area_size(70)
         .build_cartesian_2d(x0..x1, y0..y1)?;
+    let (xt, yt) = (
+        super::plot::Ticks::new(x0, x1, 10),
+        super::plot::Ticks::new(y0, y1, 10),
+    );
     chart
         .configure_mesh()
-        .x_desc(pname)
-        .y_desc(format!("{what} {cname} (SI)"))
+        .x_desc(xlabel)
+        .y_desc(format!("{what} {cname} ({yunit})"))
         .label_style(("sans-serif", 12))
-        .y_label_formatter(&|v| format!("{v:.3e}"))
+        .x_label_formatter(&|v| xt.label(*v))
+        .y_label_formatter(&|v| yt.label(*v))
         .draw()?;
     if let Some(ov) = overlay {
         for (k, (dir, pts)) in ov.iter().enumerate() {
@@ -583,15 +672,21 @@ where
                 RGBColor(230, 150, 60)
             };
             chart
-                .draw_series(pts.iter().map(|&p| Circle::new(p, 2, color.filled())))?
+                .draw_series(
+                    pts.iter()
+                        .map(|&(x, y)| Circle::new((xs_ * x, ys_ * y), 2, color.filled())),
+                )?
                 .label(format!("brute force {dir}"))
                 .legend(move |(x, y)| Circle::new((x + 10, y), 3, color.filled()));
         }
     }
+    // One colour per period (the runs of a multi-start search are parts of the same family);
+    // each (period, stability) pair is in the legend once.
     let colors = [BLUE, RED, GREEN, MAGENTA];
-    let mut labelled = [false; 2];
-    for (k, b) in branches.iter().enumerate() {
-        let color = colors[k % colors.len()];
+    let mut labelled: Vec<(u32, bool)> = Vec::new();
+    for b in branches {
+        let period = b.points.first().map_or(1, |p| p.orbit.period);
+        let color = colors[(period.max(1).ilog2() as usize) % colors.len()];
         // Runs of equal stability, each drawn solid (stable) or dashed (unstable), sharing
         // their end points so the curve is continuous.
         let mut start = 0;
@@ -603,14 +698,13 @@ where
             }
             let pts: Vec<(f64, f64)> = b.points[start..=end]
                 .iter()
-                .map(|p| (p.param, value(&p.orbit)))
+                .map(|p| (xs_ * p.param, value(&p.orbit)))
                 .collect();
-            let period = b.points[start].orbit.period;
             let label = format!(
                 "period-{period} {}",
                 if stable { "stable" } else { "unstable" }
             );
-            let first = !labelled[stable as usize] || k > 0;
+            let first = !labelled.contains(&(period, stable));
             if stable {
                 let s = chart.draw_series(LineSeries::new(pts, color.stroke_width(2)))?;
                 if first {
@@ -627,12 +721,19 @@ where
                     });
                 }
             }
-            labelled[stable as usize] = true;
+            if first {
+                labelled.push((period, stable));
+            }
             start = end;
         }
     }
     let marks = [
         (continuation::BifurcationKind::Fold, "fold", BLACK),
+        (
+            continuation::BifurcationKind::BranchPoint,
+            "branch point",
+            RGBColor(230, 120, 0),
+        ),
         (
             continuation::BifurcationKind::PeriodDoubling,
             "period doubling",
@@ -649,7 +750,7 @@ where
             .iter()
             .flat_map(|b| b.bifurcations.iter())
             .filter(|f| f.kind == kind)
-            .map(|f| (f.param, value(&f.orbit)))
+            .map(|f| (xs_ * f.param, value(&f.orbit)))
             .collect();
         if pts.is_empty() {
             continue;
