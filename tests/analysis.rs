@@ -396,7 +396,7 @@ fn figures_quick_writes_the_figures_and_a_report_with_the_models_frequencies() {
     .into_iter()
     .map(String::from)
     .collect::<Vec<_>>();
-    for study in ["amplitude", "tilt", "balls", "preload"] {
+    for study in ["amplitude", "tilt", "balls", "preload", "continuation"] {
         for range in ["paper", "own"] {
             pngs.push(format!("{study}_{range}"));
         }
@@ -411,7 +411,22 @@ fn figures_quick_writes_the_figures_and_a_report_with_the_models_frequencies() {
     let csv = std::fs::read_to_string(format!("{dir}/sweeps.csv")).unwrap();
     assert_eq!(csv.lines().count(), 1 + 13 * 2 * 2 * 3);
     assert!(csv.lines().any(|l| l.contains(",paper,down,1800,")));
+    // The continued branches: every configuration on both ranges, in the CSV and one table row
+    // each in the report.
+    let branches = std::fs::read_to_string(format!("{dir}/branches.csv")).unwrap();
+    assert!(branches.starts_with("config,range,run,exc_omega,stable,max_abs_multiplier,rms_x,"));
     let text = std::fs::read_to_string(&report).unwrap();
+    let section = text
+        .split("### The period-1 branches by continuation")
+        .nth(1)
+        .expect("the continuation section");
+    let rows = section
+        .lines()
+        .skip_while(|l| !l.starts_with("|---"))
+        .skip(1)
+        .take_while(|l| l.starts_with('|'))
+        .count();
+    assert_eq!(rows, 13 * 2, "one row per configuration and range");
     for n in [10, 36] {
         let m = Model::new(Params {
             N_balls: n,

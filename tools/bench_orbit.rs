@@ -1,12 +1,15 @@
-//! Side-by-side benchmark (run by tools/bench_orbit.sh): the F0 = 6000 N periodic branch over
-//! ω ∈ [500, 12000] rad/s by continuation against the 500-point brute-force sweep of
+//! Side-by-side benchmark (run by tools/bench_orbit.sh): the F0 = 6000 N periodic branches over
+//! ω ∈ [500, 12000] rad/s by the multi-start continuation of `ballscrew continue --seeds 24
+//! --locate stability`, the single branch from 500 rad/s (stopped at --max-points), and the
+//! single branch over [9000, 12000] rad/s, against the 500-point brute-force sweep of
 //! `ballscrew bifurcation --points 500` (300 transient + 100 sampled periods per point, fresh
 //! from the equilibrium, points in parallel: the same computation as `SweepSpec::run`, done here
 //! so the right-hand sides can be counted). Prints wall times and right-hand-side counts.
 //!
-//!     cargo run --release --example bench_orbit -- [--skip-brute-force] [--points 500] [--max-points 5000] [--bf-min W] [--segment-only]
+//!     cargo run --release --example bench_orbit -- [--skip-brute-force] [--points 500] [--max-points 5000] [--bf-min W] [--segment-only] [--seeds 24]
 
-use ballscrew::analysis::continuation::{self, BallScrewFamily, ContOptions};
+use ballscrew::analysis::branches::{self, SeedOptions, SeedOutcome};
+use ballscrew::analysis::continuation::{self, BallScrewFamily, ContOptions, Locate};
 use ballscrew::analysis::orbit::{BallScrew, ShootOptions, BALLSCREW_AUG};
 use ballscrew::analysis::poincare::{self, RunSpec};
 use ballscrew::analysis::sweep::linspace;
@@ -51,6 +54,50 @@ fn main() {
         ..ContOptions::default()
     };
     let start = BallScrew::new(Model::new(base.clone()).unwrap()).equilibrium();
+
+    // The stable periodic branches by multi-start continuation (the defaults of
+    // `ballscrew continue --seeds N --locate stability`).
+    let seeds: usize = args
+        .iter()
+        .position(|a| a == "--seeds")
+        .and_then(|i| args.get(i + 1))
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(24);
+    let model = Model::new(base.clone()).unwrap();
+    let t = Instant::now();
+    let found = branches::stable_branches::<_, N_STATE, BALLSCREW_AUG>(
+        &fam,
+        &|s: &BallScrew| s.equilibrium(),
+        &SeedOptions {
+            seeds,
+            unstable_span: 0.3,
+            transient_time: 2.5 * 2.0 * model.params().m / model.derived().c_r,
+        },
+        &ContOptions {
+            locate: Locate::StabilityChanges,
+            ..opts
+        },
+        &|_| {},
+    )
+    .unwrap();
+    let t_seeded = t.elapsed().as_secs_f64();
+    let started = found
+        .seeds
+        .iter()
+        .filter(|s| s.1 == SeedOutcome::Started)
+        .count();
+    let located = found
+        .branches
+        .iter()
+        .flat_map(|b| &b.bifurcations)
+        .filter(|b| b.located)
+        .count();
+    println!(
+        "stable branches, {seeds} seeds: {t_seeded:.2} s wall, {} right-hand sides, {started} seeds started, {} runs, {} points, {located} bifurcations located",
+        found.work.total_rhs(),
+        found.branches.len(),
+        found.branches.iter().map(|b| b.points.len()).sum::<usize>(),
+    );
     let segment_only = args.iter().any(|a| a == "--segment-only");
     let t = Instant::now();
     let full_opts = ContOptions {
@@ -158,8 +205,13 @@ fn main() {
         seg_evals as f64 / seg.work.total_rhs() as f64
     );
     println!(
-        "ratio brute force / continuation (whole range): wall {:.1}x, right-hand sides {:.1}x",
+        "ratio brute force / single-branch continuation (whole range): wall {:.1}x, right-hand sides {:.1}x",
         t_bf / t_cont,
         evals as f64 / branch.work.total_rhs() as f64
+    );
+    println!(
+        "ratio brute force / stable branches by {seeds} seeds (whole range): wall {:.1}x, right-hand sides {:.1}x",
+        t_bf / t_seeded,
+        evals as f64 / found.work.total_rhs() as f64
     );
 }

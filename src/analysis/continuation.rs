@@ -206,6 +206,26 @@ pub struct Branch<const N: usize> {
     pub work: Work,
 }
 
+impl<const N: usize> Branch<N> {
+    /// The stretches of equal stability, in order, as (stable, first index, last index); each
+    /// shares its last point with the next one's first, so curves drawn from them join up. A
+    /// stretch takes the stability of its points after the first.
+    pub fn stability_runs(&self) -> Vec<(bool, usize, usize)> {
+        let mut runs = Vec::new();
+        let mut start = 0;
+        while start + 1 < self.points.len() {
+            let stable = self.points[start + 1].orbit.stable;
+            let mut end = start + 1;
+            while end + 1 < self.points.len() && self.points[end + 1].orbit.stable == stable {
+                end += 1;
+            }
+            runs.push((stable, start, end));
+            start = end;
+        }
+        runs
+    }
+}
+
 /// Why a continuation could not start.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum ContError {

@@ -18,7 +18,7 @@ use std::fmt::Write as _;
 /// `--stop-unstable` with `--seeds` when not given: the unstable arclength after which a run
 /// from a seed ends (the unstable stretch of a hysteresis loop between two Neimark–Sacker points
 /// of the F0 = 6000 N resonance is about 0.25 long).
-const DEFAULT_UNSTABLE_SPAN: f64 = 0.3;
+pub const DEFAULT_UNSTABLE_SPAN: f64 = 0.3;
 
 /// The default seed transient: 2.5 times the slowest linear decay time 2m/c_r, so a start
 /// error decays by e^(−2.5) at least.
@@ -689,13 +689,7 @@ where
         let color = colors[(period.max(1).ilog2() as usize) % colors.len()];
         // Runs of equal stability, each drawn solid (stable) or dashed (unstable), sharing
         // their end points so the curve is continuous.
-        let mut start = 0;
-        while start + 1 < b.points.len() {
-            let stable = b.points[start + 1].orbit.stable;
-            let mut end = start + 1;
-            while end + 1 < b.points.len() && b.points[end + 1].orbit.stable == stable {
-                end += 1;
-            }
+        for (stable, start, end) in b.stability_runs() {
             let pts: Vec<(f64, f64)> = b.points[start..=end]
                 .iter()
                 .map(|p| (xs_ * p.param, value(&p.orbit)))
@@ -724,7 +718,6 @@ where
             if first {
                 labelled.push((period, stable));
             }
-            start = end;
         }
     }
     let marks = [

@@ -97,11 +97,21 @@ const COLORS: [RGBColor; 10] = [
 
 /// Colour `i` of the series palette (cycles).
 pub fn color(i: usize) -> RGBColor {
+    if i == BLACK_INDEX {
+        return RGBColor(0, 0, 0);
+    }
     COLORS[i % COLORS.len()]
 }
 
 /// Index of the red of the palette: Poincaré markers on a blue phase curve.
 pub const RED: usize = 3;
+
+/// Index of the grey of the palette.
+pub const GREY: usize = 7;
+
+/// Colour index drawn black (outside the cycling palette): curves computed by another method
+/// over coloured data, e.g. continued branches over brute-force points.
+pub const BLACK_INDEX: usize = usize::MAX;
 
 /// `20·log10(a / reference)` in dB, never below `floor_db` (also for a = 0).
 pub fn to_db(a: f64, reference: f64, floor_db: f64) -> f64 {
@@ -337,6 +347,10 @@ pub enum Style {
     Dots,
     /// Visible markers with a dark outline, drawn above the lines (Poincaré points).
     Markers,
+    /// A 2-pixel line, drawn above the thin lines and dots (a continued stable branch).
+    Bold,
+    /// A thin dashed line (a continued unstable branch).
+    Dashed,
 }
 
 /// One line or point series.
@@ -432,6 +446,20 @@ where
                         c.stroke_width(2),
                     ))?;
                 }
+                Style::Bold => {
+                    strip.draw(&PathElement::new(
+                        vec![(x, y), (x + 22, y)],
+                        c.stroke_width(3),
+                    ))?;
+                }
+                Style::Dashed => {
+                    for k in 0..3 {
+                        strip.draw(&PathElement::new(
+                            vec![(x + 9 * k, y), (x + 9 * k + 5, y)],
+                            c.stroke_width(1),
+                        ))?;
+                    }
+                }
                 Style::Dots => strip.draw(&Circle::new((x + 11, y), 3, c.filled()))?,
                 Style::Markers => {
                     let rim = RGBColor(c.0 / 3, c.1 / 3, c.2 / 3);
@@ -487,8 +515,15 @@ where
         .map(|s| s.points.len())
         .sum();
     let dot = if n_dots > 2000 { 1 } else { 2 };
-    // Lines first, then dots, then markers: markers stay visible on top of a dense curve.
-    for style in [Style::Line, Style::Dots, Style::Markers] {
+    // Lines first, then dots, then the continued branches, then markers: markers stay visible
+    // on top of a dense curve.
+    for style in [
+        Style::Line,
+        Style::Dots,
+        Style::Dashed,
+        Style::Bold,
+        Style::Markers,
+    ] {
         for s in series.iter().filter(|s| s.style == style) {
             let c = color(s.color);
             match style {
@@ -500,6 +535,20 @@ where
                 }
                 Style::Dots => {
                     chart.draw_series(s.points.iter().map(|&p| Circle::new(p, dot, c.filled())))?;
+                }
+                Style::Bold => {
+                    chart.draw_series(LineSeries::new(
+                        s.points.iter().copied(),
+                        c.stroke_width(2),
+                    ))?;
+                }
+                Style::Dashed => {
+                    chart.draw_series(DashedLineSeries::new(
+                        s.points.iter().copied(),
+                        5,
+                        4,
+                        c.stroke_width(1),
+                    ))?;
                 }
                 Style::Markers => {
                     // All dark rims first, then all fills: a cluster of markers reads as one

@@ -5,13 +5,16 @@
 use super::run_err;
 use super::CliResult;
 use super::{axial_frequency, progress, Config, OmegaSweep, Point, Range, Resolution, Study, FP};
+use ballscrew::analysis::branches::{self, Branches, SeedOptions};
 use ballscrew::analysis::classify::{self, Metric};
+use ballscrew::analysis::continuation::{BallScrewFamily, ContOptions, Locate};
+use ballscrew::analysis::orbit::{BallScrew, ShootOptions, BALLSCREW_AUG};
 use ballscrew::analysis::poincare::{self, RunSpec, Trajectory};
 use ballscrew::analysis::rms::rms;
 use ballscrew::analysis::spectrum::{amplitude_spectrum, Window};
 use ballscrew::analysis::sweep::{linspace, Mode, PointResult, SweepSpec};
 use ballscrew::analysis::verdict::Class;
-use ballscrew::model::{Model, Params};
+use ballscrew::model::{Model, Params, N_STATE};
 use ballscrew::simulation::Simulation;
 use rayon::prelude::*;
 use std::f64::consts::TAU;
@@ -32,9 +35,19 @@ pub(super) struct PointRun {
     pub samples_per_period: u32,
 }
 
+/// The period-1 branches of one configuration over one ω range by multi-start continuation.
+pub(super) struct Continued {
+    pub config: Config,
+    pub range: Range,
+    pub found: Branches<N_STATE>,
+}
+
 /// Everything the studies ran.
 pub(super) struct Runs {
     pub sweeps: Vec<OmegaSweep>,
+    pub continued: Vec<Continued>,
+    /// Wall time of all the continuation searches (s), run two at a time.
+    pub continuation_wall: f64,
     pub param_jobs: Vec<ParamJob>,
     pub param_sweeps: Vec<Vec<Point>>,
     pub points: Vec<PointRun>,
@@ -137,6 +150,55 @@ fn sweep(
     results.iter().map(|r| summarize(r, res)).collect()
 }
 
+/// The stable period-1 branches of configuration `c` over `range` (`ballscrew continue --seeds`
+/// with `--locate stability`, at the continuation's own solver tolerance).
+fn continued(c: &Config, range: Range, res: &Resolution) -> Result<Continued, String> {
+    let (lo, hi) = range.bounds();
+    let (rel_tol, max_points) = range.continuation(res);
+    let base = Params {
+        rel_tol,
+        exc_omega: lo,
+        ..c.params(res)
+    };
+    let model = Model::new(base.clone()).map_err(|e| e.to_string())?;
+    let fam = BallScrewFamily::new(base, "exc_omega")?;
+    let opts = ContOptions {
+        from: lo,
+        to: hi,
+        max_points,
+        locate: Locate::StabilityChanges,
+        shoot: ShootOptions {
+            tol: 100.0 * rel_tol,
+            ..ShootOptions::default()
+        },
+        ..ContOptions::default()
+    };
+    let seed = SeedOptions {
+        seeds: range.seeds(res),
+        unstable_span: crate::orbit_cli::DEFAULT_UNSTABLE_SPAN,
+        transient_time: crate::orbit_cli::seed_transient(&model),
+    };
+    let found = branches::stable_branches::<_, N_STATE, BALLSCREW_AUG>(
+        &fam,
+        &|s: &BallScrew| s.equilibrium(),
+        &seed,
+        &opts,
+        &|_| {},
+    )
+    .map_err(|e| {
+        format!(
+            "continuation of {} on the {} range: {e}",
+            c.label(),
+            range.name()
+        )
+    })?;
+    Ok(Continued {
+        config: *c,
+        range,
+        found,
+    })
+}
+
 /// Runs every study at resolution `res`, in parallel.
 pub(super) fn run_all(res: &Resolution, studies: &[Study], started: &Instant) -> CliResult<Runs> {
     // Distinct configurations (the studies share F0 = 6000 N and 15000 N at F_p, tilt 0, N = 23).
@@ -198,6 +260,30 @@ pub(super) fn run_all(res: &Resolution, studies: &[Study], started: &Instant) ->
             f_nat: model.derived().f_nat,
         });
     }
+
+    // The period-1 branches by continuation, beside the brute-force sweeps.
+    let cont_jobs: Vec<(usize, Range)> = [Range::Paper, Range::Own]
+        .into_iter()
+        .flat_map(|r| (0..configs.len()).map(move |ci| (ci, r)))
+        .collect();
+    let t_cont = Instant::now();
+    let continued: Vec<Continued> = cont_jobs
+        .par_iter()
+        .map(|&(ci, range)| {
+            let r = continued(&configs[ci], range, res);
+            progress(
+                started,
+                &format!(
+                    "continuation: {}, {} range",
+                    configs[ci].label(),
+                    range.name()
+                ),
+            );
+            r
+        })
+        .collect::<Result<_, _>>()
+        .map_err(run_err)?;
+    let continuation_wall = t_cont.elapsed().as_secs_f64();
 
     // Parameter sweeps at the paper's fixed ω (Figs. 11 and 20), up in the parameter.
     let param_jobs: Vec<ParamJob> = vec![
@@ -297,6 +383,8 @@ pub(super) fn run_all(res: &Resolution, studies: &[Study], started: &Instant) ->
         .map_err(run_err)?;
     Ok(Runs {
         sweeps,
+        continued,
+        continuation_wall,
         param_jobs,
         param_sweeps,
         points,

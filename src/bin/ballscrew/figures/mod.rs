@@ -5,9 +5,11 @@
 //! rules of `ballscrew::analysis::verdict`, stated next to them, so a run at another resolution
 //! rewrites them consistently.
 //!
-//! This module holds the studies and their types; `jobs` runs them, `plots` draws them and
-//! `report` writes `sweeps.csv` and the Markdown comparison.
+//! This module holds the studies and their types; `jobs` runs them (brute-force sweeps and the
+//! continued period-1 branches), `plots` draws them, `report` writes `sweeps.csv` and the
+//! Markdown comparison, `continued` writes `branches.csv` and the report's continuation section.
 
+mod continued;
 mod jobs;
 mod plots;
 mod report;
@@ -61,6 +63,16 @@ struct Resolution {
     tol: f64,
     /// The ω points were set by `--omega-points`.
     custom_omega: bool,
+    /// Seeds of the multi-start continuation of the period-1 branches over our model's range
+    /// and over the paper's range, and its solver tolerance on our range (on the paper's, the
+    /// sweeps' `rel_tol`: there the motion is impacting, each map costs many small steps, and
+    /// the branches wind).
+    seeds_own: usize,
+    seeds_paper: usize,
+    cont_rel_tol: f64,
+    /// Most points of one continued run on our range and on the paper's.
+    cont_max_points: usize,
+    cont_max_points_paper: usize,
 }
 
 const QUICK: Resolution = Resolution {
@@ -77,6 +89,11 @@ const QUICK: Resolution = Resolution {
     rel_tol: 1e-5,
     tol: 1e-3,
     custom_omega: false,
+    seeds_own: 2,
+    seeds_paper: 2,
+    cont_rel_tol: 1e-5,
+    cont_max_points: 6,
+    cont_max_points_paper: 6,
 };
 
 const DEFAULT: Resolution = Resolution {
@@ -93,6 +110,11 @@ const DEFAULT: Resolution = Resolution {
     rel_tol: 1e-6,
     tol: 1e-3,
     custom_omega: false,
+    seeds_own: 24,
+    seeds_paper: 18,
+    cont_rel_tol: 1e-8,
+    cont_max_points: 2000,
+    cont_max_points_paper: 300,
 };
 
 const FULL: Resolution = Resolution {
@@ -109,6 +131,11 @@ const FULL: Resolution = Resolution {
     rel_tol: 1e-8,
     tol: 1e-4,
     custom_omega: false,
+    seeds_own: 48,
+    seeds_paper: 36,
+    cont_rel_tol: 1e-8,
+    cont_max_points: 5000,
+    cont_max_points_paper: 1000,
 };
 
 /// Our model's ω range (rad/s): past the axial resonance (≈ 9930 rad/s).
@@ -269,6 +296,19 @@ impl Range {
             Range::Paper => res.paper_points,
         }
     }
+    fn seeds(&self, res: &Resolution) -> usize {
+        match self {
+            Range::Own => res.seeds_own,
+            Range::Paper => res.seeds_paper,
+        }
+    }
+    /// Solver tolerance and most points per run of the continuation on this range.
+    fn continuation(&self, res: &Resolution) -> (f64, usize) {
+        match self {
+            Range::Own => (res.cont_rel_tol, res.cont_max_points),
+            Range::Paper => (res.rel_tol.max(res.cont_rel_tol), res.cont_max_points_paper),
+        }
+    }
 }
 
 /// Up and down continuation of one configuration over one ω range.
@@ -334,6 +374,10 @@ pub fn run(a: FiguresArgs) -> CliResult {
     write_file(
         &format!("{}/sweeps.csv", a.out),
         &report::sweeps_csv(&runs.sweeps),
+    )?;
+    write_file(
+        &format!("{}/branches.csv", a.out),
+        &continued::branches_csv(&runs),
     )?;
     let elapsed = started.elapsed().as_secs_f64();
     let text = report::report(&res, &studies, &runs, elapsed, &machine, &a);

@@ -2,7 +2,7 @@
 //! curves and spectrum waterfalls; the RMS curves of the ball-number study; the parameter sweeps
 //! at fixed ω; the four-panel figure of each single operating point.
 
-use super::jobs::{ParamJob, Runs};
+use super::jobs::{Continued, ParamJob, Runs};
 use super::{find, OmegaSweep, Point, Range, Study, FP};
 use crate::plot::{self, Panel, Series};
 use crate::{response_plot, run_err, CliResult};
@@ -12,6 +12,7 @@ use std::f64::consts::TAU;
 
 /// Writes every figure into the directory `out`.
 pub(super) fn write_all(out: &str, studies: &[Study], runs: &Runs) -> CliResult {
+    let find_c = |c: &super::Config, r: Range| find_continued(runs, c, r);
     runs.points
         .par_iter()
         .map(|p| {
@@ -36,8 +37,22 @@ pub(super) fn write_all(out: &str, studies: &[Study], runs: &Runs) -> CliResult 
                 .iter()
                 .map(|(_, c)| find(&runs.sweeps, c, range))
                 .collect();
-            overview_plot(&format!("{}/{}_{}.png", out, s.key, range.name()), s, &rows)?;
+            let cont: Vec<&Continued> = s.configs.iter().map(|(_, c)| find_c(c, range)).collect();
+            overview_plot(
+                &format!("{}/{}_{}.png", out, s.key, range.name()),
+                s,
+                &rows,
+                &cont,
+            )?;
         }
+    }
+    for range in [Range::Paper, Range::Own] {
+        continuation_plot(
+            &format!("{}/continuation_{}.png", out, range.name()),
+            &studies[0],
+            runs,
+            range,
+        )?;
     }
     let balls_rows = |range: Range| -> Vec<(&str, &OmegaSweep)> {
         studies[2]
@@ -66,6 +81,115 @@ pub(super) fn write_all(out: &str, studies: &[Study], runs: &Runs) -> CliResult 
         1.0 / FP,
     )?;
     Ok(())
+}
+
+/// The continued period-1 branches of a configuration as RMS curves of coordinate `coord`
+/// (display units: µm, rotations times d_m/2): stable stretches bold black, unstable ones dashed
+/// grey, each in the legend once; with `marks`, the bifurcations where the orbit gains or loses
+/// stability (the located ones) as markers by type. `name` starts the legend labels.
+fn branch_series(
+    c: &Continued,
+    x: &dyn Fn(f64) -> f64,
+    coord: usize,
+    name: &str,
+    marks: bool,
+) -> Vec<Series> {
+    let scale = 1e6
+        * if coord >= 3 {
+            0.5 * Params::default().d_m
+        } else {
+            1.0
+        };
+    let mut out: Vec<Series> = Vec::new();
+    let mut labelled = [false; 2];
+    for b in &c.found.branches {
+        for (stable, start, end) in b.stability_runs() {
+            let label = if labelled[stable as usize] {
+                String::new()
+            } else if stable {
+                format!("{name}continued, stable")
+            } else {
+                format!("{name}continued, unstable")
+            };
+            labelled[stable as usize] = true;
+            out.push(Series {
+                label,
+                points: b.points[start..=end]
+                    .iter()
+                    .map(|p| (x(p.param), scale * p.orbit.rms[coord]))
+                    .collect(),
+                style: if stable {
+                    plot::Style::Bold
+                } else {
+                    plot::Style::Dashed
+                },
+                color: if stable {
+                    plot::BLACK_INDEX
+                } else {
+                    plot::GREY
+                },
+            });
+        }
+    }
+    if marks {
+        use ballscrew::analysis::continuation::BifurcationKind as K;
+        for (kind, label, color) in [
+            (K::Fold, "fold", plot::RED),
+            (K::PeriodDoubling, "period doubling", 2),
+            (K::NeimarkSacker, "Neimark–Sacker", 4),
+            (K::BranchPoint, "branch point", 5),
+        ] {
+            let points: Vec<(f64, f64)> = c
+                .found
+                .branches
+                .iter()
+                .flat_map(|b| &b.bifurcations)
+                .filter(|f| f.kind == kind && f.located)
+                .map(|f| (x(f.param), scale * f.orbit.rms[coord]))
+                .collect();
+            if !points.is_empty() {
+                out.push(Series::markers(label, points, color));
+            }
+        }
+    }
+    out
+}
+
+fn find_continued<'a>(runs: &'a Runs, c: &super::Config, range: Range) -> &'a Continued {
+    runs.continued
+        .iter()
+        .find(|k| k.config == *c && k.range == range)
+        .expect("every configuration was continued on both ranges")
+}
+
+/// The amplitude study's RMS z against ω: brute-force up and down sweeps as dots, the continued
+/// period-1 branches over them, and the bifurcations where the orbit gains or loses stability.
+fn continuation_plot(path: &str, s: &Study, runs: &Runs, range: Range) -> CliResult {
+    let mut panels: Vec<Panel> = Vec::new();
+    for (label, c) in &s.configs {
+        let sw = find(&runs.sweeps, c, range);
+        let x = |w: f64| w;
+        let mut series = vec![
+            Series::dots(
+                "brute force up",
+                sw.up.iter().map(|p| (p.value, 1e6 * p.rms[2])).collect(),
+                0,
+            ),
+            Series::dots(
+                "brute force down",
+                sw.down.iter().map(|p| (p.value, 1e6 * p.rms[2])).collect(),
+                1,
+            ),
+        ];
+        series.extend(branch_series(find_continued(runs, c, range), &x, 2, "", true));
+        panels.push((
+            format!("F0 = {label}: RMS z, brute force and continuation"),
+            "ω (rad/s)".into(),
+            "RMS z (µm)".into(),
+            series,
+        ));
+    }
+    plot::grid(path, 2, (640, 440), &panels).map_err(|e| run_err(format!("plotting {path}: {e}")))
 }
 
 fn class_series(points: &[Point], x: impl Fn(f64) -> f64, scale: f64) -> Vec<Series> {
@@ -122,9 +246,9 @@ fn waterfall(points: &[Point], x_of: impl Fn(f64) -> f64) -> (Vec<Series>, Strin
 
 /// Rows: the study's configurations; columns: bifurcation diagram of z (up, down, points
 /// coloured by motion type), RMS curves up and down, z spectrum waterfall (up).
-fn overview_plot(path: &str, s: &Study, rows: &[&OmegaSweep]) -> CliResult {
+fn overview_plot(path: &str, s: &Study, rows: &[&OmegaSweep], cont: &[&Continued]) -> CliResult {
     let mut panels: Vec<Panel> = Vec::new();
-    for (sw, (label, _)) in rows.iter().zip(&s.configs) {
+    for ((sw, (label, _)), c) in rows.iter().zip(&s.configs).zip(cont) {
         let w_a = TAU * sw.f_axial;
         let (x, xl): (Box<dyn Fn(f64) -> f64>, String) = match sw.range {
             Range::Own => (
@@ -160,6 +284,7 @@ fn overview_plot(path: &str, s: &Study, rows: &[&OmegaSweep]) -> CliResult {
                 color: c + 2,
             });
         }
+        rms_series.extend(branch_series(c, &x, 2, "z ", false));
         panels.push((
             format!("{label}: RMS (eq. 25)"),
             xl.clone(),

@@ -140,6 +140,11 @@ fn jumps(sw: &OmegaSweep, x: &dyn Fn(f64) -> String) -> (String, usize, String) 
     let flags = verdict::hysteresis(&rms_all(&sw.up), &rms_all(&sw.down));
     let n = flags.iter().filter(|f| **f).count();
     let band = interval_text(&sw.up, &flags, x);
+    (band, n, largest_steps(sw, x))
+}
+
+/// The largest RMS-magnitude step between neighbouring points of each sweep direction.
+pub(super) fn largest_steps(sw: &OmegaSweep, x: &dyn Fn(f64) -> String) -> String {
     let mut steps = Vec::new();
     for (dir, pts) in [("up", &sw.up), ("down", &sw.down)] {
         let pairs: Vec<(f64, f64)> = pts.iter().map(|p| (p.value, p.rms_all)).collect();
@@ -151,7 +156,7 @@ fn jumps(sw: &OmegaSweep, x: &dyn Fn(f64) -> String) -> (String, usize, String) 
             x(best.to)
         ));
     }
-    (band, n, steps.join("; "))
+    steps.join("; ")
 }
 
 /// RMS peak of coordinate `coord` in a sweep: (ω, RMS).
@@ -599,6 +604,7 @@ pub(super) fn report(
             }
         }
         let _ = writeln!(r);
+        r.push_str(&super::continued::section(res, studies, runs));
     }
     // 5. Chaos.
     {
