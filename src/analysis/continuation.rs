@@ -1,22 +1,24 @@
 //! Pseudo-arclength continuation of periodic orbits in one real parameter, with their Floquet
-//! multipliers, and the detection and location of folds, period doublings and Neimark–Sacker
-//! points along the branch.
+//! multipliers, and the detection and location of folds, branch points, period doublings and
+//! Neimark–Sacker points along the branch.
 //!
 //! Unknowns z = (y0, p): the state at forcing phase 0 and the parameter, in scaled coordinates
 //! ŷ_i = w_i·y_i / L_y (w the system's weights, L_y the largest weighted amplitude seen so far)
-//! and p̂ = p / L_p (L_p = |to − from|, or the width of `bounds` when set). Predictor: a step h along the unit tangent; corrector:
-//! Newton on [φ(y, p) − y = 0, t·(ẑ − ẑ_pred) = 0], with ∂φ/∂y the monodromy matrix from the
-//! variational equations and ∂φ/∂p by central differences (those two integrations run in
-//! parallel with the variational one). The step grows after easy corrections and is halved
-//! after failed ones.
+//! and p̂ = p / L_p (L_p = |to − from|, or the width of `bounds` when set). Predictor: a step
+//! h along the unit tangent; corrector: Newton on [φ(y, p) − y = 0, t·(ẑ − ẑ_pred) = 0], with
+//! ∂φ/∂y the monodromy matrix from the variational equations and ∂φ/∂p by central differences
+//! (those two integrations run in parallel with the variational one). The step grows after
+//! easy corrections and is halved after failed ones.
 //!
 //! Test functions between consecutive points: fold, the sign of dp/ds (a real multiplier
 //! through +1 where the branch turns back); branch point, the sign of det(Φ − I) changing while
 //! dp/ds keeps its sign (a real multiplier through +1 where the branch goes on: a pitchfork in a
-//! system with a symmetry, a transcritical point otherwise); period doubling, the sign of det(Φ + I) (a real multiplier through −1);
-//! Neimark–Sacker, a change in the number of non-real multipliers outside the unit circle,
-//! located on the product of |μ| − 1 over the complex pairs. Each is located by the Illinois
-//! variant of regula falsi on the arclength from the previous point.
+//! system with a symmetry, a transcritical point otherwise); period doubling, the sign of
+//! det(Φ + I) (a real multiplier through −1); Neimark–Sacker, a change in the number of
+//! non-real multipliers outside the unit circle, located on the product of |μ| − 1 over the
+//! complex pairs. Each is located by the Illinois variant of regula falsi on the arclength from
+//! the previous point (all of them, or with [`Locate::StabilityChanges`] only those where the
+//! orbit gains or loses stability).
 
 use super::orbit::{self, ForcedSystem, MapResult, Orbit, OrbitError, ShootOptions, Work};
 use crate::solver::SolverError;
