@@ -415,6 +415,8 @@ fn figures_quick_writes_the_figures_and_a_report_with_the_models_frequencies() {
     // each in the report.
     let branches = std::fs::read_to_string(format!("{dir}/branches.csv")).unwrap();
     assert!(branches.starts_with("config,range,run,exc_omega,stable,max_abs_multiplier,rms_x,"));
+    let bif = std::fs::read_to_string(format!("{dir}/bifurcations.csv")).unwrap();
+    assert!(bif.starts_with("config,range,run,type,exc_omega,located,max_abs_multiplier\n"));
     let text = std::fs::read_to_string(&report).unwrap();
     let section = text
         .split("### The period-1 branches by continuation")

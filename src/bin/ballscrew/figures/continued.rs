@@ -1,5 +1,6 @@
-//! The continued period-1 branches in the written results: `branches.csv` beside the figures
-//! and the report's section that sets them next to the brute-force sweeps (stable ω intervals,
+//! The continued period-1 branches in the written results: `branches.csv` (every continued
+//! point) and `bifurcations.csv` (every bifurcation on the way) beside the figures, and the
+//! report's section that sets them next to the brute-force sweeps (stable ω intervals,
 //! the points where the orbit gains or loses stability, and how the two methods' RMS agree).
 
 use super::jobs::{Continued, Runs};
@@ -31,6 +32,30 @@ pub(super) fn branches_csv(runs: &Runs) -> String {
                     let _ = write!(s, ",{r:.6e}");
                 }
                 s.push('\n');
+            }
+        }
+    }
+    s
+}
+
+/// Every bifurcation detected on the continued branches: configuration, range, run, type, ω,
+/// whether it was located to 1e-6 (only those where the stability changes are), the orbit's
+/// largest |μ| there.
+pub(super) fn bifurcations_csv(runs: &Runs) -> String {
+    let mut s = String::from("config,range,run,type,exc_omega,located,max_abs_multiplier\n");
+    for c in &runs.continued {
+        for (k, b) in c.found.branches.iter().enumerate() {
+            for f in &b.bifurcations {
+                let _ = writeln!(
+                    s,
+                    "\"{}\",{},{k},{},{},{},{:.6e}",
+                    c.config.label(),
+                    c.range.name(),
+                    f.kind.name(),
+                    f.param,
+                    f.located as u8,
+                    f.orbit.max_abs_multiplier
+                );
             }
         }
     }
@@ -142,9 +167,6 @@ fn ranges_text(iv: &[(f64, f64)]) -> String {
         .join(", ")
 }
 
-/// Most bifurcations listed per table row.
-const MAX_LISTED: usize = 10;
-
 fn bifurcations_text(v: &[&Bifurcation<N_STATE>]) -> String {
     if v.is_empty() {
         return "none".into();
@@ -155,16 +177,10 @@ fn bifurcations_text(v: &[&Bifurcation<N_STATE>]) -> String {
         "neimark_sacker" => "NS",
         _ => "BP",
     };
-    let mut s = v
-        .iter()
-        .take(MAX_LISTED)
+    v.iter()
         .map(|f| format!("{} {:.2}", short(f.kind.name()), f.param))
         .collect::<Vec<_>>()
-        .join(", ");
-    if v.len() > MAX_LISTED {
-        let _ = write!(s, " and {} more (`branches.csv`)", v.len() - MAX_LISTED);
-    }
-    s
+        .join(", ")
 }
 
 /// The report's section on the continued branches.
@@ -188,7 +204,7 @@ pub(super) fn section(res: &Resolution, studies: &[Study], runs: &Runs) -> Strin
          (there the motion is impacting, each map costs many small steps and the branches wind), Newton \
          tolerance 100·rel_tol. The bifurcations where the orbit gains or loses stability are located to 1e-6 in ω \
          (F fold, PD period doubling, NS Neimark–Sacker, BP branch point); the others on the way are only \
-         bracketed (all of them are in `branches.csv` with the curves). All these searches took {:.0} s of \
+         bracketed (all of them are in `bifurcations.csv`, the curves in `branches.csv`). All these searches took {:.0} s of \
          wall time, two at a time ({:.1} M right-hand sides). Figures: `continuation_own.png`, \
          `continuation_paper.png` (amplitude study) and the RMS panels of every overview figure (black: stable, \
          dashed grey: unstable).\n\n\

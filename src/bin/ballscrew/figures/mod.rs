@@ -379,6 +379,10 @@ pub fn run(a: FiguresArgs) -> CliResult {
         &format!("{}/branches.csv", a.out),
         &continued::branches_csv(&runs),
     )?;
+    write_file(
+        &format!("{}/bifurcations.csv", a.out),
+        &continued::bifurcations_csv(&runs),
+    )?;
     let elapsed = started.elapsed().as_secs_f64();
     let text = report::report(&res, &studies, &runs, elapsed, &machine, &a);
     write_file(&a.report, &text)?;
