@@ -2,7 +2,7 @@
 //!
 //! One branch followed from one end of a range can wind for ever through a band where the
 //! period-n orbit is unstable (at F0 = 6000 N the period-1 branch of the ball screw passes
-//! about 775 bifurcations between 9000 and 1200 rad/s, at the cost of a brute-force sweep).
+//! 775 bifurcations between 9000 and 1217 rad/s, at the cost of a brute-force sweep).
 //! What a user of a frequency response wants there is the periodic motion that can be seen:
 //! the stable branches, where each one begins and ends, and the jumps between them. So:
 //!
@@ -60,7 +60,8 @@ pub struct Branches<const N: usize> {
     /// Each seed's parameter and outcome, in parameter order, two per value: from the shooting
     /// transient, then from the long transient.
     pub seeds: Vec<(f64, SeedOutcome)>,
-    /// The continued runs, two per started seed (towards `from`, then towards `to`).
+    /// The continued runs, two per started seed (towards `from`, then towards `to`; one for a
+    /// seed at an end of the range).
     pub branches: Vec<Branch<N>>,
     /// Integrator work, seeds included.
     pub work: Work,

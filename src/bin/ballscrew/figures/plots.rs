@@ -181,7 +181,13 @@ fn continuation_plot(path: &str, s: &Study, runs: &Runs, range: Range) -> CliRes
                 1,
             ),
         ];
-        series.extend(branch_series(find_continued(runs, c, range), &x, 2, "", true));
+        series.extend(branch_series(
+            find_continued(runs, c, range),
+            &x,
+            2,
+            "",
+            true,
+        ));
         panels.push((
             format!("F0 = {label}: RMS z, brute force and continuation"),
             "ω (rad/s)".into(),
