@@ -719,6 +719,47 @@ fn seeded_ballscrew_search_locates_the_resonance_jumps() {
             "{kind} at {w}: {located:?}"
         );
     }
+    // The same search as an RMS curve: `frf --method continuation --seeds`. Between the fold
+    // (10949.83) and the lower Neimark–Sacker point (11295.46) the stable non-resonant orbit
+    // (RMS z ≈ 20–30 µm) and the stable resonant one (≈ 115 µm) coexist: both are in the curve.
+    let frf = dir.join("frf.csv");
+    let out = run(&[
+        "frf",
+        "--method",
+        "continuation",
+        "--set",
+        "exc_F0=6000",
+        "--from",
+        "9000",
+        "--to",
+        "12000",
+        "--seeds",
+        "4",
+        "--out",
+        frf.to_str().unwrap(),
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&frf).unwrap();
+    assert!(text.starts_with("direction,exc_omega,rms_x,rms_y,rms_z,rms_phi_x,rms_phi_y\n"));
+    let near: Vec<f64> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect::<Vec<_>>())
+        .filter(|f| f[0] == "stable")
+        .filter(|f| (11050.0..11250.0).contains(&f[1].parse::<f64>().unwrap()))
+        .map(|f| 1e6 * f[4].parse::<f64>().unwrap())
+        .collect();
+    assert!(
+        near.iter().any(|&z| z < 40.0) && near.iter().any(|&z| z > 100.0),
+        "{near:?}"
+    );
+    let out = run(&["frf", "--from", "9000", "--to", "12000", "--seeds", "4"]);
+    assert_eq!(out.status.code(), Some(2));
     std::fs::remove_dir_all(&dir).ok();
 }
 

@@ -224,6 +224,12 @@ struct FrfArgs {
     /// by `continue`, stable and unstable (docs/analysis.md).
     #[arg(long, default_value = "brute")]
     method: String,
+    /// With --method continuation: the stable branches over the whole range by multi-start
+    /// continuation from this many seeds (`continue --seeds N --locate stability`), instead of
+    /// the one branch from --from; the runs follow each other in the CSV, each in arclength
+    /// order.
+    #[arg(long, value_name = "N")]
+    seeds: Option<usize>,
 }
 
 #[derive(Args)]
@@ -798,9 +804,14 @@ fn frf(a: FrfArgs) -> CliResult {
     match a.method.as_str() {
         "brute" => {}
         "continuation" => {
-            return orbit_cli::frf_continuation(&a.model, a.from, a.to, &a.coord, &a.out, &a.plot)
+            return orbit_cli::frf_continuation(
+                &a.model, a.from, a.to, &a.coord, &a.out, &a.plot, a.seeds,
+            )
         }
         m => return param(format!("--method `{m}` must be brute or continuation")),
+    }
+    if a.seeds.is_some() {
+        return param("--seeds needs --method continuation");
     }
     let sweep_args = SweepArgs {
         param: "exc_omega".into(),

@@ -767,7 +767,8 @@ where
 
 /// `frf --method continuation`: the RMS curve (paper eq. 25) of the period-1 branch continued in
 /// ω from `from` to `to`, CSV `direction,exc_omega,rms_x,…,rms_phi_y` with direction `stable` or
-/// `unstable` per branch point, in arclength order.
+/// `unstable` per branch point, in arclength order. With `seeds`, the stable branches over the
+/// range by multi-start continuation (`continue --seeds N --locate stability`), run after run.
 pub fn frf_continuation(
     model: &ModelArgs,
     from: f64,
@@ -775,6 +776,7 @@ pub fn frf_continuation(
     coord: &str,
     out: &Option<String>,
     plot: &Option<String>,
+    seeds: Option<usize>,
 ) -> CliResult {
     let mut base = params_from(model)?;
     if !(from > 0.0 && to > 0.0 && from.is_finite() && to.is_finite()) || from == to {
@@ -802,17 +804,42 @@ pub fn frf_continuation(
         bar.inc(1);
         bar.set_message(format!("exc_omega = {p:.1}"));
     };
-    let b = continuation::continue_branch::<_, N_STATE, BALLSCREW_AUG>(
-        &fam,
-        &sys0.equilibrium(),
-        &opts,
-        &tick,
-    )
-    .map_err(run_err)?;
+    let runs: Vec<Branch<N_STATE>> = match seeds {
+        None => vec![continuation::continue_branch::<_, N_STATE, BALLSCREW_AUG>(
+            &fam,
+            &sys0.equilibrium(),
+            &opts,
+            &tick,
+        )
+        .map_err(run_err)?],
+        Some(n) => {
+            branches::stable_branches::<_, N_STATE, BALLSCREW_AUG>(
+                &fam,
+                &|s: &orbit::BallScrew| s.equilibrium(),
+                &branches::SeedOptions {
+                    seeds: n,
+                    unstable_span: DEFAULT_UNSTABLE_SPAN,
+                    transient_time: seed_transient(sys0.model()),
+                },
+                &ContOptions {
+                    locate: continuation::Locate::StabilityChanges,
+                    ..opts
+                },
+                &tick,
+            )
+            .map_err(|e| match e {
+                continuation::ContError::Orbit(o) => super::CliError::Param(o.to_string()),
+                e => run_err(e),
+            })?
+            .branches
+        }
+    };
     bar.finish_and_clear();
-    eprintln!("{} points; stopped: {}", b.points.len(), b.stop);
+    for b in &runs {
+        eprintln!("{} points; stopped: {}", b.points.len(), b.stop);
+    }
     let mut csv = String::from("direction,exc_omega,rms_x,rms_y,rms_z,rms_phi_x,rms_phi_y\n");
-    for p in &b.points {
+    for p in runs.iter().flat_map(|b| &b.points) {
         let r = &p.orbit.rms;
         let _ = writeln!(
             csv,
@@ -833,7 +860,15 @@ pub fn frf_continuation(
     }
     if let Some(path) = plot {
         plot_result(
-            plot_branches(path, "exc_omega", coord, ci, true, &[&b], None),
+            plot_branches(
+                path,
+                "exc_omega",
+                coord,
+                ci,
+                true,
+                &runs.iter().collect::<Vec<_>>(),
+                None,
+            ),
             path,
         )?;
     }
