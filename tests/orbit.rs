@@ -350,8 +350,9 @@ fn brute_force_jump(
     0.5 * (lo + hi)
 }
 
-#[test]
-fn duffing_folds_located_to_1e_4_against_brute_force() {
+/// The hardening Duffing oscillator x'' + 0.1·x' + x + x³ = 0.3·cos(ω t) with ω continued over
+/// [0.5, 3.5]: one branch through two folds (the resonance bends to higher ω).
+fn hardening_duffing_sweep() -> (Duffing, DuffingFamily, ContOptions) {
     let base = Duffing {
         c: 0.1,
         k: 1.0,
@@ -359,12 +360,17 @@ fn duffing_folds_located_to_1e_4_against_brute_force() {
         f: 0.3,
         omega: 0.5,
     };
-    let fam = DuffingFamily(base, Knob::Omega);
     let opts = ContOptions {
         from: 0.5,
         to: 3.5,
         ..ContOptions::default()
     };
+    (base, DuffingFamily(base, Knob::Omega), opts)
+}
+
+#[test]
+fn duffing_folds_located_to_1e_4_against_brute_force() {
+    let (base, fam, opts) = hardening_duffing_sweep();
     let branch =
         continuation::continue_branch::<_, 2, 6>(&fam, &[0.0, 0.0], &opts, &|_| {}).unwrap();
     let folds: Vec<_> = branch
@@ -868,19 +874,7 @@ fn pitchfork_is_a_branch_point_located_at_its_exact_parameter() {
 #[test]
 fn seeded_search_finds_both_stable_duffing_branches_and_their_folds() {
     use ballscrew::analysis::branches::{self, SeedOptions, SeedOutcome};
-    let base = Duffing {
-        c: 0.1,
-        k: 1.0,
-        beta: 1.0,
-        f: 0.3,
-        omega: 0.5,
-    };
-    let fam = DuffingFamily(base, Knob::Omega);
-    let opts = ContOptions {
-        from: 0.5,
-        to: 3.5,
-        ..ContOptions::default()
-    };
+    let (_, fam, opts) = hardening_duffing_sweep();
     // The reference: one branch through both folds.
     let one = continuation::continue_branch::<_, 2, 6>(&fam, &[0.0, 0.0], &opts, &|_| {}).unwrap();
     let folds_ref: Vec<f64> = one

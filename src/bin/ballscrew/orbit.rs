@@ -18,12 +18,45 @@ use std::fmt::Write as _;
 /// `--stop-unstable` with `--seeds` when not given: the unstable arclength after which a run
 /// from a seed ends (the unstable stretch of a hysteresis loop between two Neimark–Sacker points
 /// of the F0 = 6000 N resonance is about 0.25 long).
-pub const DEFAULT_UNSTABLE_SPAN: f64 = 0.3;
+const DEFAULT_UNSTABLE_SPAN: f64 = 0.3;
 
 /// The default seed transient: 2.5 times the slowest linear decay time 2m/c_r, so a start
 /// error decays by e^(−2.5) at least.
-pub fn seed_transient(model: &Model) -> f64 {
+fn seed_transient(model: &Model) -> f64 {
     2.5 * 2.0 * model.params().m / model.derived().c_r
+}
+
+/// The multi-start search of `--seeds` on the ball screw (`continue`, `frf`, `figures`): each
+/// seed shot from its equilibrium, runs ending after [`DEFAULT_UNSTABLE_SPAN`] of unstable
+/// branch unless `opts` says otherwise, seed transient `transient` seconds (default
+/// [`seed_transient`] of the model at `opts.from`).
+pub fn seeded_search(
+    fam: &BallScrewFamily,
+    seeds: usize,
+    transient: Option<f64>,
+    opts: &ContOptions,
+    progress: &(dyn Fn(f64) + Sync),
+) -> Result<branches::Branches<N_STATE>, continuation::ContError> {
+    let sys0 = fam.at(opts.from).map_err(continuation::ContError::Family)?;
+    branches::stable_branches::<_, N_STATE, BALLSCREW_AUG>(
+        fam,
+        &|s: &BallScrew| s.equilibrium(),
+        &branches::SeedOptions {
+            seeds,
+            unstable_span: DEFAULT_UNSTABLE_SPAN,
+            transient_time: transient.unwrap_or_else(|| seed_transient(sys0.model())),
+        },
+        opts,
+        progress,
+    )
+}
+
+/// A failed search as the command's error: bad settings are argument errors (exit 2).
+fn search_error(e: continuation::ContError) -> super::CliError {
+    match e {
+        continuation::ContError::Orbit(o) => super::CliError::Param(o.to_string()),
+        e => run_err(e),
+    }
 }
 
 #[derive(Args, Clone)]
@@ -376,23 +409,8 @@ pub fn run_continue(a: ContinueArgs) -> CliResult {
                     "--seeds starts from each seed's equilibrium: no --start or --switch",
                 );
             }
-            let found = branches::stable_branches::<_, N_STATE, BALLSCREW_AUG>(
-                &fam,
-                &|s: &orbit::BallScrew| s.equilibrium(),
-                &branches::SeedOptions {
-                    seeds: n,
-                    unstable_span: DEFAULT_UNSTABLE_SPAN,
-                    transient_time: a
-                        .seed_transient
-                        .unwrap_or_else(|| seed_transient(sys0.model())),
-                },
-                &opts,
-                &tick,
-            )
-            .map_err(|e| match e {
-                continuation::ContError::Orbit(o) => super::CliError::Param(o.to_string()),
-                e => run_err(e),
-            })?;
+            let found =
+                seeded_search(&fam, n, a.seed_transient, &opts, &tick).map_err(search_error)?;
             let started = found
                 .seeds
                 .iter()
@@ -813,25 +831,13 @@ pub fn frf_continuation(
         )
         .map_err(run_err)?],
         Some(n) => {
-            branches::stable_branches::<_, N_STATE, BALLSCREW_AUG>(
-                &fam,
-                &|s: &orbit::BallScrew| s.equilibrium(),
-                &branches::SeedOptions {
-                    seeds: n,
-                    unstable_span: DEFAULT_UNSTABLE_SPAN,
-                    transient_time: seed_transient(sys0.model()),
-                },
-                &ContOptions {
-                    locate: continuation::Locate::StabilityChanges,
-                    ..opts
-                },
-                &tick,
-            )
-            .map_err(|e| match e {
-                continuation::ContError::Orbit(o) => super::CliError::Param(o.to_string()),
-                e => run_err(e),
-            })?
-            .branches
+            let opts = ContOptions {
+                locate: continuation::Locate::StabilityChanges,
+                ..opts
+            };
+            seeded_search(&fam, n, None, &opts, &tick)
+                .map_err(search_error)?
+                .branches
         }
     };
     bar.finish_and_clear();

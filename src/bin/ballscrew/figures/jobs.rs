@@ -5,10 +5,10 @@
 use super::run_err;
 use super::CliResult;
 use super::{axial_frequency, progress, Config, OmegaSweep, Point, Range, Resolution, Study, FP};
-use ballscrew::analysis::branches::{self, Branches, SeedOptions};
+use ballscrew::analysis::branches::Branches;
 use ballscrew::analysis::classify::{self, Metric};
 use ballscrew::analysis::continuation::{BallScrewFamily, ContOptions, Locate};
-use ballscrew::analysis::orbit::{BallScrew, ShootOptions, BALLSCREW_AUG};
+use ballscrew::analysis::orbit::ShootOptions;
 use ballscrew::analysis::poincare::{self, RunSpec, Trajectory};
 use ballscrew::analysis::rms::rms;
 use ballscrew::analysis::spectrum::{amplitude_spectrum, Window};
@@ -160,7 +160,6 @@ fn continued(c: &Config, range: Range, res: &Resolution) -> Result<Continued, St
         exc_omega: lo,
         ..c.params(res)
     };
-    let model = Model::new(base.clone()).map_err(|e| e.to_string())?;
     let fam = BallScrewFamily::new(base, "exc_omega")?;
     let opts = ContOptions {
         from: lo,
@@ -173,25 +172,14 @@ fn continued(c: &Config, range: Range, res: &Resolution) -> Result<Continued, St
         },
         ..ContOptions::default()
     };
-    let seed = SeedOptions {
-        seeds: range.seeds(res),
-        unstable_span: crate::orbit_cli::DEFAULT_UNSTABLE_SPAN,
-        transient_time: crate::orbit_cli::seed_transient(&model),
-    };
-    let found = branches::stable_branches::<_, N_STATE, BALLSCREW_AUG>(
-        &fam,
-        &|s: &BallScrew| s.equilibrium(),
-        &seed,
-        &opts,
-        &|_| {},
-    )
-    .map_err(|e| {
-        format!(
-            "continuation of {} on the {} range: {e}",
-            c.label(),
-            range.name()
-        )
-    })?;
+    let found = crate::orbit_cli::seeded_search(&fam, range.seeds(res), None, &opts, &|_| {})
+        .map_err(|e| {
+            format!(
+                "continuation of {} on the {} range: {e}",
+                c.label(),
+                range.name()
+            )
+        })?;
     Ok(Continued {
         config: *c,
         range,
