@@ -11,7 +11,6 @@ use ballscrew::model::{Model, Params};
 use ballscrew::simulation::Simulation;
 use nalgebra::{Complex, Matrix5, Vector5};
 use std::f64::consts::TAU;
-use std::process::Command;
 
 fn model(f0: f64, omega: f64) -> Model {
     Model::new(Params {
@@ -158,19 +157,11 @@ fn lyapunov_positive_for_lorenz_negative_for_damped_periodic_screw() {
     );
 }
 
-fn ballscrew(args: &[&str], threads: Option<&str>) -> std::process::Output {
-    let mut c = Command::new(env!("CARGO_BIN_EXE_ballscrew"));
-    c.args(args);
-    if let Some(t) = threads {
-        c.env("RAYON_NUM_THREADS", t);
-    }
-    c.output().unwrap()
-}
+mod command;
+use command::ballscrew;
 
 fn tmp(name: &str) -> String {
-    let dir = std::env::temp_dir().join(format!("ballscrew-analysis-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name).to_string_lossy().into_owned()
+    command::tmp("analysis", name)
 }
 
 const SWEEP: [&str; 16] = [

@@ -7,21 +7,12 @@ use ballscrew::analysis::poincare::RunSpec;
 use ballscrew::analysis::sweep::{linspace, shard_range};
 use ballscrew::model::{Model, Params};
 use nalgebra::{Complex, Matrix5, Vector5};
-use std::process::Command;
 
-fn ballscrew(args: &[&str], threads: Option<&str>) -> std::process::Output {
-    let mut c = Command::new(env!("CARGO_BIN_EXE_ballscrew"));
-    c.args(args);
-    if let Some(t) = threads {
-        c.env("RAYON_NUM_THREADS", t);
-    }
-    c.output().unwrap()
-}
+mod command;
+use command::ballscrew;
 
 fn tmp(name: &str) -> String {
-    let dir = std::env::temp_dir().join(format!("ballscrew-map-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name).to_string_lossy().into_owned()
+    command::tmp("map", name)
 }
 
 /// A 4 × 3 map with short runs; the Lyapunov estimate is kept short but on.

@@ -594,12 +594,11 @@ fn chaotic_point_is_never_reported_stable() {
     }
 }
 
+mod command;
+
 /// Runs the `ballscrew` command.
 fn run(args: &[&str]) -> std::process::Output {
-    std::process::Command::new(env!("CARGO_BIN_EXE_ballscrew"))
-        .args(args)
-        .output()
-        .unwrap()
+    command::ballscrew(args, None)
 }
 
 #[test]
@@ -673,9 +672,7 @@ fn seeded_ballscrew_search_locates_the_resonance_jumps() {
     // F0 = 6000 N over [9000, 12000] rad/s: the non-resonant branch loses stability at a
     // Neimark–Sacker point (11737.40 rad/s) and regains it at another (11295.46) before its fold
     // (10949.83), values of the single-branch continuation (docs/analysis.md).
-    let dir = std::env::temp_dir().join(format!("ballscrew-seeds-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let json = dir.join("b.json");
+    let json = command::tmp("orbit", "b.json");
     let out = run(&[
         "continue",
         "--set",
@@ -689,9 +686,9 @@ fn seeded_ballscrew_search_locates_the_resonance_jumps() {
         "--locate",
         "stability",
         "--bifurcations",
-        json.to_str().unwrap(),
+        &json,
         "--out",
-        dir.join("b.csv").to_str().unwrap(),
+        &command::tmp("orbit", "b.csv"),
     ]);
     assert_eq!(
         out.status.code(),
@@ -728,7 +725,7 @@ fn seeded_ballscrew_search_locates_the_resonance_jumps() {
     // The same search as an RMS curve: `frf --method continuation --seeds`. Between the fold
     // (10949.83) and the lower Neimark–Sacker point (11295.46) the stable non-resonant orbit
     // (RMS z ≈ 20–30 µm) and the stable resonant one (≈ 115 µm) coexist: both are in the curve.
-    let frf = dir.join("frf.csv");
+    let frf = command::tmp("orbit", "frf.csv");
     let out = run(&[
         "frf",
         "--method",
@@ -742,7 +739,7 @@ fn seeded_ballscrew_search_locates_the_resonance_jumps() {
         "--seeds",
         "4",
         "--out",
-        frf.to_str().unwrap(),
+        &frf,
     ]);
     assert_eq!(
         out.status.code(),
@@ -766,7 +763,6 @@ fn seeded_ballscrew_search_locates_the_resonance_jumps() {
     );
     let out = run(&["frf", "--from", "9000", "--to", "12000", "--seeds", "4"]);
     assert_eq!(out.status.code(), Some(2));
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 /// x'' + c·x' + x = F·cos(ω t) beside u' = (p − 1)·u − u³: the orbit with u = 0 exists for
