@@ -722,6 +722,17 @@ fn seeded_ballscrew_search_locates_the_resonance_jumps() {
             "{kind} at {w}: {located:?}"
         );
     }
+    // Two near-mirror resonant orbits coexist there (lateral states of opposite sign, z
+    // amplitudes 0.3 % apart), each with a period-doubling window 41 and 46 rad/s wide on a
+    // straight stretch that one step of ~100 rad/s can jump over: the window check finds both
+    // (without it the search reported at most one). Each is reported once.
+    for w in [11435.17, 11476.32, 11449.14, 11495.25] {
+        let n = located
+            .iter()
+            .filter(|(k, p)| k == "period_doubling" && (p - w).abs() < 0.5)
+            .count();
+        assert_eq!(n, 1, "period doubling at {w}: {located:?}");
+    }
     // The same search as an RMS curve: `frf --method continuation --seeds`. Between the fold
     // (10949.83) and the lower Neimark–Sacker point (11295.46) the stable non-resonant orbit
     // (RMS z ≈ 20–30 µm) and the stable resonant one (≈ 115 µm) coexist: both are in the curve.
@@ -961,4 +972,166 @@ fn seeded_search_finds_both_stable_duffing_branches_and_their_folds() {
         &|_| {},
     );
     assert!(bad.is_err());
+}
+
+/// A forced linear oscillator whose damping dips below zero in a narrow window of p:
+/// c(p) = C0 − A·exp(−((p − P0)/W)²). Its multipliers are exp(λT), |μ| = exp(−c·T/2), so the
+/// orbit loses stability exactly where c(p) = 0 (a complex pair through the unit circle), at
+/// p = P0 ± W·√ln(A/C0), and regains it; the branch itself is a straight line.
+struct DampingWindow;
+
+impl DampingWindow {
+    const C0: f64 = 0.003;
+    const A: f64 = 0.006;
+    const P0: f64 = 0.52;
+    const W: f64 = 0.01;
+    fn crossings() -> (f64, f64) {
+        let d = Self::W * (Self::A / Self::C0).ln().sqrt();
+        (Self::P0 - d, Self::P0 + d)
+    }
+}
+
+impl Family<2> for DampingWindow {
+    type System = Duffing;
+    fn at(&self, p: f64) -> Result<Duffing, String> {
+        Ok(Duffing {
+            c: Self::C0 - Self::A * (-((p - Self::P0) / Self::W).powi(2)).exp(),
+            // ω_n = √3: the pair sits at angle ±2π√3 on the circle, well away from ±1.
+            k: 3.0,
+            beta: 0.0,
+            f: 1.0,
+            omega: 1.0,
+        })
+    }
+}
+
+#[test]
+fn a_stability_window_inside_one_step_is_found_by_the_window_check() {
+    let opts = ContOptions {
+        from: 0.0,
+        to: 1.0,
+        ..ContOptions::default()
+    };
+    let run = |window_check| {
+        continuation::continue_branch::<_, 2, 6>(
+            &DampingWindow,
+            &[0.0, 0.0],
+            &ContOptions {
+                window_check,
+                ..opts
+            },
+            &|_| {},
+        )
+        .unwrap()
+    };
+    let (lo, hi) = DampingWindow::crossings();
+    // Without the check the window (0.017 wide) lies inside one step of the straight branch:
+    // both ends stable, no test function changes sign, nothing is reported.
+    let coarse = run(false);
+    let params: Vec<f64> = coarse.points.iter().map(|p| p.param).collect();
+    assert!(
+        params.windows(2).any(|w| w[0] < lo && w[1] > hi),
+        "the window is not inside one step: {params:?}"
+    );
+    assert!(coarse.bifurcations.is_empty(), "{:?}", coarse.bifurcations);
+    // With it: the middle of that step is unstable, the step is halved, and both crossings are
+    // located at their exact parameters.
+    let fine = run(true);
+    let found: Vec<(BifurcationKind, f64, bool)> = fine
+        .bifurcations
+        .iter()
+        .map(|b| (b.kind, b.param, b.located))
+        .collect();
+    assert_eq!(found.len(), 2, "{found:?}");
+    for ((kind, p, located), exact) in found.iter().zip([lo, hi]) {
+        assert_eq!(*kind, BifurcationKind::NeimarkSacker);
+        assert!(*located && (p - exact).abs() < 1e-6, "{p} vs {exact}");
+    }
+    for p in &fine.points {
+        assert_eq!(
+            p.orbit.stable,
+            !(lo..=hi).contains(&p.param),
+            "p {}",
+            p.param
+        );
+    }
+    // The check costs corrections, not a finer branch everywhere: far from the window the steps
+    // stay as long as without it.
+    assert!(
+        fine.points.len() < coarse.points.len() + 12,
+        "{} vs {} points",
+        fine.points.len(),
+        coarse.points.len()
+    );
+}
+
+#[test]
+fn the_multi_start_search_reports_each_stretch_and_bifurcation_once() {
+    use ballscrew::analysis::branches::{self, SeedOptions, SeedOutcome};
+    // Seeds at 0, 0.5 and 1: the run from 0 covers the whole branch, its window included; the
+    // seed at 0.5 lies in the step that ends inside the window (one end stable, one not) and
+    // is on the branch all the same, as is the seed at 1. One run, each crossing once.
+    let opts = ContOptions {
+        from: 0.0,
+        to: 1.0,
+        ..ContOptions::default()
+    };
+    let seeds = SeedOptions {
+        seeds: 3,
+        unstable_span: 0.3,
+        transient_time: 20.0,
+    };
+    let found = branches::stable_branches::<_, 2, 6>(
+        &DampingWindow,
+        &|_| [0.0, 0.0],
+        &seeds,
+        &opts,
+        &|_| {},
+    )
+    .unwrap();
+    let outcomes: Vec<(f64, SeedOutcome)> = found.seeds.clone();
+    assert_eq!(
+        outcomes,
+        vec![
+            (0.0, SeedOutcome::Started),
+            (0.0, SeedOutcome::Covered),
+            (0.5, SeedOutcome::Covered),
+            (0.5, SeedOutcome::Covered),
+            (1.0, SeedOutcome::Covered),
+            (1.0, SeedOutcome::Covered),
+        ]
+    );
+    assert_eq!(found.branches.len(), 1);
+    let (lo, hi) = DampingWindow::crossings();
+    let ns: Vec<f64> = found.branches[0]
+        .bifurcations
+        .iter()
+        .map(|b| b.param)
+        .collect();
+    assert!(
+        ns.len() == 2 && (ns[0] - lo).abs() < 1e-6 && (ns[1] - hi).abs() < 1e-6,
+        "{ns:?}"
+    );
+    // A run that reaches a branch computed before ends there, keeping that first point: the
+    // caller names the branch, the run records it.
+    let joined = continuation::continue_branch_until::<_, 2, 6>(
+        &DampingWindow,
+        &[0.0, 0.0],
+        &opts,
+        &|_| {},
+        &|pt| (pt.param > 0.3).then_some(7),
+    )
+    .unwrap();
+    assert_eq!(joined.joined, Some(7));
+    assert!(
+        joined.stop.starts_with("reached an earlier branch"),
+        "{}",
+        joined.stop
+    );
+    let last = joined.points.last().unwrap().param;
+    assert!(last > 0.3 && last < 0.4, "{last}");
+    assert!(joined.points[..joined.points.len() - 1]
+        .iter()
+        .all(|p| p.param <= 0.3));
+    assert_eq!(found.branches[0].joined, None);
 }

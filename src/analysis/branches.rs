@@ -17,7 +17,10 @@
 //! 2. **Branches**: from each stable seed not already on a computed branch, continuation in both
 //!    directions, each run ending at the range's end or once the branch has been unstable over
 //!    `unstable_span` of scaled arclength (the folds, period doublings and Neimark–Sacker points
-//!    where it loses stability are on the way and located).
+//!    where it loses stability are on the way and located), or once it reaches a stable stretch
+//!    of a branch computed from an earlier seed (a run enters another's curve through one of
+//!    its ends, having traced what lies beyond: stopping there leaves no gap, and no stretch,
+//!    nor its bifurcations, is reported twice).
 //!
 //! A stable branch that no seed lands on is missed (as a brute-force sweep misses a window
 //! narrower than its grid step); more seeds find narrower ones.
@@ -97,9 +100,10 @@ impl SeedOptions {
 /// Most transient periods at a seed, whatever `transient_time` asks.
 const MAX_SEED_PERIODS: u64 = 10_000;
 
-/// Whether the orbit `state` at `p` lies on a stable stretch of `b`: two neighbouring stable
-/// points bracket p and the state is within 1 % of the orbit's weighted amplitude of the linear
-/// interpolation between them.
+/// Whether the orbit `state` at `p` lies on a stable stretch of `b`: two neighbouring points,
+/// one of them at least stable, bracket p and the state is within 1 % of the orbit's weighted
+/// amplitude of the linear interpolation between them. (One stable end is enough: the stretch
+/// next to a stability change, where seeds and runs arrive, counts.)
 fn on_branch<S: ForcedSystem<N>, const N: usize>(
     sys: &S,
     b: &Branch<N>,
@@ -109,7 +113,7 @@ fn on_branch<S: ForcedSystem<N>, const N: usize>(
     let w = sys.weights();
     b.points.windows(2).any(|ab| {
         let (a, c) = (&ab[0], &ab[1]);
-        if !(a.orbit.stable && c.orbit.stable) {
+        if !(a.orbit.stable || c.orbit.stable) {
             return false;
         }
         let (lo, hi) = (a.param.min(c.param), a.param.max(c.param));
@@ -123,6 +127,21 @@ fn on_branch<S: ForcedSystem<N>, const N: usize>(
         let amp = orbit::weighted_norm(&w, &a.orbit.amplitude).max(1e-300);
         orbit::weighted_norm(&w, &d) <= 1e-2 * amp
     })
+}
+
+/// The earlier branch whose stable stretch the stable point `pt` lies on (see [`on_branch`]).
+fn joins<F: Family<N>, const N: usize>(
+    fam: &F,
+    earlier: &[Branch<N>],
+    pt: &continuation::BranchPoint<N>,
+) -> Option<usize> {
+    if !pt.orbit.stable {
+        return None;
+    }
+    let sys = fam.at(pt.param).ok()?;
+    earlier
+        .iter()
+        .position(|b| on_branch(&sys, b, pt.param, &pt.orbit.state))
 }
 
 /// The stable periodic branches of `fam` over [opts.from, opts.to] (see the module text).
@@ -205,7 +224,13 @@ pub fn stable_branches<F: Family<N>, const N: usize, const M: usize>(
                         },
                         ..run
                     };
-                    continuation::continue_branch::<F, N, M>(fam, &o.state, &o2, progress)
+                    continuation::continue_branch_until::<F, N, M>(
+                        fam,
+                        &o.state,
+                        &o2,
+                        progress,
+                        &|pt| joins(fam, &branches, pt),
+                    )
                 })
                 .collect();
             for r in runs {

@@ -70,7 +70,15 @@ pub struct ContOptions {
     /// about the attractor; this ends the run with the parameter where the stability was lost.
     /// `None` (default): follow the branch regardless of stability.
     pub stop_unstable: Option<f64>,
+    /// Check the middle of each step that ends near the unit circle (see [`WINDOW_MARGIN`]) for
+    /// a stability window the step's two ends do not show, and halve the step if it has one
+    /// (default on; about one more correction per such step).
+    pub window_check: bool,
 }
+
+/// A step ending with a multiplier within this distance of the unit circle has its middle
+/// checked for a hidden stability window ([`ContOptions::window_check`]).
+pub const WINDOW_MARGIN: f64 = 0.02;
 
 impl Default for ContOptions {
     fn default() -> Self {
@@ -89,6 +97,7 @@ impl Default for ContOptions {
             fd_step: 1e-4,
             bounds: None,
             stop_unstable: None,
+            window_check: true,
         }
     }
 }
@@ -204,6 +213,9 @@ pub struct Branch<const N: usize> {
     pub bifurcations: Vec<Bifurcation<N>>,
     /// Why the continuation ended.
     pub stop: String,
+    /// Set when it ended on reaching an earlier branch (see [`continue_branch_until`]): that
+    /// branch's index, as the caller numbers them.
+    pub joined: Option<usize>,
     /// Integrator work.
     pub work: Work,
 }
@@ -440,6 +452,36 @@ fn ns_test(mu: &[Complex<f64>]) -> f64 {
         .product()
 }
 
+/// The signs of the four test functions at a node (fold, branch point, period doubling,
+/// Neimark–Sacker count).
+fn signature<const N: usize>(n: &Node<N>) -> (bool, bool, bool, usize) {
+    let mu = &n.orbit.multipliers;
+    (
+        n.t[N] > 0.0,
+        bp_test(mu) > 0.0,
+        pd_test(mu) > 0.0,
+        ns_count(mu),
+    )
+}
+
+/// Whether the middle `m` of the step from `a` to `b` shows a stability window that the ends
+/// do not: a test function or the stability differs from both ends there, or the largest
+/// multiplier's modulus departs from the mean of the ends' by more than half their distance
+/// from the unit circle (at least 1e-3: a window whose multiplier leaves the circle by less
+/// can still be stepped over).
+fn hides_window<const N: usize>(a: &Node<N>, m: &Node<N>, b: &Node<N>) -> bool {
+    if signature(m) != signature(a) || m.orbit.stable != a.orbit.stable {
+        return true;
+    }
+    let (ra, rm, rb) = (
+        a.orbit.max_abs_multiplier,
+        m.orbit.max_abs_multiplier,
+        b.orbit.max_abs_multiplier,
+    );
+    let margin = (ra - 1.0).abs().min((rb - 1.0).abs()).max(1e-3);
+    (rm - 0.5 * (ra + rb)).abs() > 0.5 * margin
+}
+
 fn point_from<S: ForcedSystem<N>, const N: usize>(
     fam_sys: &S,
     e: &PointEval<N>,
@@ -500,6 +542,21 @@ pub fn continue_branch<F: Family<N>, const N: usize, const M: usize>(
     opts: &ContOptions,
     progress: &(dyn Fn(f64) + Sync),
 ) -> Result<Branch<N>, ContError> {
+    continue_branch_until::<F, N, M>(fam, start, opts, progress, &|_| None)
+}
+
+/// [`continue_branch`], ending also at the first new point for which `joins` names an earlier
+/// branch (the caller's index): the run has reached a stretch computed before, and what lies
+/// beyond is that branch's (used by the multi-start search, so that two runs do not trace,
+/// and report, the same stretch twice). The point is kept, and the bifurcations between it and
+/// the one before.
+pub fn continue_branch_until<F: Family<N>, const N: usize, const M: usize>(
+    fam: &F,
+    start: &[f64; N],
+    opts: &ContOptions,
+    progress: &(dyn Fn(f64) + Sync),
+    joins: &(dyn Fn(&BranchPoint<N>) -> Option<usize> + Sync),
+) -> Result<Branch<N>, ContError> {
     opts.check()?;
     let mut work = Work::default();
     let sys0 = fam.at(opts.from).map_err(ContError::Family)?;
@@ -537,6 +594,7 @@ pub fn continue_branch<F: Family<N>, const N: usize, const M: usize>(
         }],
         bifurcations: Vec::new(),
         stop: String::new(),
+        joined: None,
         work: Work::default(),
     };
     progress(opts.from);
@@ -585,6 +643,27 @@ pub fn continue_branch<F: Family<N>, const N: usize, const M: usize>(
             h *= 0.5;
             continue;
         }
+        // A step whose ends lie near the unit circle with the same test signs may have stepped
+        // over a narrow stability window (two crossings in one step cancel): its middle is
+        // checked and the step halved if it shows one.
+        if opts.detect
+            && opts.window_check
+            && h > 4.0 * opts.h_min
+            && signature(&cur) == signature(&next)
+            && cur.orbit.stable == next.orbit.stable
+            && (cur.orbit.max_abs_multiplier - 1.0)
+                .abs()
+                .min((next.orbit.max_abs_multiplier - 1.0).abs())
+                < WINDOW_MARGIN
+        {
+            let z_mid = &cur.z + &cur.t * (0.5 * h);
+            let mid = correct::<F, N, M>(fam, &z_mid, &cur.t, &sc, opts, &mut work)
+                .and_then(|(e, it)| node(fam, e, &sc, &cur.t, opts, it));
+            if mid.map_or(true, |m| hides_window(&cur, &m, &next)) {
+                h *= 0.5;
+                continue;
+            }
+        }
         let ds = (&next.z - &cur.z).norm();
         if opts.detect {
             locate_all::<F, N, M>(fam, &cur, &next, h, &sc, opts, &mut work, &mut branch);
@@ -599,6 +678,10 @@ pub fn continue_branch<F: Family<N>, const N: usize, const M: usize>(
         progress(next.e.p);
         let p_next = next.e.p;
         cur = next;
+        if let Some(k) = branch.points.last().and_then(joins) {
+            branch.joined = Some(k);
+            break format!("reached an earlier branch at p = {p_next}");
+        }
         if iters <= 2 {
             h = (h * 1.6).min(opts.h_max);
         } else if iters >= 5 {

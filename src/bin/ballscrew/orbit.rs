@@ -148,6 +148,11 @@ pub struct ContinueArgs {
     /// Do not detect bifurcations.
     #[arg(long)]
     no_detect: bool,
+    /// Do not check the middle of steps that end with a multiplier within 0.02 of the unit
+    /// circle for a stability window their ends do not show (the check costs about one more
+    /// correction per such step; without it a window narrower than a step can be jumped over).
+    #[arg(long)]
+    no_window_check: bool,
     /// At the first period doubling, switch to the period-2n branch and continue it too.
     #[arg(long)]
     switch: bool,
@@ -369,6 +374,7 @@ pub fn run_continue(a: ContinueArgs) -> CliResult {
         shoot,
         locate_tol: a.locate_tol,
         detect: !a.no_detect,
+        window_check: !a.no_window_check,
         stop_unstable: a.stop_unstable,
         locate: if a.locate == "stability" {
             continuation::Locate::StabilityChanges
@@ -484,12 +490,14 @@ pub fn run_continue(a: ContinueArgs) -> CliResult {
     });
     for (k, b) in branches.iter().enumerate() {
         eprintln!(
-            "branch {} (period {}): {} points, {} bifurcations; stopped: {}",
+            "branch {} (period {}): {} points, {} bifurcations; stopped: {}{}",
             k + 1,
             b.points.first().map_or(0, |p| p.orbit.period),
             b.points.len(),
             b.bifurcations.len(),
-            b.stop
+            b.stop,
+            b.joined
+                .map_or(String::new(), |j| format!(" (branch {})", j + 1))
         );
         for f in &b.bifurcations {
             eprintln!(
