@@ -182,8 +182,9 @@ fn co_simulation_matches_the_library_bit_for_bit() {
 
 #[test]
 fn illegal_calls_are_refused_and_logged_under_fmi3_names() {
-    // Controller is co-simulation only; an unknown token gives no instance.
-    assert!(Fmu::new("Controller", true).is_none());
+    // Every model has both interfaces (the controller's Model Exchange has time events and
+    // no states); an unknown token gives no instance.
+    assert!(Fmu::new("Controller", true).is_some());
     assert!(Fmu::new("Controller", false).is_some());
     let bad = unsafe {
         fmi3InstantiateCoSimulation(
@@ -454,7 +455,7 @@ fn the_fmi3_model_description_follows_the_same_table() {
         assert!(!xml.contains("ScalarVariable"));
         assert_eq!(
             xml.contains("<ModelExchange"),
-            entry.n_states > 0,
+            entry.entry.model_exchange,
             "{}",
             entry.entry.identifier
         );

@@ -225,16 +225,13 @@ fn wrong_guid_and_model_exchange_are_refused() {
             .any(|m| m.contains("does not match") && m.contains(ballscrew::fmus::guid())),
         "{messages:?}"
     );
-    // The controller has no continuous states: co-simulation only.
+    // The controller has no continuous states, and Model Exchange all the same (its samples
+    // are time events).
     let controller = ballscrew::fmus::model("Controller").unwrap();
-    let (c, log) = instantiate((controller.guid)(), fmi2ModelExchange);
-    assert!(c.is_null());
-    assert!(log
-        .0
-        .lock()
-        .unwrap()
-        .iter()
-        .any(|m| m.0 == ERROR && m.2.contains("co-simulation FMU only")));
+    assert!(controller.model_exchange);
+    let (c, _log) = instantiate((controller.guid)(), fmi2ModelExchange);
+    assert!(!c.is_null());
+    unsafe { fmi2FreeInstance(c) };
     let (c, log) = instantiate(ballscrew::fmus::guid(), 7);
     assert!(c.is_null());
     assert!(log

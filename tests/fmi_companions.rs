@@ -410,3 +410,92 @@ fn every_unit_a_variable_names_is_defined_by_its_model() {
         }
     }
 }
+
+/// The measurement the controller tests below drive: a 100 Hz sine of 30 N with an offset.
+fn measurement_at(t: f64) -> f64 {
+    30.0 * (std::f64::consts::TAU * 100.0 * t + 0.3).sin() + 2.0
+}
+
+#[test]
+fn controller_model_exchange_samples_at_its_time_events_as_a_co_simulation_step_does() {
+    use ballscrew::fmi::export_me::*;
+    // Tuned away from the defaults, so that the values must reach the instance.
+    let tuned = [("amplitude_target", 80.0), ("k_i", 2.0), ("k_p", 0.01)];
+    let ts = 1e-4;
+    let n = 400; // four periods of the 100 Hz reference: three amplitude updates
+                 // Co-simulation: steps of Ts, the measurement set at each step's start; after the step
+                 // ending at t_(k+1), u is the command of sample k.
+    let cs = Companion::new("Controller");
+    for (name, v) in tuned {
+        assert_eq!(cs.set(name, v), OK);
+    }
+    cs.init();
+    let mut u_cs = Vec::new();
+    for k in 0..n {
+        let t = k as f64 * ts;
+        assert_eq!(cs.set("measurement", measurement_at(t)), OK);
+        assert_eq!(cs.step(t, ts), OK);
+        u_cs.push(cs.get("u"));
+    }
+    // Model Exchange: the host stops at each time event the FMU announces, sets the time and
+    // the measurement there and updates; u after the update at t_k is the command of sample k.
+    let guid = (model("Controller").unwrap().guid)();
+    let (c, log) = instantiate(guid, fmi2ModelExchange);
+    assert!(!c.is_null(), "{:?}", log.0.lock().unwrap());
+    let me = Companion {
+        c,
+        log,
+        vr: controller_vr,
+    };
+    for (name, v) in tuned {
+        assert_eq!(me.set(name, v), OK);
+    }
+    me.init();
+    let mut u_me = Vec::new();
+    let mut t = 0.0;
+    assert_eq!(me.set("measurement", measurement_at(t)), OK);
+    for k in 0..n {
+        let mut info = fmi2EventInfo {
+            newDiscreteStatesNeeded: 7,
+            terminateSimulation: 7,
+            nominalsOfContinuousStatesChanged: 7,
+            valuesOfContinuousStatesChanged: 7,
+            nextEventTimeDefined: 7,
+            nextEventTime: f64::NAN,
+        };
+        assert_eq!(unsafe { fmi2NewDiscreteStates(me.c, &mut info) }, OK);
+        assert_eq!(
+            (
+                info.newDiscreteStatesNeeded,
+                info.terminateSimulation,
+                info.valuesOfContinuousStatesChanged,
+                info.nextEventTimeDefined
+            ),
+            (fmi2False, fmi2False, fmi2False, fmi2True)
+        );
+        // The sample grid t0 + k·Ts, exactly as the controller computes it.
+        assert_eq!(info.nextEventTime, (k + 1) as f64 * ts);
+        u_me.push(me.get("u"));
+        // A second update at the same instant runs nothing more.
+        assert_eq!(unsafe { fmi2NewDiscreteStates(me.c, &mut info) }, OK);
+        assert_eq!(me.get("u"), *u_me.last().unwrap());
+        assert_eq!(unsafe { fmi2EnterContinuousTimeMode(me.c) }, OK);
+        t = info.nextEventTime;
+        assert_eq!(unsafe { fmi2SetTime(me.c, t) }, OK);
+        assert_eq!(me.set("measurement", measurement_at(t)), OK);
+        // Between events the command is held.
+        assert_eq!(me.get("u"), *u_me.last().unwrap());
+        assert_eq!(unsafe { fmi2EnterEventMode(me.c) }, OK);
+    }
+    assert_eq!(u_me, u_cs, "bit for bit");
+    // The amplitude loop ran (and with the tuned target: the measured 30 N is below 80 N, so
+    // the command amplitude grows from period to period).
+    let peak = |p: usize| {
+        u_me[p * 100..(p + 1) * 100]
+            .iter()
+            .fold(0.0f64, |m, u| m.max(u.abs()))
+    };
+    assert!(peak(3) > peak(2) && peak(2) > peak(1) && peak(1) > 0.0);
+    assert_eq!(me.get("amplitude_measured"), cs.get("amplitude_measured"));
+    assert!((me.get("amplitude_measured") - 30.0).abs() < 1e-9);
+}

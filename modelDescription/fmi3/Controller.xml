@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="3.0" modelName="Controller" instantiationToken="{c3f063e2-95e4-131e-68f0-0c3c94cd87b5}" description="Discrete PID controller with anti-windup and output limits, and a sine-amplitude mode for force-controlled sine tests" version="0.1.0" generationTool="ballscrew 0.1.0 (Rust, quick-xml)" variableNamingConvention="flat">
+  <ModelExchange modelIdentifier="Controller" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" needsCompletedIntegratorStep="true"/>
   <CoSimulation modelIdentifier="Controller" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="s">

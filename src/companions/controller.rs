@@ -32,7 +32,7 @@
 //! sampled length, and out = A ∈ [0, min(u_max, −u_min)] (so the sine itself never clips).
 //! A is therefore constant over every period it is measured in.
 
-use super::{check, samples_before, VarAccessError};
+use super::{check, samples_before, samples_through, VarAccessError};
 use crate::model::decl::{check_ranges, find, Change, Code, Range};
 use crate::model::ParamError;
 use crate::solver::SolverError;
@@ -375,10 +375,18 @@ impl Controller {
             return Err(SolverError::InvalidSpan { t0, t1: t_end });
         }
         let n = self.samples_until(t_end);
+        self.run_samples(n, max_samples, (t_end - t0) / self.params.Ts)?;
+        self.snap.time = t_end;
+        Ok(())
+    }
+
+    /// Executes the next `n` samples, or none: refused when `n` exceeds `max_samples`
+    /// (`needed` is what the error reports) or when a sample would make the state non-finite.
+    fn run_samples(&mut self, n: u64, max_samples: u64, needed: f64) -> Result<(), SolverError> {
         if n > max_samples {
             return Err(SolverError::Budget {
                 unit: "controller samples",
-                needed: (n as f64).max((t_end - t0) / self.params.Ts),
+                needed: (n as f64).max(needed),
                 budget: max_samples,
             });
         }
@@ -393,8 +401,32 @@ impl Controller {
                 return Err(e);
             }
         }
-        self.snap.time = t_end;
         Ok(())
+    }
+
+    /// Model Exchange: moves the clock to `t` (the inputs set from then on are set at `t`)
+    /// without executing samples; they run at the time events, [`run_due_samples`].
+    ///
+    /// [`run_due_samples`]: Self::run_due_samples
+    pub fn set_clock(&mut self, t: f64) {
+        self.snap.time = t;
+    }
+
+    /// Model Exchange time event: executes every sample at or before the current time (an
+    /// instant within a relative 1e-9 of it counts as at it) not yet executed, as
+    /// [`advance_within`](Self::advance_within) would; returns how many ran. A host that
+    /// handles every time event runs exactly one sample per event, at its instant, with the
+    /// inputs it set there, the same sample a co-simulation step starting at t_k runs.
+    pub fn run_due_samples(&mut self, max_samples: u64) -> Result<u64, SolverError> {
+        let due = samples_through(self.snap.t0, self.params.Ts, self.snap.time)
+            .saturating_sub(self.snap.next_sample);
+        self.run_samples(due, max_samples, due as f64)?;
+        Ok(due)
+    }
+
+    /// The instant of the next sample not yet executed: the next time event.
+    pub fn next_sample_time(&self) -> f64 {
+        self.sample_time(self.snap.next_sample)
     }
 
     /// Every evolving quantity must be finite after sample `k`, and the inputs the sample

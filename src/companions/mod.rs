@@ -51,6 +51,18 @@ pub(crate) fn samples_before(t0: f64, ts: f64, t: f64) -> u64 {
     }
 }
 
+/// The number of sample instants t0 + k·ts at or before t (k = 0, 1, …), with the same
+/// tolerance as [`samples_before`]: the instants a time event at t has executed.
+pub(crate) fn samples_through(t0: f64, ts: f64, t: f64) -> u64 {
+    let n = samples_before(t0, ts, t);
+    let r = (t - t0) / ts;
+    if r >= 0.0 && (r - n as f64).abs() <= 1e-9 * (n as f64).max(1.0) {
+        n.saturating_add(1)
+    } else {
+        n
+    }
+}
+
 /// `Ok` if `value` is finite and `ok`, else the error naming `name` and what is `allowed`.
 pub fn check(
     name: &'static str,

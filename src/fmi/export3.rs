@@ -383,7 +383,7 @@ unsafe fn instantiate(
                 known()
             ));
         };
-        if model_exchange && entry.n_states == 0 {
+        if model_exchange && !entry.entry.model_exchange {
             return refuse(format!(
                 "{} is a co-simulation FMU only: Model Exchange is not supported",
                 entry.entry.identifier
@@ -1358,7 +1358,8 @@ pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
     )
 }
 
-/// fmi3UpdateDiscreteStates: there are no discrete states; nothing is ever pending.
+/// fmi3UpdateDiscreteStates: the model's event update (the controller's due samples) and its
+/// next time event; a second pass is never needed.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
     c: fmi3Instance,

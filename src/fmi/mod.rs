@@ -69,7 +69,7 @@ impl Entry {
             instantiate: new_instance::<M>,
             model_description: xml::model_description::<M>,
             documentation: documentation_html_of::<M>,
-            model_exchange: M::N_STATES > 0,
+            model_exchange: M::MODEL_EXCHANGE,
         }
     }
 }
@@ -185,7 +185,7 @@ pub fn documentation_html_of<M: FmuModel>() -> String {
 </html>
 "#,
         id = info.identifier,
-        interfaces = if M::N_STATES > 0 {
+        interfaces = if M::MODEL_EXCHANGE {
             "co-simulation and Model Exchange"
         } else {
             "co-simulation"

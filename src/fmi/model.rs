@@ -116,8 +116,12 @@ pub trait FmuModel: Sized + Clone + fmt::Debug + 'static {
     // Model Exchange and directional derivatives. The defaults mean "co-simulation only, no
     // partial derivatives".
 
-    /// Number of continuous states for Model Exchange; 0: the model is co-simulation only.
+    /// Number of continuous states for Model Exchange.
     const N_STATES: usize = 0;
+
+    /// Whether the model has a Model Exchange interface: by default when it has continuous
+    /// states; a model without them has one if it has time events (a sampled controller).
+    const MODEL_EXCHANGE: bool = Self::N_STATES > 0;
 
     /// The value references of the continuous states and of their derivatives, in state
     /// order (`N_STATES` pairs).
@@ -156,6 +160,18 @@ pub trait FmuModel: Sized + Clone + fmt::Debug + 'static {
 
     /// Takes the time from the host's integrator.
     fn me_set_time(&mut self, _t: f64) {}
+
+    /// Model Exchange event update (fmi2NewDiscreteStates): executes what is due at the
+    /// current time (a sampled model's samples); `Ok(true)` if anything ran. The error is the
+    /// reason the update was refused (the run is then unchanged).
+    fn me_time_event(&mut self) -> Result<bool, String> {
+        Ok(false)
+    }
+
+    /// The next time event after the current update, if any.
+    fn me_next_time_event(&self) -> Option<f64> {
+        None
+    }
 
     /// Writes the derivatives of the states at the current time, states and inputs; an error
     /// rather than a non-finite value.

@@ -378,7 +378,7 @@ fn write<M: FmuModel>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
         .with_attribute(("numberOfEventIndicators", "0"))
         .write_inner_content(|w| {
             let directional = if M::N_STATES > 0 { "true" } else { "false" };
-            if M::N_STATES > 0 {
+            if M::MODEL_EXCHANGE {
                 w.create_element("ModelExchange")
                     .with_attribute(("modelIdentifier", info.identifier))
                     .with_attribute(("needsExecutionTool", "false"))
@@ -387,7 +387,7 @@ fn write<M: FmuModel>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
                     .with_attribute(("canNotUseMemoryManagementFunctions", "true"))
                     .with_attribute(("canGetAndSetFMUstate", "true"))
                     .with_attribute(("canSerializeFMUstate", "true"))
-                    .with_attribute(("providesDirectionalDerivative", "true"))
+                    .with_attribute(("providesDirectionalDerivative", directional))
                     .write_empty()?;
             }
             w.create_element("CoSimulation")

@@ -278,15 +278,15 @@ fn write<M: FmuModel>(w: &mut Writer<Vec<u8>>, extras: &Extras) -> io::Result<()
         .with_attribute(("variableNamingConvention", "flat"))
         .write_inner_content(|w| {
             let derivatives = if M::N_STATES > 0 { "true" } else { "false" };
-            if M::N_STATES > 0 {
+            if M::MODEL_EXCHANGE {
                 w.create_element("ModelExchange")
                     .with_attribute(("modelIdentifier", info.identifier))
                     .with_attribute(("needsExecutionTool", "false"))
                     .with_attribute(("canBeInstantiatedOnlyOncePerProcess", "false"))
                     .with_attribute(("canGetAndSetFMUState", "true"))
                     .with_attribute(("canSerializeFMUState", "true"))
-                    .with_attribute(("providesDirectionalDerivatives", "true"))
-                    .with_attribute(("providesAdjointDerivatives", "true"))
+                    .with_attribute(("providesDirectionalDerivatives", derivatives))
+                    .with_attribute(("providesAdjointDerivatives", derivatives))
                     .with_attribute(("needsCompletedIntegratorStep", "true"))
                     .write_empty()?;
             }

@@ -129,6 +129,8 @@ impl FmuModel for Controller {
         documentation: DOCUMENTATION,
     };
     const N_INPUTS: usize = 2;
+    // Model Exchange without continuous states: the samples are time events.
+    const MODEL_EXCHANGE: bool = true;
 
     fn variables() -> &'static [ControllerVar] {
         &VARIABLES
@@ -170,6 +172,21 @@ impl FmuModel for Controller {
     /// whose samples would make the state non-finite (the state is kept).
     fn do_step(&mut self, t_end: f64) -> Result<(), SolverError> {
         self.advance_within(t_end, SAMPLES_PER_CALL)
+    }
+
+    fn me_set_time(&mut self, t: f64) {
+        self.set_clock(t)
+    }
+
+    /// The samples due now, within the same budget as one `fmi2DoStep`.
+    fn me_time_event(&mut self) -> Result<bool, String> {
+        self.run_due_samples(SAMPLES_PER_CALL)
+            .map(|n| n > 0)
+            .map_err(|e| e.to_string())
+    }
+
+    fn me_next_time_event(&self) -> Option<f64> {
+        Some(self.next_sample_time())
     }
 
     fn output(&mut self, o: ControllerOut) -> Value {

@@ -13,7 +13,7 @@ use crate::fmi::{Entry, FmuModel};
 pub struct Entry3 {
     /// The FMI 2.0 entry (identifier, GUID, constructor, documentation).
     pub entry: Entry,
-    /// Number of continuous states (0: co-simulation only).
+    /// Number of continuous states (Model Exchange: `entry.model_exchange`).
     pub n_states: usize,
     /// The FMI 3.0 modelDescription.xml.
     pub model_description: fn() -> String,

@@ -49,7 +49,7 @@ def test_validation_is_clean_and_the_interfaces_are_declared(fmu_path, identifie
     scalars = [v.name for v in md.modelVariables[1:] if not v.dimensions]
     assert scalars == [v.name for v in md2.modelVariables]
     assert md.coSimulation is not None
-    assert (md.modelExchange is not None) == (identifier != "Controller")
+    assert md.modelExchange is not None
     with zipfile.ZipFile(path) as z:
         names = z.namelist()
     assert f"binaries/x86_64-linux/{identifier}.so" in names
@@ -87,6 +87,35 @@ def test_model_exchange_with_cvode_matches_fmi2(fmu_path, identifier):
             assert np.array_equal(runs[0][name], runs[1][name]), name
             continue
         assert np.max(np.abs(runs[1][name] - runs[0][name])) <= 1e-9 * span, name
+
+
+@pytest.mark.parametrize("version", ["2.0", "3.0"])
+def test_controller_model_exchange_samples_at_its_time_events(fmu_path, version):
+    """The controller's Model Exchange interface has no states: its samples are time events
+    that fmpy's loop stops at. Fed the same measurement, it gives the co-simulation commands
+    bit for bit, one sample earlier on the output grid: fmpy records a Model Exchange run at
+    t_k after the event update there (sample k has run), a co-simulation run at t_k after the
+    step that ends there (samples before t_k). Tuned values differ from the defaults."""
+    path = fmi2_path(fmu_path, "Controller") if version == "2.0" else fmi3_path(fmu_path, "Controller")
+    md = read_model_description(path)
+    assert md.modelExchange is not None and md.numberOfContinuousStates == 0
+    ts, stop = 1e-4, 0.04
+    t = np.linspace(0.0, stop, 401)
+    signal = np.array(list(zip(t, np.zeros_like(t), 30.0 * np.sin(2 * np.pi * 100.0 * t + 0.3) + 2.0)),
+                      dtype=[("time", np.double), ("setpoint", np.double), ("measurement", np.double)])
+    tuned = {"amplitude_target": 80.0, "k_i": 2.0}
+    names = ["u", "amplitude_measured", "amplitude_command"]
+    runs = {kind: simulate_fmu(path, stop_time=stop, output_interval=ts, start_values=tuned,
+                               input=signal, output=names, fmi_type=kind, record_events=False)
+            for kind in ("CoSimulation", "ModelExchange")}
+    cs, me = runs["CoSimulation"], runs["ModelExchange"]
+    assert np.allclose(me["time"], t) and np.allclose(cs["time"], t)
+    for name in names:
+        assert np.array_equal(me[name][:-1], cs[name][1:]), name
+    # The loop ran with the tuned target: 30 N measured, the command amplitude growing.
+    assert abs(me["amplitude_measured"][-1] - 30.0) < 1e-9
+    command = me["amplitude_command"]
+    assert command[-1] > command[250] > command[150] > 0.0
 
 
 def test_the_mechanical_port_is_one_terminal(fmu_path):

@@ -47,8 +47,12 @@ def test_validate_fmu_is_clean_for_both_interfaces(fmu_path):
     # Every state has a nominal value; velocities are nominal position × ω of the top mode.
     by_name = {v.name: v for v in md.modelVariables}
     assert float(by_name["v_z"].nominal) > 1e3 * float(by_name["z"].nominal)
+    # The controller: Model Exchange without states or event indicators (time events only),
+    # so no partial derivatives to provide.
     controller = read_model_description(str(pathlib.Path(fmu_path).with_name("Controller.fmu")))
-    assert controller.modelExchange is None
+    assert controller.modelExchange is not None
+    assert not controller.modelExchange.providesDirectionalDerivative
+    assert controller.numberOfContinuousStates == 0 and controller.numberOfEventIndicators == 0
 
 
 def test_cvode_matches_the_cosimulation(fmu_path):

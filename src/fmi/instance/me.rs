@@ -4,10 +4,12 @@
 //! ContinuousTimeMode → Terminated, with the Reference-FMUs' masks ([`Api::allowed`]); every
 //! function of the other interface is refused ([`FmiError::WrongInterface`]).
 //!
-//! The models have no events: no event indicators, no time events, no discrete states.
-//! `fmi2NewDiscreteStates` therefore always reports that nothing is pending; tunable
-//! parameters may be changed in event mode (the ball screw's excitation phase is a
-//! continuous state, so changing `exc_omega` there keeps the force continuous).
+//! Events: no event indicators (no state events). Time events come from the model
+//! ([`FmuModel::me_next_time_event`]): the controller's sample instants. `fmi2NewDiscreteStates`
+//! runs what is due at the current time ([`FmuModel::me_time_event`]), needs no second pass,
+//! and reports the next time event; the continuous models have none. Tunable parameters may
+//! be changed in event mode (the ball screw's excitation phase is a continuous state, so
+//! changing `exc_omega` there keeps the force continuous).
 //!
 //! Also here: fmi2GetDirectionalDerivative for both interfaces, from the model's analytic
 //! partial derivatives ([`FmuModel::me_jacobian`], [`FmuModel::output_partials`]).
@@ -25,7 +27,7 @@ pub struct EventInfo {
     pub nominals_of_continuous_states_changed: bool,
     /// The values of the states changed (never: no event changes them).
     pub values_of_continuous_states_changed: bool,
-    /// The next time event, if any (none).
+    /// The next time event, if any (the controller's next sample).
     pub next_event_time: Option<f64>,
 }
 
@@ -33,7 +35,7 @@ pub struct EventInfo {
 /// of [`Component`], so the C shims reach them through the same trait object.
 pub trait ModelExchange {
     /// Makes a freshly instantiated instance a Model Exchange one; refused for models
-    /// without continuous states (co-simulation only).
+    /// without a Model Exchange interface ([`FmuModel::MODEL_EXCHANGE`]).
     fn use_model_exchange(&mut self) -> Result<(), FmiError>;
     /// The instance was instantiated for Model Exchange.
     fn is_model_exchange(&self) -> bool;
@@ -52,7 +54,8 @@ pub trait ModelExchange {
     fn get_event_indicators(&mut self, ni: usize) -> Result<Status, FmiError>;
     /// fmi2EnterEventMode.
     fn enter_event_mode(&mut self) -> Result<Status, FmiError>;
-    /// fmi2NewDiscreteStates: nothing is ever pending.
+    /// fmi2NewDiscreteStates: the model's event update at the current time, and its next
+    /// time event.
     fn new_discrete_states(&mut self, info: &mut EventInfo) -> Result<Status, FmiError>;
     /// fmi2EnterContinuousTimeMode.
     fn enter_continuous_time_mode(&mut self) -> Result<Status, FmiError>;
@@ -151,7 +154,7 @@ impl<M: FmuModel> Instance<M> {
 
 impl<M: FmuModel> ModelExchange for Instance<M> {
     fn use_model_exchange(&mut self) -> Result<(), FmiError> {
-        if M::N_STATES == 0 {
+        if !M::MODEL_EXCHANGE {
             return invalid(format!(
                 "{} is a co-simulation FMU only (no Model Exchange)",
                 M::INFO.identifier
@@ -242,7 +245,12 @@ impl<M: FmuModel> ModelExchange for Instance<M> {
 
     fn new_discrete_states(&mut self, info: &mut EventInfo) -> Result<Status, FmiError> {
         self.require(Api::NewDiscreteStates)?;
-        *info = EventInfo::default();
+        let sim = self.simulation_mut()?;
+        sim.me_time_event().map_err(FmiError::Invalid)?;
+        *info = EventInfo {
+            next_event_time: sim.me_next_time_event(),
+            ..EventInfo::default()
+        };
         Ok(Status::Ok)
     }
 
