@@ -498,4 +498,23 @@ fn controller_model_exchange_samples_at_its_time_events_as_a_co_simulation_step_
     assert!(peak(3) > peak(2) && peak(2) > peak(1) && peak(1) > 0.0);
     assert_eq!(me.get("amplitude_measured"), cs.get("amplitude_measured"));
     assert!((me.get("amplitude_measured") - 30.0).abs() < 1e-9);
+    // A host that jumps far past the events: the update would need 1e10 samples, more than
+    // one update may run; refused with the reason, nothing run.
+    let mut info = fmi2EventInfo {
+        newDiscreteStatesNeeded: 0,
+        terminateSimulation: 0,
+        nominalsOfContinuousStatesChanged: 0,
+        valuesOfContinuousStatesChanged: 0,
+        nextEventTimeDefined: 0,
+        nextEventTime: 0.0,
+    };
+    assert_eq!(unsafe { fmi2NewDiscreteStates(me.c, &mut info) }, OK);
+    let held = me.get("amplitude_command");
+    assert_eq!(unsafe { fmi2EnterContinuousTimeMode(me.c) }, OK);
+    assert_eq!(unsafe { fmi2SetTime(me.c, 1e6) }, OK);
+    assert_eq!(unsafe { fmi2EnterEventMode(me.c) }, OK);
+    assert_eq!(unsafe { fmi2NewDiscreteStates(me.c, &mut info) }, ERROR);
+    assert!(me.logged("samples past the last one run"));
+    assert_eq!(me.get("amplitude_command"), held);
+    assert!(held > 0.0);
 }

@@ -1,13 +1,18 @@
 """A short fmpy session of each FMU given on the command line, for `cargo xtask memcheck`
 (run under valgrind memcheck): instantiate, initialise, step, read every Real, save, serialize,
 deserialize and restore a state, provoke refused calls (out-of-range parameter, huge step,
-non-finite input, a corrupted state), terminate, free. Exits 0 unless the FMU misbehaves."""
+non-finite input, a corrupted state), terminate, free; then the same FMU through Model Exchange
+(states, derivatives, time events, a refused event update after a jump far past the events).
+Exits 0 unless the FMU misbehaves."""
 
+import ctypes
 import sys
+
+import numpy as np
 
 from fmpy import extract, read_model_description
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import FMU2Slave
+from fmpy.fmi2 import FMU2Model, FMU2Slave
 
 
 def refused(call, *args):
@@ -63,7 +68,57 @@ def session(path):
     fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
     fmu.terminate()
     fmu.freeInstance()
+    if md.modelExchange is not None:
+        model_exchange(md, unzipdir, inputs)
     print(f"{md.modelName}: session ok")
+
+
+def model_exchange(md, unzipdir, inputs):
+    fmu = FMU2Model(
+        guid=md.guid,
+        unzipDirectory=unzipdir,
+        modelIdentifier=md.modelExchange.modelIdentifier,
+        instanceName="memcheck-me",
+    )
+    fmu.instantiate(loggingOn=True)
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    nx = md.numberOfContinuousStates
+    x, dx = np.zeros(nx), np.zeros(nx)
+    px = x.ctypes.data_as(ctypes.POINTER(ctypes.c_double))
+    pdx = dx.ctypes.data_as(ctypes.POINTER(ctypes.c_double))
+    info = fmu.newDiscreteStates()
+    fmu.enterContinuousTimeMode()
+    t, h = 0.0, 1e-5
+    for k in range(30):
+        t_next = t + h
+        if info[4] and info[5] <= t_next:  # a time event first
+            t_next = info[5]
+        if nx:
+            fmu.getContinuousStates(px, nx)
+            fmu.getDerivatives(pdx, nx)
+            assert np.all(np.isfinite(dx)), dx
+            fmu.setTime(t_next)
+            x[:] += (t_next - t) * dx
+            fmu.setContinuousStates(px, nx)
+        else:
+            fmu.setTime(t_next)
+        t = t_next
+        if inputs:
+            fmu.setReal([inputs[0]], [0.1 * k])
+        fmu.completedIntegratorStep()
+        if info[4] and t >= info[5]:
+            fmu.enterEventMode()
+            info = fmu.newDiscreteStates()
+            fmu.enterContinuousTimeMode()
+    # A host that jumps far past the controller's events: the update is refused (budget).
+    if nx == 0:
+        fmu.setTime(1e6)
+        fmu.enterEventMode()
+        assert refused(fmu.newDiscreteStates)
+    fmu.terminate()
+    fmu.freeInstance()
 
 
 if __name__ == "__main__":

@@ -180,9 +180,15 @@ impl FmuModel for Controller {
 
     /// The samples due now, within the same budget as one `fmi2DoStep`.
     fn me_time_event(&mut self) -> Result<bool, String> {
-        self.run_due_samples(SAMPLES_PER_CALL)
-            .map(|n| n > 0)
-            .map_err(|e| e.to_string())
+        let time = Controller::time(self);
+        match self.run_due_samples(SAMPLES_PER_CALL) {
+            Ok(n) => Ok(n > 0),
+            Err(SolverError::Budget { needed, budget, .. }) => Err(format!(
+                "the time {time} s is {needed:.3e} samples past the last one run, more than {budget} \
+                 per event update: stop at each time event (nextEventTime); nothing was run"
+            )),
+            Err(e) => Err(e.to_string()),
+        }
     }
 
     fn me_next_time_event(&self) -> Option<f64> {
