@@ -129,6 +129,8 @@ impl FmuModel for Controller {
         documentation: DOCUMENTATION,
     };
     const N_INPUTS: usize = 2;
+    // Model Exchange without continuous states: the samples are time events.
+    const MODEL_EXCHANGE: bool = true;
 
     fn variables() -> &'static [ControllerVar] {
         &VARIABLES
@@ -170,6 +172,27 @@ impl FmuModel for Controller {
     /// whose samples would make the state non-finite (the state is kept).
     fn do_step(&mut self, t_end: f64) -> Result<(), SolverError> {
         self.advance_within(t_end, SAMPLES_PER_CALL)
+    }
+
+    fn me_set_time(&mut self, t: f64) {
+        self.set_clock(t)
+    }
+
+    /// The samples due now, within the same budget as one `fmi2DoStep`.
+    fn me_time_event(&mut self) -> Result<bool, String> {
+        let time = Controller::time(self);
+        match self.run_due_samples(SAMPLES_PER_CALL) {
+            Ok(n) => Ok(n > 0),
+            Err(SolverError::Budget { needed, budget, .. }) => Err(format!(
+                "the time {time} s is {needed:.3e} samples past the last one run, more than {budget} \
+                 per event update: stop at each time event (nextEventTime); nothing was run"
+            )),
+            Err(e) => Err(e.to_string()),
+        }
+    }
+
+    fn me_next_time_event(&self) -> Option<f64> {
+        Some(self.next_sample_time())
     }
 
     fn output(&mut self, o: ControllerOut) -> Value {
