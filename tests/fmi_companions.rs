@@ -480,6 +480,16 @@ fn controller_model_exchange_samples_at_its_time_events_as_a_co_simulation_step_
         assert_eq!(unsafe { fmi2NewDiscreteStates(me.c, &mut info) }, OK);
         assert_eq!(me.get("u"), *u_me.last().unwrap());
         assert_eq!(unsafe { fmi2EnterContinuousTimeMode(me.c) }, OK);
+        if k == 0 {
+            // No states: the host's empty calls are valid, a non-empty one is refused.
+            let mut none = [0.0; 1];
+            unsafe {
+                assert_eq!(fmi2GetContinuousStates(me.c, none.as_mut_ptr(), 0), OK);
+                assert_eq!(fmi2GetDerivatives(me.c, none.as_mut_ptr(), 0), OK);
+                assert_eq!(fmi2SetContinuousStates(me.c, none.as_ptr(), 0), OK);
+                assert_eq!(fmi2GetDerivatives(me.c, none.as_mut_ptr(), 1), ERROR);
+            }
+        }
         t = info.nextEventTime;
         assert_eq!(unsafe { fmi2SetTime(me.c, t) }, OK);
         assert_eq!(me.set("measurement", measurement_at(t)), OK);

@@ -187,6 +187,10 @@ impl<M: FmuModel> ModelExchange for Instance<M> {
                 x[k]
             ));
         }
+        if M::N_STATES == 0 {
+            // A model without states (the controller): the empty call is valid.
+            return Ok(Status::Ok);
+        }
         self.simulation_mut()?
             .me_set_states(x)
             .map_err(FmiError::Invalid)?;
@@ -203,6 +207,9 @@ impl<M: FmuModel> ModelExchange for Instance<M> {
     fn get_derivatives(&mut self, dx: &mut [f64]) -> Result<Status, FmiError> {
         self.require(Api::GetDerivatives)?;
         self.check_count("nx", dx.len())?;
+        if M::N_STATES == 0 {
+            return Ok(Status::Ok);
+        }
         let mut buffer = vec![0.0; M::N_STATES];
         self.simulation_mut()?
             .me_derivatives(&mut buffer)
