@@ -408,6 +408,30 @@ fn model_exchange_derivatives_and_their_jacobian() {
         assert_eq!(status, OK);
         assert_eq!(row, jac[i], "row {i}");
     }
+    // A seed so large that a sensitivity overflows: an error, the output untouched.
+    let mut seed = vec![0.0; nx];
+    seed[5] = 1e305; // der(v_x): its row holds the radial stiffness over the mass
+    let mut row = vec![7.0; nx];
+    let status = unsafe {
+        fmi3GetAdjointDerivative(
+            fmu.c,
+            derivs.as_ptr(),
+            nx,
+            states.as_ptr(),
+            nx,
+            seed.as_ptr(),
+            nx,
+            row.as_mut_ptr(),
+            nx,
+        )
+    };
+    assert_eq!(status, ERROR);
+    assert!(
+        fmu.last_message().contains("is not finite"),
+        "{}",
+        fmu.last_message()
+    );
+    assert!(row.iter().all(|&v| v == 7.0));
     // der(z) = v_z exactly.
     assert_eq!(jac[2][7], 1.0);
     // The axial stiffness term against a central difference of the derivatives in z.

@@ -419,6 +419,15 @@ fn directional_derivatives_match_central_differences_and_refuse_other_references
         ERROR
     );
     assert!(fmu.logged(&["`m`", "not a known", "continuous states and inputs"]));
+    // A finite seed so large that the product overflows: an error, not an infinite value
+    // with fmi2OK (∂v̇_x/∂x is the radial stiffness over the mass, above 1e5 1/s²).
+    d = 7.0;
+    assert_eq!(
+        unsafe { fmi2GetDirectionalDerivative(fmu.c, &der[5], 1, &refs[0], 1, &1e305, &mut d) },
+        ERROR
+    );
+    assert!(fmu.logged(&["dvUnknown[0]", "is not finite"]));
+    assert_eq!(d, 7.0, "nothing written");
 }
 
 #[test]

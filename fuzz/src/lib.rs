@@ -104,6 +104,12 @@ pub struct Fmu {
 impl Fmu {
     /// Instantiates model `m` (co-simulation), logging on.
     pub fn new(m: usize) -> Fmu {
+        Fmu::of_type(m, fmi2CoSimulation)
+    }
+
+    /// Instantiates model `m` for `fmu_type` (`fmi2CoSimulation` or `fmi2ModelExchange`),
+    /// logging on.
+    pub fn of_type(m: usize, fmu_type: std::ffi::c_int) -> Fmu {
         let mut log = Box::new(0usize);
         let functions = Box::new(fmi2CallbackFunctions {
             logger: Some(callback_logger()),
@@ -121,7 +127,7 @@ impl Fmu {
         let c = unsafe {
             fmi2Instantiate(
                 name.as_ptr(),
-                fmi2CoSimulation,
+                fmu_type,
                 guid.as_ptr(),
                 ptr::null(),
                 &*functions,
@@ -160,7 +166,11 @@ impl Fmu {
         }
         self.states.push(s);
         let st = unsafe { fmi2SetFMUstate(self.c, s) };
-        assert_eq!(st, fmi2Status::fmi2OK, "a deserialized state must be settable");
+        assert_eq!(
+            st,
+            fmi2Status::fmi2OK,
+            "a deserialized state must be settable"
+        );
         self.check_reals();
         true
     }

@@ -1102,6 +1102,13 @@ pub unsafe extern "C" fn fmi3GetAdjointDerivative(
                 inst.get_directional_derivative(unknowns, &[known], &[1.0], &mut column)?;
                 result[j] = column.iter().zip(seed).map(|(a, s)| a * s).sum();
             }
+            if let Some(k) = result.iter().position(|v| !v.is_finite()) {
+                return Err(FmiError::Invalid(format!(
+                    "sensitivity[{k}] = {} is not finite: the seed is too large for the \
+                     partial derivatives here",
+                    result[k]
+                )));
+            }
             out.copy_from_slice(&result);
             Ok(Status::Ok)
         },

@@ -93,7 +93,7 @@ commands:
         in the layout of the FMI cross-check repositories.
   fuzz  [--seconds N] [TARGET...]
         Build the cargo-fuzz targets of fuzz/ (nightly toolchain, cargo-fuzz) and run each
-        (deserialize_state, frf_csv, fmi_calls; or those named) for N seconds (default 60)
+        (deserialize_state, frf_csv, fmi_calls, fmi_me_calls; or those named) for N seconds (default 60)
         from its seed corpus fuzz/corpus/<target>/; fail on a crash, a hang or a leak.
   memcheck
         Package all FMUs and run tools/memcheck_session.py (fmpy) on them under valgrind

@@ -332,6 +332,12 @@ impl<M: FmuModel> ModelExchange for Instance<M> {
                 .sum();
             values.push(value);
         }
+        if let Some(k) = values.iter().position(|v| !v.is_finite()) {
+            return invalid(format!(
+                "dvUnknown[{k}] = {} is not finite: the seed is too large for the partial                  derivatives here",
+                values[k]
+            ));
+        }
         out.copy_from_slice(&values);
         Ok(Status::Ok)
     }
