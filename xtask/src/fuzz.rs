@@ -12,7 +12,13 @@ use std::process::Command;
 use std::time::Instant;
 
 /// The fuzz targets, in the order they run.
-pub(crate) const TARGETS: [&str; 4] = ["deserialize_state", "frf_csv", "fmi_calls", "fmi_me_calls"];
+pub(crate) const TARGETS: [&str; 5] = [
+    "deserialize_state",
+    "frf_csv",
+    "fmi_calls",
+    "fmi_me_calls",
+    "fmi3_calls",
+];
 /// Longest run of one input before libFuzzer calls it a hang (s). A call sequence holds at
 /// most 8 steps of about 0.1 s of work each (the models' budgets), slower under ASan.
 pub(crate) const INPUT_TIMEOUT_S: u32 = 10;

@@ -93,8 +93,9 @@ commands:
         in the layout of the FMI cross-check repositories.
   fuzz  [--seconds N] [TARGET...]
         Build the cargo-fuzz targets of fuzz/ (nightly toolchain, cargo-fuzz) and run each
-        (deserialize_state, frf_csv, fmi_calls, fmi_me_calls; or those named) for N seconds (default 60)
-        from its seed corpus fuzz/corpus/<target>/; fail on a crash, a hang or a leak.
+        (deserialize_state, frf_csv, fmi_calls, fmi_me_calls, fmi3_calls; or those named)
+        for N seconds (default 60) from its seed corpus fuzz/corpus/<target>/; fail on a
+        crash, a hang or a leak.
   memcheck
         Package all FMUs and run tools/memcheck_session.py (fmpy) on them under valgrind
         memcheck; fail on an invalid access or a definite leak in the FMUs' library.
