@@ -608,6 +608,7 @@ pub fn continue_branch_until<F: Family<N>, const N: usize, const M: usize>(
         Some((a, b)) => (a.min(b), a.max(b)),
         None => (opts.from.min(opts.to), opts.from.max(opts.to)),
     };
+    let mut reuse: Option<(Node<N>, u32)> = None;
     let stop = loop {
         if branch.points.len() >= opts.max_points {
             break format!("{} points reached", opts.max_points);
@@ -622,9 +623,15 @@ pub fn continue_branch_until<F: Family<N>, const N: usize, const M: usize>(
             cur.t /= cur.t.norm();
             cur.z = sc.hat(&cur.e.y, cur.e.p);
         }
-        let z_pred = &cur.z + &cur.t * h;
-        let attempt = correct::<F, N, M>(fam, &z_pred, &cur.t, &sc, opts, &mut work)
-            .and_then(|(e, it)| node(fam, e, &sc, &cur.t, opts, it).map(|n| (n, it)));
+        // The middle of a step the window check rejected is the next attempt's point itself.
+        let attempt = match reuse.take() {
+            Some(found) => Ok(found),
+            None => {
+                let z_pred = &cur.z + &cur.t * h;
+                correct::<F, N, M>(fam, &z_pred, &cur.t, &sc, opts, &mut work)
+                    .and_then(|(e, it)| node(fam, e, &sc, &cur.t, opts, it).map(|n| (n, it)))
+            }
+        };
         let (next, iters) = match attempt {
             Ok(v) => v,
             Err(reason) => {
@@ -658,10 +665,14 @@ pub fn continue_branch_until<F: Family<N>, const N: usize, const M: usize>(
         {
             let z_mid = &cur.z + &cur.t * (0.5 * h);
             let mid = correct::<F, N, M>(fam, &z_mid, &cur.t, &sc, opts, &mut work)
-                .and_then(|(e, it)| node(fam, e, &sc, &cur.t, opts, it));
-            if mid.map_or(true, |m| hides_window(&cur, &m, &next)) {
-                h *= 0.5;
-                continue;
+                .and_then(|(e, it)| node(fam, e, &sc, &cur.t, opts, it).map(|n| (n, it)));
+            match mid {
+                Ok((m, _)) if !hides_window(&cur, &m, &next) => {}
+                found => {
+                    h *= 0.5;
+                    reuse = found.ok();
+                    continue;
+                }
             }
         }
         let ds = (&next.z - &cur.z).norm();
