@@ -388,31 +388,8 @@ fn model_exchange_derivatives_and_their_jacobian() {
             jac[i][j] = column[i];
         }
     }
-    for i in 0..nx {
-        let mut seed = vec![0.0; nx];
-        seed[i] = 1.0;
-        let mut row = vec![0.0; nx];
-        let status = unsafe {
-            fmi3GetAdjointDerivative(
-                fmu.c,
-                derivs.as_ptr(),
-                nx,
-                states.as_ptr(),
-                nx,
-                seed.as_ptr(),
-                nx,
-                row.as_mut_ptr(),
-                nx,
-            )
-        };
-        assert_eq!(status, OK);
-        assert_eq!(row, jac[i], "row {i}");
-    }
-    // A seed so large that a sensitivity overflows: an error, the output untouched.
-    let mut seed = vec![0.0; nx];
-    seed[5] = 1e305; // der(v_x): its row holds the radial stiffness over the mass
-    let mut row = vec![7.0; nx];
-    let status = unsafe {
+    // seed · ∂der/∂states, all states as knowns.
+    let adjoint = |seed: &[f64], row: &mut [f64]| unsafe {
         fmi3GetAdjointDerivative(
             fmu.c,
             derivs.as_ptr(),
@@ -425,7 +402,18 @@ fn model_exchange_derivatives_and_their_jacobian() {
             nx,
         )
     };
-    assert_eq!(status, ERROR);
+    for i in 0..nx {
+        let mut seed = vec![0.0; nx];
+        seed[i] = 1.0;
+        let mut row = vec![0.0; nx];
+        assert_eq!(adjoint(&seed, &mut row), OK);
+        assert_eq!(row, jac[i], "row {i}");
+    }
+    // A seed so large that a sensitivity overflows: an error, the output untouched.
+    let mut seed = vec![0.0; nx];
+    seed[5] = 1e305; // der(v_x): its row holds the radial stiffness over the mass
+    let mut row = vec![7.0; nx];
+    assert_eq!(adjoint(&seed, &mut row), ERROR);
     assert!(
         fmu.last_message().contains("is not finite"),
         "{}",

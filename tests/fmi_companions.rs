@@ -9,7 +9,7 @@ use ballscrew::fmi::types::*;
 use ballscrew::fmi::variables::find_by_name;
 use ballscrew::fmus::{controller, shaker};
 use ballscrew::fmus::{model, model_description_xml_for, MODELS};
-use common::{instantiate, Log, ERROR, OK};
+use common::{event_info, instantiate, Log, ERROR, OK};
 use std::ptr;
 
 struct Companion {
@@ -455,14 +455,7 @@ fn controller_model_exchange_samples_at_its_time_events_as_a_co_simulation_step_
     let mut t = 0.0;
     assert_eq!(me.set("measurement", measurement_at(t)), OK);
     for k in 0..n {
-        let mut info = fmi2EventInfo {
-            newDiscreteStatesNeeded: 7,
-            terminateSimulation: 7,
-            nominalsOfContinuousStatesChanged: 7,
-            valuesOfContinuousStatesChanged: 7,
-            nextEventTimeDefined: 7,
-            nextEventTime: f64::NAN,
-        };
+        let mut info = event_info();
         assert_eq!(unsafe { fmi2NewDiscreteStates(me.c, &mut info) }, OK);
         assert_eq!(
             (
@@ -510,14 +503,7 @@ fn controller_model_exchange_samples_at_its_time_events_as_a_co_simulation_step_
     assert!((me.get("amplitude_measured") - 30.0).abs() < 1e-9);
     // A host that jumps far past the events: the update would need 1e10 samples, more than
     // one update may run; refused with the reason, nothing run.
-    let mut info = fmi2EventInfo {
-        newDiscreteStatesNeeded: 0,
-        terminateSimulation: 0,
-        nominalsOfContinuousStatesChanged: 0,
-        valuesOfContinuousStatesChanged: 0,
-        nextEventTimeDefined: 0,
-        nextEventTime: 0.0,
-    };
+    let mut info = event_info();
     assert_eq!(unsafe { fmi2NewDiscreteStates(me.c, &mut info) }, OK);
     let held = me.get("amplitude_command");
     assert_eq!(unsafe { fmi2EnterContinuousTimeMode(me.c) }, OK);

@@ -35,17 +35,6 @@ fn running(params: &[(&str, f64)]) -> Fmu {
     fmu
 }
 
-fn event_info() -> fmi2EventInfo {
-    fmi2EventInfo {
-        newDiscreteStatesNeeded: 7,
-        terminateSimulation: 7,
-        nominalsOfContinuousStatesChanged: 7,
-        valuesOfContinuousStatesChanged: 7,
-        nextEventTimeDefined: 7,
-        nextEventTime: 7.0,
-    }
-}
-
 fn states(fmu: &Fmu) -> [f64; NX] {
     let mut x = [0.0; NX];
     assert_eq!(

@@ -3,6 +3,7 @@
 #![allow(dead_code)]
 
 use ballscrew::fmi::export::*;
+use ballscrew::fmi::export_me::fmi2EventInfo;
 use ballscrew::fmi::types::*;
 use ballscrew::fmi::variables::{Causality, Kind};
 use ballscrew::fmus::ballscrew::{by_name, VARIABLES};
@@ -274,5 +275,18 @@ impl Fmu {
 impl Drop for Fmu {
     fn drop(&mut self) {
         unsafe { fmi2FreeInstance(self.c) }
+    }
+}
+
+/// An `fmi2EventInfo` filled with values no FMU writes (7), so a test sees that every field was
+/// set.
+pub fn event_info() -> fmi2EventInfo {
+    fmi2EventInfo {
+        newDiscreteStatesNeeded: 7,
+        terminateSimulation: 7,
+        nominalsOfContinuousStatesChanged: 7,
+        valuesOfContinuousStatesChanged: 7,
+        nextEventTimeDefined: 7,
+        nextEventTime: 7.0,
     }
 }
