@@ -92,7 +92,11 @@ fuzz_target!(|data: &[u8]| {
                 8 => {
                     let mut nominal = vec![0.0; 16];
                     if fmi2GetNominalsOfContinuousStates(c, nominal.as_mut_ptr(), nx) == OK {
-                        assert!(nominal[..nx].iter().all(|v| v.is_finite() && *v > 0.0));
+                        assert!(
+                            nominal[..nx].iter().all(|v| v.is_finite() && *v > 0.0),
+                            "{:?}",
+                            &nominal[..nx]
+                        );
                     }
                 }
                 9 => {

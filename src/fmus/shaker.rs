@@ -398,7 +398,14 @@ impl FmuModel for Shaker {
         let (p, d) = (self.params(), self.derived());
         let i_n = 1.0 / p.R;
         let x_n = p.Bl * i_n / (d.k_susp + p.k_stinger);
-        x.copy_from_slice(&[i_n, x_n, x_n * std::f64::consts::TAU * d.f_loaded]);
+        // A nominal is a positive scale for the host's error control: where the formula
+        // underflows or overflows (Bl near its open lower bound), 1 in the state's unit.
+        let scale = |v: f64| if v.is_normal() && v > 0.0 { v } else { 1.0 };
+        x.copy_from_slice(&[
+            scale(i_n),
+            scale(x_n),
+            scale(x_n * std::f64::consts::TAU * d.f_loaded),
+        ]);
     }
 
     fn me_set_states(&mut self, x: &[f64]) -> Result<(), String> {
