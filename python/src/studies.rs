@@ -6,13 +6,13 @@ use crate::args::{self, array1, array2, column, int_or, real_or, value_error};
 use crate::model::{multipliers, orbit_dict, shoot_options, Model, ShootDefaults};
 use crate::run::run_long;
 use ballscrew::analysis::attractor;
-use ballscrew::analysis::branches::{self, SeedOutcome};
+use ballscrew::analysis::branches::{seeded_search, SeedOutcome};
 use ballscrew::analysis::classify::{self as motion, Metric};
 use ballscrew::analysis::continuation::{
     self, BallScrewFamily, Branch, ContError, ContOptions, Family, Locate,
 };
 use ballscrew::analysis::map::{Axis, ClassifyOptions, MapSpec};
-use ballscrew::analysis::orbit::{BallScrew, ForcedSystem, ShootOptions, BALLSCREW_AUG};
+use ballscrew::analysis::orbit::{ForcedSystem, ShootOptions, BALLSCREW_AUG};
 use ballscrew::analysis::poincare::{self, RunSpec};
 use ballscrew::analysis::rms::rms;
 use ballscrew::analysis::setter::{self, Kind};
@@ -661,31 +661,6 @@ pub fn map<'py>(
     d.set_item("x_name", xn)?;
     d.set_item("y_name", yn)?;
     Ok(d)
-}
-
-/// The command's seed search (`continue --seeds`, `frf --method continuation --seeds`): each
-/// seed shot from its equilibrium, a run ending after 0.3 of unstable arclength, the seed
-/// transient the command's rule (5 slowest decay times of the linearised model) unless given. The same settings as
-/// `seeded_search` of the command (src/bin/ballscrew/orbit.rs).
-fn seeded_search(
-    fam: &BallScrewFamily,
-    seeds: usize,
-    transient: Option<f64>,
-    opts: &ContOptions,
-    progress: &(dyn Fn(f64) + Sync),
-) -> Result<branches::Branches<N_STATE>, ContError> {
-    let sys0 = fam.at(opts.from).map_err(ContError::Family)?;
-    branches::stable_branches::<_, N_STATE, BALLSCREW_AUG>(
-        fam,
-        &|s: &BallScrew| s.equilibrium(),
-        &branches::SeedOptions {
-            seeds,
-            unstable_span: 0.3,
-            transient_time: transient.unwrap_or_else(|| attractor::default_transient_time(&sys0)),
-        },
-        opts,
-        progress,
-    )
 }
 
 /// Bad settings found by the search are argument errors, as in the command.

@@ -19,40 +19,12 @@ use plotters::prelude::*;
 use serde_json::{json, Value};
 use std::fmt::Write as _;
 
-/// `--stop-unstable` with `--seeds` when not given: the unstable arclength after which a run
-/// from a seed ends (the unstable stretch of a hysteresis loop between two Neimark–Sacker points
-/// of the F0 = 6000 N resonance is about 0.25 long).
-const DEFAULT_UNSTABLE_SPAN: f64 = 0.3;
-
 /// The transient of the first seed at each value of `--seeds` (the orbit nearest rest, e.g.
 /// the non-resonant branch of a hysteresis loop), in forcing periods, unless
 /// `--transient-periods` says otherwise.
 const SHORT_SEED_PERIODS: u64 = 20;
 
-/// The multi-start search of `--seeds` on the ball screw (`continue`, `frf`, `figures`): each
-/// seed shot from its equilibrium, runs ending after [`DEFAULT_UNSTABLE_SPAN`] of unstable
-/// branch unless `opts` says otherwise, seed transient `transient` seconds (default
-/// [`attractor::default_transient_time`] of the model at `opts.from`).
-pub fn seeded_search(
-    fam: &BallScrewFamily,
-    seeds: usize,
-    transient: Option<f64>,
-    opts: &ContOptions,
-    progress: &(dyn Fn(f64) + Sync),
-) -> Result<branches::Branches<N_STATE>, continuation::ContError> {
-    let sys0 = fam.at(opts.from).map_err(continuation::ContError::Family)?;
-    branches::stable_branches::<_, N_STATE, BALLSCREW_AUG>(
-        fam,
-        &|s: &BallScrew| s.equilibrium(),
-        &branches::SeedOptions {
-            seeds,
-            unstable_span: DEFAULT_UNSTABLE_SPAN,
-            transient_time: transient.unwrap_or_else(|| attractor::default_transient_time(&sys0)),
-        },
-        opts,
-        progress,
-    )
-}
+pub use ballscrew::analysis::branches::seeded_search;
 
 /// A failed search as the command's error: bad settings are argument errors (exit 2).
 fn search_error(e: continuation::ContError) -> super::CliError {
