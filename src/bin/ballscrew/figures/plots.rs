@@ -5,7 +5,7 @@
 use super::jobs::{Continued, ParamJob, Runs};
 use super::{find, OmegaSweep, Point, Range, Study, FP};
 use crate::plot::{self, Panel, Series};
-use crate::{response_plot, run_err, CliResult};
+use crate::{run_err, simulate::response_plot, CliResult};
 use ballscrew::model::Params;
 use rayon::prelude::*;
 use std::f64::consts::TAU;

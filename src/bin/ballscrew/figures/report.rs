@@ -2,7 +2,7 @@
 //! Markdown comparison with the paper, claim by claim. The rules deciding each verdict are in
 //! `ballscrew::analysis::verdict`; this file only gathers their inputs and writes the text.
 
-use super::jobs::Runs;
+use super::jobs::{ParamJob, Runs};
 use super::{
     find, Config, FiguresArgs, OmegaSweep, Point, Range, Resolution, Study, FP, OWN, PAPER,
 };
@@ -164,20 +164,90 @@ fn peak_of(points: &[Point], coord: usize) -> (f64, f64) {
     verdict::peak(points.iter().map(|p| (p.value, p.rms[coord])))
 }
 
-pub(super) fn report(
-    res: &Resolution,
-    studies: &[Study],
-    runs: &Runs,
+/// What every section of the report reads: the run's settings, studies and results.
+#[derive(Clone, Copy)]
+struct Ctx<'a> {
+    res: &'a Resolution,
+    studies: &'a [Study],
+    runs: &'a Runs,
+    sweeps: &'a [OmegaSweep],
+    param_jobs: &'a [ParamJob],
+    param_sweeps: &'a [Vec<Point>],
+    d0: &'a Model,
+    f0: [f64; 5],
     elapsed: f64,
-    machine: &str,
-    a: &FiguresArgs,
-) -> String {
-    let sweeps = &runs.sweeps[..];
-    let param_jobs = &runs.param_jobs[..];
-    let param_sweeps = &runs.param_sweeps[..];
-    let mut r = String::new();
-    let d0 = Model::new(Params::default()).expect("the default model builds");
-    let f0 = d0.derived().f_nat;
+    machine: &'a str,
+    a: &'a FiguresArgs,
+}
+
+impl<'a> Ctx<'a> {
+    /// The ω sweeps of study `si` on `range`, one per configuration.
+    fn get(&self, si: usize, range: Range) -> Vec<&'a OmegaSweep> {
+        self.studies[si]
+            .configs
+            .iter()
+            .map(|(_, c)| find(self.sweeps, c, range))
+            .collect()
+    }
+}
+
+/// Per sweep: the share of points that are not period-1 (%).
+fn nonp1(v: &[&OmegaSweep]) -> Vec<f64> {
+    v.iter().map(|s| both(s).non_p1()).collect()
+}
+
+/// Per sweep: the share of points where balls lose contact (%).
+fn loss(v: &[&OmegaSweep]) -> Vec<f64> {
+    v.iter()
+        .map(|s| {
+            let st = both(s);
+            st.pct(st.contact_loss)
+        })
+        .collect()
+}
+
+/// Per sweep: the mean harmonic share.
+fn harm(v: &[&OmegaSweep]) -> Vec<f64> {
+    v.iter().map(|s| both(s).harmonic_mean).collect()
+}
+
+/// Per sweep: the largest Lyapunov exponent (−∞ when none was computed).
+fn lmax(v: &[&OmegaSweep]) -> Vec<f64> {
+    v.iter()
+        .map(|s| both(s).lyapunov_max.map_or(f64::NEG_INFINITY, |l| l.0))
+        .collect()
+}
+
+/// The values as "a → b → c".
+fn list(v: &[f64], f: &dyn Fn(f64) -> String) -> String {
+    v.iter().map(|x| f(*x)).collect::<Vec<_>>().join(" → ")
+}
+
+fn pct0(x: f64) -> String {
+    format!("{x:.0} %")
+}
+
+fn f3(x: f64) -> String {
+    format!("{x:.3}")
+}
+
+fn lam(x: f64) -> String {
+    if x.is_finite() {
+        format!("{x:.1}")
+    } else {
+        "—".into()
+    }
+}
+
+/// The title, how the report was made, and what was run (resolution, transients, the motion rules).
+fn what_was_run(cx: &Ctx, r: &mut String) {
+    let Ctx {
+        res,
+        elapsed,
+        machine,
+        a,
+        ..
+    } = *cx;
     let _ = writeln!(r, "# Our model against the paper's Section 3\n");
     let _ = writeln!(
         r,
@@ -247,6 +317,11 @@ pub(super) fn report(
         "- Coarse grids can miss narrow windows of chaos or period-n motion, and a jump is only located \
          to within one grid step. The per-point data are in `sweeps.csv` next to the figures.\n"
     );
+}
+
+/// Why our frequency scale is not the paper's, and the quasi-static limit of the preload.
+fn frequency_scale(cx: &Ctx, r: &mut String) {
+    let Ctx { d0, f0, .. } = *cx;
     let _ = writeln!(
         r,
         "## The frequency scale: why our figures are not the paper's\n"
@@ -286,7 +361,13 @@ pub(super) fn report(
         d0.params().exc_arm * 3000.0,
         (d0.params().exc_arm * 3000.0 / (d0.params().I_y * (TAU * f0[0]).powi(2))).to_degrees()
     );
+}
 
+/// The natural frequencies of every studied configuration.
+fn natural_frequencies(cx: &Ctx, r: &mut String) {
+    let Ctx {
+        studies, sweeps, ..
+    } = *cx;
     // Natural frequencies of every configuration.
     let _ = writeln!(
         r,
@@ -319,7 +400,13 @@ pub(super) fn report(
         }
     }
     let _ = writeln!(r);
+}
 
+/// One table per study and range: the share of each motion type, peaks and hysteresis.
+fn study_tables(cx: &Ctx, r: &mut String) {
+    let Ctx {
+        studies, sweeps, ..
+    } = *cx;
     // Study tables.
     for s in studies {
         let _ = writeln!(r, "## {}\n", s.title);
@@ -366,116 +453,95 @@ pub(super) fn report(
             let _ = writeln!(r);
         }
     }
+}
 
-    // Claim by claim.
-    let _ = writeln!(r, "## The paper's claims, one by one\n");
-    let get = |si: usize, range: Range| -> Vec<&OmegaSweep> {
-        studies[si]
-            .configs
-            .iter()
-            .map(|(_, c)| find(sweeps, c, range))
-            .collect()
-    };
-    let nonp1 = |v: &[&OmegaSweep]| -> Vec<f64> { v.iter().map(|s| both(s).non_p1()).collect() };
-    let loss = |v: &[&OmegaSweep]| -> Vec<f64> {
-        v.iter()
-            .map(|s| {
-                let st = both(s);
-                st.pct(st.contact_loss)
-            })
-            .collect()
-    };
-    let harm =
-        |v: &[&OmegaSweep]| -> Vec<f64> { v.iter().map(|s| both(s).harmonic_mean).collect() };
-    let lmax = |v: &[&OmegaSweep]| -> Vec<f64> {
-        v.iter()
-            .map(|s| both(s).lyapunov_max.map_or(f64::NEG_INFINITY, |l| l.0))
-            .collect()
-    };
-    let list = |v: &[f64], f: &dyn Fn(f64) -> String| -> String {
-        v.iter().map(|x| f(*x)).collect::<Vec<_>>().join(" → ")
-    };
-    let pct0 = |x: f64| format!("{x:.0} %");
-    let f3 = |x: f64| format!("{x:.3}");
-    let lam = |x: f64| {
-        if x.is_finite() {
-            format!("{x:.1}")
-        } else {
-            "—".into()
-        }
-    };
+/// Claim: the number of balls raises the resonance frequency.
+fn claim_balls(cx: &Ctx, r: &mut String) {
+    let get = |si: usize, range: Range| cx.get(si, range);
+    let own = get(2, Range::Own);
+    let paper = get(2, Range::Paper);
+    let fa: Vec<f64> = own.iter().map(|s| s.f_axial).collect();
+    let fr: Vec<f64> = own.iter().map(|s| s.f_nat[0]).collect();
+    let pk_own: Vec<f64> = own.iter().map(|s| peak_of(&s.up, 2).0).collect();
+    let pk_phi: Vec<f64> = paper.iter().map(|s| peak_of(&s.up, 4).0).collect();
+    let amp_own: Vec<f64> = own.iter().map(|s| peak_of(&s.up, 2).1 * 1e6).collect();
+    let _ = writeln!(
+        r,
+        "### \"The number of balls can change the resonance frequency; it increases with N\" (Figs. 14–15, conclusion 3)\n\n\
+         {} Linearised: the rocking frequency goes {} Hz and the axial {} Hz for N = 10, 23, 36 (stiffness \
+         grows with N at the same preload per section). In the nonlinear sweeps at F0 = 6000 N the RMS-z \
+         peak (up sweep) lies at ω = {} rad/s on our range and the RMS-φ_y peak at ω = {} rad/s on the \
+         paper's range. The paper also says the peak value rises with N (Fig. 15): our RMS-z peak values \
+         are {} µm ({}). (Fig. 15, `fig15_rms_balls.png`.) The rule: reproduced when the linear frequencies \
+         and both peak locations rise with N. A peak at the end of a range ({} or {} rad/s) only says the \
+         resonance branch, bent to higher ω, continues beyond it.\n",
+        verdict::balls_raise_resonance(&fa, &fr, &pk_own, &pk_phi).markdown(),
+        list(&fr, &|x| format!("{x:.0}")),
+        list(&fa, &|x| format!("{x:.0}")),
+        list(&pk_own, &|x| format!("{x:.0}")),
+        list(&pk_phi, &|x| format!("{x:.0}")),
+        list(&amp_own, &|x| format!("{x:.2}")),
+        if verdict::rising(&amp_own) { "rising with N, as the paper says" } else { "not rising monotonically with N" },
+        OWN.1,
+        PAPER.1
+    );
+}
 
-    // 1. N.
-    {
-        let own = get(2, Range::Own);
-        let paper = get(2, Range::Paper);
-        let fa: Vec<f64> = own.iter().map(|s| s.f_axial).collect();
-        let fr: Vec<f64> = own.iter().map(|s| s.f_nat[0]).collect();
-        let pk_own: Vec<f64> = own.iter().map(|s| peak_of(&s.up, 2).0).collect();
-        let pk_phi: Vec<f64> = paper.iter().map(|s| peak_of(&s.up, 4).0).collect();
-        let amp_own: Vec<f64> = own.iter().map(|s| peak_of(&s.up, 2).1 * 1e6).collect();
+/// Claim: the preload improves the dynamics.
+fn claim_preload(cx: &Ctx, r: &mut String) {
+    let Ctx {
+        param_jobs,
+        param_sweeps,
+        ..
+    } = *cx;
+    let get = |si: usize, range: Range| cx.get(si, range);
+    let mut lines = String::new();
+    let mut outcomes = Vec::new();
+    for range in [Range::Paper, Range::Own] {
+        let v = get(3, range);
+        let np = nonp1(&v);
+        let lm = lmax(&v);
+        let cl = loss(&v);
+        let hm = harm(&v);
+        outcomes.push(verdict::preload_improves(&np, &hm));
         let _ = writeln!(
-            r,
-            "### \"The number of balls can change the resonance frequency; it increases with N\" (Figs. 14–15, conclusion 3)\n\n\
-             {} Linearised: the rocking frequency goes {} Hz and the axial {} Hz for N = 10, 23, 36 (stiffness \
-             grows with N at the same preload per section). In the nonlinear sweeps at F0 = 6000 N the RMS-z \
-             peak (up sweep) lies at ω = {} rad/s on our range and the RMS-φ_y peak at ω = {} rad/s on the \
-             paper's range. The paper also says the peak value rises with N (Fig. 15): our RMS-z peak values \
-             are {} µm ({}). (Fig. 15, `fig15_rms_balls.png`.) The rule: reproduced when the linear frequencies \
-             and both peak locations rise with N. A peak at the end of a range ({} or {} rad/s) only says the \
-             resonance branch, bent to higher ω, continues beyond it.\n",
-            verdict::balls_raise_resonance(&fa, &fr, &pk_own, &pk_phi).markdown(),
-            list(&fr, &|x| format!("{x:.0}")),
-            list(&fa, &|x| format!("{x:.0}")),
-            list(&pk_own, &|x| format!("{x:.0}")),
-            list(&pk_phi, &|x| format!("{x:.0}")),
-            list(&amp_own, &|x| format!("{x:.2}")),
-            if verdict::rising(&amp_own) { "rising with N, as the paper says" } else { "not rising monotonically with N" },
-            OWN.1,
-            PAPER.1
+            lines,
+            "- {} range, preload 1.0 → 1.8 F_p: not period-1 {}; largest λ {} 1/s; balls lose contact at {}; harmonic share {}.",
+            range.name(),
+            list(&np, &pct0),
+            list(&lm, &lam),
+            list(&cl, &pct0),
+            list(&hm, &f3)
         );
     }
-    // 2. Preload.
-    {
-        let mut lines = String::new();
-        let mut outcomes = Vec::new();
-        for range in [Range::Paper, Range::Own] {
-            let v = get(3, range);
-            let np = nonp1(&v);
-            let lm = lmax(&v);
-            let cl = loss(&v);
-            let hm = harm(&v);
-            outcomes.push(verdict::preload_improves(&np, &hm));
-            let _ = writeln!(
-                lines,
-                "- {} range, preload 1.0 → 1.8 F_p: not period-1 {}; largest λ {} 1/s; balls lose contact at {}; harmonic share {}.",
-                range.name(),
-                list(&np, &pct0),
-                list(&lm, &lam),
-                list(&cl, &pct0),
-                list(&hm, &f3)
-            );
-        }
-        let p = &param_sweeps[2..];
-        for ((_, omega, _, _), pts) in param_jobs[2..].iter().zip(p) {
-            let _ = writeln!(
-                lines,
-                "- Preload swept 1.0 → 1.8 F_p at ω = {omega} rad/s (Fig. 20, `fig20_preload_sweeps.png`): chaotic at {}; quasi-periodic at {}; period-1 at {}.",
-                intervals(pts, |q| q.class == Class::Chaotic, |v| format!("{:.2}", v / FP)),
-                intervals(pts, |q| q.class == Class::Quasi, |v| format!("{:.2}", v / FP)),
-                intervals(pts, |q| q.class.periodic(), |v| format!("{:.2}", v / FP)),
-            );
-        }
+    let p = &param_sweeps[2..];
+    for ((_, omega, _, _), pts) in param_jobs[2..].iter().zip(p) {
         let _ = writeln!(
-            r,
-            "### \"The preload can improve the dynamics\"; only period-1 and quasi-periodic motion at ≥ 1.6 F_p (Figs. 18–20, conclusion 3)\n\n\
-             {} (rule: reproduced on a range when the share of points that are not period-1 falls monotonically \
-             from 1.0 to 1.8 F_p and is lower at the end; partly when only lower at the end). At F0 = 15000 N:\n\n{}",
-            Verdict::combine(&outcomes).markdown(),
-            lines
+            lines,
+            "- Preload swept 1.0 → 1.8 F_p at ω = {omega} rad/s (Fig. 20, `fig20_preload_sweeps.png`): chaotic at {}; quasi-periodic at {}; period-1 at {}.",
+            intervals(pts, |q| q.class == Class::Chaotic, |v| format!("{:.2}", v / FP)),
+            intervals(pts, |q| q.class == Class::Quasi, |v| format!("{:.2}", v / FP)),
+            intervals(pts, |q| q.class.periodic(), |v| format!("{:.2}", v / FP)),
         );
     }
-    // 3. F0 and tilt.
+    let _ = writeln!(
+        r,
+        "### \"The preload can improve the dynamics\"; only period-1 and quasi-periodic motion at ≥ 1.6 F_p (Figs. 18–20, conclusion 3)\n\n\
+         {} (rule: reproduced on a range when the share of points that are not period-1 falls monotonically \
+         from 1.0 to 1.8 F_p and is lower at the end; partly when only lower at the end). At F0 = 15000 N:\n\n{}",
+        Verdict::combine(&outcomes).markdown(),
+        lines
+    );
+}
+
+/// Claims: the excitation amplitude and the deflection angle enhance the nonlinear properties.
+fn claim_amplitude_and_tilt(cx: &Ctx, r: &mut String) {
+    let Ctx {
+        param_jobs,
+        param_sweeps,
+        ..
+    } = *cx;
+    let get = |si: usize, range: Range| cx.get(si, range);
     for (si, name, claim) in [
         (0usize, "F0 3000 → 15000 N", "\"Excitation amplitude enhances the nonlinear properties\" (Figs. 3–9, conclusion 3)"),
         (1usize, "tilt 0 → 0.02° → 0.5°", "\"The deflection angle enhances the nonlinear properties\" (Figs. 10–13, conclusion 3)"),
@@ -543,185 +609,206 @@ pub(super) fn report(
             lines
         );
     }
-    // 4. Jumps.
-    {
-        let mut lines = String::new();
-        let mut total = 0;
-        for s in studies {
-            for range in [Range::Paper, Range::Own] {
-                for (label, c) in &s.configs {
-                    let sw = find(sweeps, c, range);
-                    let (band, n, steps) = jumps(sw, &|w| format!("{w:.0}"));
-                    total += n;
-                    if n > 0 {
-                        let _ = writeln!(
-                            lines,
-                            "| {} | {label} | {} | {band} | {steps} |",
-                            s.key,
-                            range.name()
-                        );
-                    }
-                }
-            }
-        }
-        let _ = writeln!(
-            r,
-            "### \"Jump discontinuity\" (conclusion 1; Figs. 3, 14, 16 below the resonance)\n\n\
-             {} A jump shows as up and down continuation reaching different responses at the same ω \
-             (hysteresis). Configurations with points where the RMS magnitudes of the two sweeps differ by more \
-             than 10 %, with the largest RMS step between neighbouring points in each direction (ω in rad/s):\n\n\
-             | study | configuration | range | hysteresis at ω | largest neighbour step |\n|---|---|---|---|---|\n{}",
-            if total > 0 {
-                "**Reproduced** (jumps exist), but at our model's frequencies, not the paper's."
-            } else {
-                "**Not reproduced**: up and down continuation agree everywhere at this resolution."
-            },
-            if lines.is_empty() { "| — | — | — | none | — |\n".to_string() } else { lines }
-        );
-        let _ = writeln!(
-            r,
-            "Which way the resonances bend (RMS-z maximum of the up and of the down sweep, amplitude study; an up \
-             maximum above the down maximum means the peak leans to higher ω, hardening; a maximum at the end \
-             of a range means the branch continues beyond it):\n\n\
-             | F0 | range | up maximum: ω (rad/s), ω/ω_axial, µm | down maximum: ω, ω/ω_axial, µm | bends |\n|---|---|---|---|---|"
-        );
-        for (label, c) in &studies[0].configs {
-            for range in [Range::Paper, Range::Own] {
+}
+
+/// Claim: jump discontinuities; and which way the resonances bend.
+fn claim_jumps(cx: &Ctx, r: &mut String) {
+    let Ctx {
+        res,
+        studies,
+        runs,
+        sweeps,
+        ..
+    } = *cx;
+    let mut lines = String::new();
+    let mut total = 0;
+    for s in studies {
+        for range in [Range::Paper, Range::Own] {
+            for (label, c) in &s.configs {
                 let sw = find(sweeps, c, range);
-                let w_a = TAU * sw.f_axial;
-                let (wu, au) = peak_of(&sw.up, 2);
-                let (wd, ad) = peak_of(&sw.down, 2);
-                let _ = writeln!(
-                    r,
-                    "| {label} | {} | {wu:.0}, {:.3}, {:.1} | {wd:.0}, {:.3}, {:.1} | {} |",
-                    range.name(),
-                    wu / w_a,
-                    1e6 * au,
-                    wd / w_a,
-                    1e6 * ad,
-                    Bend::of(wu, wd).text()
-                );
-            }
-        }
-        let _ = writeln!(r);
-        r.push_str(&super::continued::section(res, studies, runs));
-    }
-    // 5. Chaos.
-    {
-        let mut lines = String::new();
-        let mut any = false;
-        for s in studies {
-            for range in [Range::Paper, Range::Own] {
-                for (label, c) in &s.configs {
-                    let sw = find(sweeps, c, range);
-                    let st = both(sw);
-                    if st.chaotic + st.quasi + st.pn > 0 {
-                        any |= st.chaotic > 0;
-                        let f = |w: f64| format!("{w:.0}");
-                        let _ = writeln!(
-                            lines,
-                            "| {} | {label} | {} | {} | {} | {} |",
-                            s.key,
-                            range.name(),
-                            intervals(&sw.up, |q| q.class == Class::Chaotic, f),
-                            intervals(&sw.up, |q| q.class == Class::Quasi, f),
-                            intervals(&sw.up, |q| matches!(q.class, Class::Pn(_)), f),
-                        );
-                    }
+                let (band, n, steps) = jumps(sw, &|w| format!("{w:.0}"));
+                total += n;
+                if n > 0 {
+                    let _ = writeln!(
+                        lines,
+                        "| {} | {label} | {} | {band} | {steps} |",
+                        s.key,
+                        range.name()
+                    );
                 }
             }
         }
-        let _ = writeln!(
-            r,
-            "### \"Period-n, quasi-periodic and chaotic motion\" (conclusion 1; chaos near the resonance, Fig. 3)\n\n\
-             {} Where the up sweeps are not period-1 (ω in rad/s; configurations with only period-1 points are \
-             left out):\n\n| study | configuration | range | chaotic (λ > 0) | quasi-periodic | period-n |\n|---|---|---|---|---|---|\n{}",
-            if any {
-                "**Reproduced** in kind: positive Lyapunov exponents occur, at the ω listed (our resonances, not the paper's)."
-            } else {
-                "**Not reproduced**: no point has a positive largest Lyapunov exponent at this resolution."
-            },
-            if lines.is_empty() { "| — | — | — | none | none | none |\n".to_string() } else { lines }
-        );
     }
-    // 6. Conclusion 2: range of influence.
-    {
-        let per_newton = |s: &OmegaSweep| -> Vec<(Class, f64)> {
-            s.up.iter()
-                .map(|p| (p.class, p.rms_all / s.config.f0))
-                .collect()
-        };
-        let changed = |a: &OmegaSweep, b: &OmegaSweep| -> f64 {
-            verdict::changed_share(&per_newton(a), &per_newton(b))
-        };
-        let mut lines = String::new();
-        let mut shares = Vec::new();
-        for (si, what) in [
-            (0usize, "F0 3000 vs 15000 N"),
-            (1, "tilt 0 vs 0.5°"),
-            (2, "N 10 vs 36"),
-            (3, "preload 1.0 vs 1.8 F_p"),
-        ] {
-            for range in [Range::Paper, Range::Own] {
-                let v = get(si, range);
-                let c = changed(v[0], v[v.len() - 1]);
-                if range == Range::Own {
-                    shares.push(c);
-                }
-                let _ = writeln!(lines, "| {what} | {} | {c:.0} % |", range.name());
-            }
-        }
-        // shares (our range): F0, tilt, N, preload.
-        let _ = writeln!(
-            r,
-            "### \"Excitation amplitude affects the whole frequency range; preload and N only a limited range\" (conclusion 2)\n\n\
-             {} (rule: reproduced when on our range the F0 change alters ≥ 80 % of the ω points and the N and \
-             preload changes each < 50 %; partly when only one of N and preload stays below 50 %). Share of ω points (up sweeps) where the two extreme settings differ in \
-             motion type or by more than 20 % in RMS magnitude per newton of F0:\n\n| change | range | ω points changed |\n|---|---|---|\n{}",
-            verdict::range_of_influence([shares[0], shares[1], shares[2], shares[3]]).markdown(),
-            lines
-        );
-    }
-    // Single points.
-    {
-        let _ = writeln!(
-            r,
-            "### The paper's single operating points (Figs. 7, 8, 9, 12, 13, 21; `figNN_*.png`, four panels of z)\n\n\
-             | point | paper | ours | λ (1/s) | balls in contact (min of 2N) | harmonic share |\n|---|---|---|---|---|---|"
-        );
-        let paper_says = [
-            "period-1",
-            "quasi-periodic (\"finite points\")",
-            "(not stated)",
-            "quasi-periodic",
-            "(not stated)",
-            "chaotic",
-            "period-1",
-            "quasi-periodic",
-            "period-1",
-            "quasi-periodic",
-            "quasi-periodic",
-        ];
-        for (pr, says) in runs.points.iter().zip(paper_says) {
-            let (label, p) = (&pr.label, &pr.point);
+    let _ = writeln!(
+        r,
+        "### \"Jump discontinuity\" (conclusion 1; Figs. 3, 14, 16 below the resonance)\n\n\
+         {} A jump shows as up and down continuation reaching different responses at the same ω \
+         (hysteresis). Configurations with points where the RMS magnitudes of the two sweeps differ by more \
+         than 10 %, with the largest RMS step between neighbouring points in each direction (ω in rad/s):\n\n\
+         | study | configuration | range | hysteresis at ω | largest neighbour step |\n|---|---|---|---|---|\n{}",
+        if total > 0 {
+            "**Reproduced** (jumps exist), but at our model's frequencies, not the paper's."
+        } else {
+            "**Not reproduced**: up and down continuation agree everywhere at this resolution."
+        },
+        if lines.is_empty() { "| — | — | — | none | — |\n".to_string() } else { lines }
+    );
+    let _ = writeln!(
+        r,
+        "Which way the resonances bend (RMS-z maximum of the up and of the down sweep, amplitude study; an up \
+         maximum above the down maximum means the peak leans to higher ω, hardening; a maximum at the end \
+         of a range means the branch continues beyond it):\n\n\
+         | F0 | range | up maximum: ω (rad/s), ω/ω_axial, µm | down maximum: ω, ω/ω_axial, µm | bends |\n|---|---|---|---|---|"
+    );
+    for (label, c) in &studies[0].configs {
+        for range in [Range::Paper, Range::Own] {
+            let sw = find(sweeps, c, range);
+            let w_a = TAU * sw.f_axial;
+            let (wu, au) = peak_of(&sw.up, 2);
+            let (wd, ad) = peak_of(&sw.down, 2);
             let _ = writeln!(
                 r,
-                "| {label} | {says} | {} | {} | {} of {} | {:.3} |",
-                p.class.label(),
-                p.lyapunov.map_or("—".into(), |l| format!("{l:.1}")),
-                p.min_contact,
-                p.n_total,
-                p.harmonic
+                "| {label} | {} | {wu:.0}, {:.3}, {:.1} | {wd:.0}, {:.3}, {:.1} | {} |",
+                range.name(),
+                wu / w_a,
+                1e6 * au,
+                wd / w_a,
+                1e6 * ad,
+                Bend::of(wu, wd).text()
             );
         }
+    }
+    let _ = writeln!(r);
+    r.push_str(&super::continued::section(res, studies, runs));
+}
+
+/// Claim: period-n, quasi-periodic and chaotic motion.
+fn claim_chaos(cx: &Ctx, r: &mut String) {
+    let Ctx {
+        studies, sweeps, ..
+    } = *cx;
+    let mut lines = String::new();
+    let mut any = false;
+    for s in studies {
+        for range in [Range::Paper, Range::Own] {
+            for (label, c) in &s.configs {
+                let sw = find(sweeps, c, range);
+                let st = both(sw);
+                if st.chaotic + st.quasi + st.pn > 0 {
+                    any |= st.chaotic > 0;
+                    let f = |w: f64| format!("{w:.0}");
+                    let _ = writeln!(
+                        lines,
+                        "| {} | {label} | {} | {} | {} | {} |",
+                        s.key,
+                        range.name(),
+                        intervals(&sw.up, |q| q.class == Class::Chaotic, f),
+                        intervals(&sw.up, |q| q.class == Class::Quasi, f),
+                        intervals(&sw.up, |q| matches!(q.class, Class::Pn(_)), f),
+                    );
+                }
+            }
+        }
+    }
+    let _ = writeln!(
+        r,
+        "### \"Period-n, quasi-periodic and chaotic motion\" (conclusion 1; chaos near the resonance, Fig. 3)\n\n\
+         {} Where the up sweeps are not period-1 (ω in rad/s; configurations with only period-1 points are \
+         left out):\n\n| study | configuration | range | chaotic (λ > 0) | quasi-periodic | period-n |\n|---|---|---|---|---|---|\n{}",
+        if any {
+            "**Reproduced** in kind: positive Lyapunov exponents occur, at the ω listed (our resonances, not the paper's)."
+        } else {
+            "**Not reproduced**: no point has a positive largest Lyapunov exponent at this resolution."
+        },
+        if lines.is_empty() { "| — | — | — | none | none | none |\n".to_string() } else { lines }
+    );
+}
+
+/// Claim: the excitation amplitude affects the whole range, preload and N only a limited one.
+fn claim_range_of_influence(cx: &Ctx, r: &mut String) {
+    let get = |si: usize, range: Range| cx.get(si, range);
+    let per_newton = |s: &OmegaSweep| -> Vec<(Class, f64)> {
+        s.up.iter()
+            .map(|p| (p.class, p.rms_all / s.config.f0))
+            .collect()
+    };
+    let changed = |a: &OmegaSweep, b: &OmegaSweep| -> f64 {
+        verdict::changed_share(&per_newton(a), &per_newton(b))
+    };
+    let mut lines = String::new();
+    let mut shares = Vec::new();
+    for (si, what) in [
+        (0usize, "F0 3000 vs 15000 N"),
+        (1, "tilt 0 vs 0.5°"),
+        (2, "N 10 vs 36"),
+        (3, "preload 1.0 vs 1.8 F_p"),
+    ] {
+        for range in [Range::Paper, Range::Own] {
+            let v = get(si, range);
+            let c = changed(v[0], v[v.len() - 1]);
+            if range == Range::Own {
+                shares.push(c);
+            }
+            let _ = writeln!(lines, "| {what} | {} | {c:.0} % |", range.name());
+        }
+    }
+    // shares (our range): F0, tilt, N, preload.
+    let _ = writeln!(
+        r,
+        "### \"Excitation amplitude affects the whole frequency range; preload and N only a limited range\" (conclusion 2)\n\n\
+         {} (rule: reproduced when on our range the F0 change alters ≥ 80 % of the ω points and the N and \
+         preload changes each < 50 %; partly when only one of N and preload stays below 50 %). Share of ω points (up sweeps) where the two extreme settings differ in \
+         motion type or by more than 20 % in RMS magnitude per newton of F0:\n\n| change | range | ω points changed |\n|---|---|---|\n{}",
+        verdict::range_of_influence([shares[0], shares[1], shares[2], shares[3]]).markdown(),
+        lines
+    );
+}
+
+/// The paper's single operating points against ours.
+fn single_points(cx: &Ctx, r: &mut String) {
+    let Ctx { runs, f0, .. } = *cx;
+    let _ = writeln!(
+        r,
+        "### The paper's single operating points (Figs. 7, 8, 9, 12, 13, 21; `figNN_*.png`, four panels of z)\n\n\
+         | point | paper | ours | λ (1/s) | balls in contact (min of 2N) | harmonic share |\n|---|---|---|---|---|---|"
+    );
+    let paper_says = [
+        "period-1",
+        "quasi-periodic (\"finite points\")",
+        "(not stated)",
+        "quasi-periodic",
+        "(not stated)",
+        "chaotic",
+        "period-1",
+        "quasi-periodic",
+        "period-1",
+        "quasi-periodic",
+        "quasi-periodic",
+    ];
+    for (pr, says) in runs.points.iter().zip(paper_says) {
+        let (label, p) = (&pr.label, &pr.point);
         let _ = writeln!(
             r,
-            "\nThese ω lie near our rocking resonance ({:.0} rad/s) and far below our radial and axial ones, \
-             while for the paper they are above its axial rig resonance; agreement or disagreement of the motion \
-             type here says little about the model's physics.\n",
-            TAU * f0[0]
+            "| {label} | {says} | {} | {} | {} of {} | {:.3} |",
+            p.class.label(),
+            p.lyapunov.map_or("—".into(), |l| format!("{l:.1}")),
+            p.min_contact,
+            p.n_total,
+            p.harmonic
         );
     }
+    let _ = writeln!(
+        r,
+        "\nThese ω lie near our rocking resonance ({:.0} rad/s) and far below our radial and axial ones, \
+         while for the paper they are above its axial rig resonance; agreement or disagreement of the motion \
+         type here says little about the model's physics.\n",
+        TAU * f0[0]
+    );
+}
+
+/// Inconsistencies in the paper noticed on the way.
+fn inconsistencies(cx: &Ctx, r: &mut String) {
+    let Ctx { f0, .. } = *cx;
     let _ = writeln!(
         r,
         "## Inconsistencies in the paper noticed on the way\n\n\
@@ -741,5 +828,43 @@ pub(super) fn report(
          contact stiffness alone gives {:.0} Hz for the shaft mass of 5.84 kg (see README, stiffness_factor).\n",
         f0[4]
     );
+}
+
+pub(super) fn report(
+    res: &Resolution,
+    studies: &[Study],
+    runs: &Runs,
+    elapsed: f64,
+    machine: &str,
+    a: &FiguresArgs,
+) -> String {
+    let d0 = Model::new(Params::default()).expect("the default model builds");
+    let cx = Ctx {
+        res,
+        studies,
+        runs,
+        sweeps: &runs.sweeps[..],
+        param_jobs: &runs.param_jobs[..],
+        param_sweeps: &runs.param_sweeps[..],
+        d0: &d0,
+        f0: d0.derived().f_nat,
+        elapsed,
+        machine,
+        a,
+    };
+    let mut r = String::new();
+    what_was_run(&cx, &mut r);
+    frequency_scale(&cx, &mut r);
+    natural_frequencies(&cx, &mut r);
+    study_tables(&cx, &mut r);
+    let _ = writeln!(r, "## The paper's claims, one by one\n");
+    claim_balls(&cx, &mut r);
+    claim_preload(&cx, &mut r);
+    claim_amplitude_and_tilt(&cx, &mut r);
+    claim_jumps(&cx, &mut r);
+    claim_chaos(&cx, &mut r);
+    claim_range_of_influence(&cx, &mut r);
+    single_points(&cx, &mut r);
+    inconsistencies(&cx, &mut r);
     r
 }
