@@ -10,6 +10,13 @@ use crate::{
 use std::process::Command;
 use std::time::Instant;
 
+/// The `examples/` programs for users of each crate they call (package, example).
+const USER_EXAMPLES: [(&str, &str); 3] = [
+    ("ballscrew-physics", "forced_run"),
+    ("ballscrew-analysis", "find_orbit"),
+    ("ballscrew", "feed_drive_statics"),
+];
+
 impl Workspace {
     /// `cargo xtask system`: all FMUs, then the rig through system_master.py (libcosim and
     /// fmpy), writing target/system/rig.csv and rig.svg.
@@ -133,6 +140,23 @@ impl Workspace {
                 "ballscrew-python",
             ]))
             .map_err(|e| Error(format!("Rust tests failed: {e}")))?;
+            // The programs for users of the library: each checks what it prints and exits
+            // non-zero when that is wrong.
+            for (package, example) in USER_EXAMPLES {
+                step(&format!(
+                    "cargo run --release -p {package} --example {example}"
+                ));
+                run(self.cargo().args([
+                    "run",
+                    "--release",
+                    "-q",
+                    "-p",
+                    package,
+                    "--example",
+                    example,
+                ]))
+                .map_err(|e| Error(format!("example {example} failed: {e}")))?;
+            }
         }
 
         if opts.python {

@@ -306,6 +306,21 @@ impl<M: Dynamics<N, NI>, const N: usize, const NI: usize> Run<M, N, NI> {
     }
 
     /// Integrates to exactly `t_end` with the model's solver. On error nothing changes.
+    ///
+    /// ```
+    /// use ballscrew_physics::model::{Model, Params};
+    /// use ballscrew_physics::simulation::Simulation;
+    ///
+    /// let model = Model::new(Params { exc_F0: 3000.0, exc_omega: 1000.0, ..Params::default() })?;
+    /// let mut sim = Simulation::new(model, 0.0);
+    /// sim.set_input(2, 100.0); // F_z = 100 N on the shaft, besides the excitation
+    /// for k in 1..=20 {
+    ///     sim.advance(k as f64 * 1e-3)?;
+    /// }
+    /// assert_eq!(sim.time(), 0.02);
+    /// assert!(sim.state().iter().all(|v| v.is_finite()) && sim.outputs().n_contact > 0);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
     pub fn advance(&mut self, t_end: f64) -> Result<(), SolverError> {
         self.advance_within(t_end, u64::MAX)
     }

@@ -103,6 +103,25 @@ impl<const N: usize> Dopri5<N> {
     }
 
     /// Advances `y` from `t0` to exactly `t1`. On error `y` keeps its value at `t0`.
+    ///
+    /// ```
+    /// use ballscrew_solver::{Dopri5, Dopri5Options, OdeSystem};
+    ///
+    /// /// An undamped oscillator, x'' = −x.
+    /// struct Oscillator;
+    /// impl OdeSystem<2> for Oscillator {
+    ///     fn rhs(&self, _t: f64, y: &[f64; 2], dy: &mut [f64; 2]) {
+    ///         *dy = [y[1], -y[0]];
+    ///     }
+    /// }
+    ///
+    /// let mut solver = Dopri5::new(Dopri5Options { rel_tol: 1e-10, abs_tol: [1e-12; 2], ..Default::default() });
+    /// let mut y = [1.0, 0.0];
+    /// let stats = solver.integrate(&Oscillator, 0.0, std::f64::consts::PI, &mut y)?;
+    /// assert!((y[0] + 1.0).abs() < 1e-8 && y[1].abs() < 1e-8);
+    /// assert!(stats.accepted > 0);
+    /// # Ok::<(), ballscrew_solver::SolverError>(())
+    /// ```
     pub fn integrate<S: OdeSystem<N>>(
         &mut self,
         sys: &S,

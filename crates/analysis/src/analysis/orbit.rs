@@ -710,6 +710,20 @@ impl ForcedSystem<N_STATE> for BallScrew {
 }
 
 /// Newton shooting on the ball screw from `start` (e.g. [`BallScrew::equilibrium`]).
+///
+/// ```
+/// use ballscrew_analysis::analysis::orbit::{shoot_ballscrew, BallScrew, ShootOptions};
+/// use ballscrew_physics::model::{Model, Params};
+///
+/// // Far above the resonances a small forcing gives one stable period-1 orbit.
+/// let model = Model::new(Params { exc_F0: 500.0, exc_omega: 15000.0, ..Params::default() })?;
+/// let sys = BallScrew::new(model);
+/// let opts = ShootOptions { tol: 1e-6, ..ShootOptions::default() };
+/// let orbit = shoot_ballscrew(&sys, &sys.equilibrium(), &opts)?;
+/// assert!(orbit.converged && orbit.stable);
+/// assert!(orbit.multipliers.iter().all(|m| m.norm() < 1.0));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn shoot_ballscrew(
     sys: &BallScrew,
     start: &[f64; N_STATE],

@@ -153,6 +153,19 @@ fn preload_offset(p: &Params, a_dist: f64, k: f64) -> Result<f64, ModelError> {
 
 impl Model {
     /// Validates the parameters and computes every derived quantity, the equilibrium and the modes.
+    ///
+    /// ```
+    /// use ballscrew_physics::model::{Model, Params};
+    ///
+    /// let model = Model::new(Params { F_preload: 2400.0, ..Params::default() })?;
+    /// // The rocking modes come first; the axial mode of the contact is the highest.
+    /// let f = model.derived().f_nat;
+    /// assert!(f.windows(2).all(|w| w[0] <= w[1]) && f[4] > 1000.0);
+    /// // A value outside its range is an error naming the parameter.
+    /// let bad = Model::new(Params { N_balls: 0, ..Params::default() });
+    /// assert!(bad.unwrap_err().to_string().contains("N_balls"));
+    /// # Ok::<(), ballscrew_physics::model::ModelError>(())
+    /// ```
     pub fn new(params: Params) -> Result<Self, ModelError> {
         params.validate()?;
         let p = &params;
