@@ -4,14 +4,16 @@
 //! This package gathers the workspace's crates under one name (see `docs/ARCHITECTURE.md`):
 //!
 //! - [`model`], [`simulation`], [`companions`] (crate `ballscrew-physics`): parameters, exact
-//!   Hertz contact, forces, equations of motion, statics, modes; a running model with inputs
-//!   and excitation; the Shaker and Controller models;
+//!   Hertz contact, forces, equations of motion, statics, modes; the feed drive
+//!   `BallScrewDrive`; a running model with inputs and excitation; the companion models
+//!   (shaker, controller, servo motor, feed-axis position control);
 //! - [`solver`] (crate `ballscrew-solver`): RK4 and adaptive Dormand–Prince integrators;
 //! - [`fmi`] (crate `ballscrew-fmi`): the FMI 2.0 / 3.0 layer, generic over the model; its C
 //!   functions `fmi::export`, `fmi::export_me`, `fmi::export3` are the ones the FMUs' shared
 //!   library exports (crate `ballscrew-fmus`);
-//! - [`fmus`] (crate `ballscrew-fmus`): the FMI faces of the three models and the registry of
-//!   the shared library;
+//! - [`fmus`] (crate `ballscrew-fmus`): the FMI faces of the six models (BallScrew, Shaker,
+//!   Controller, ServoMotor, FeedAxisController, BallScrewDrive) and the registry of the shared
+//!   library;
 //! - [`analysis`], [`identify`] (crate `ballscrew-analysis`, feature `tools`): Poincaré
 //!   sections, sweeps, spectra, orbits and continuation; damping identification.
 #![deny(missing_docs)]

@@ -3,9 +3,11 @@
 //! here (this crate does not depend on it); the FMI faces of these models live in
 //! `ballscrew-fmus`.
 //!
-//! - [`model`]: parameters, exact Hertz contact, forces, equations of motion, statics, modes;
+//! - [`model`]: parameters, exact Hertz contact, forces, equations of motion, statics, modes,
+//!   and the feed drive `BallScrewDrive` built around the same contact ([`model::drive`]);
 //! - [`simulation`]: a running model with inputs and excitation, as the FMU and the tools use it;
-//! - [`companions`]: the Shaker and Controller models that run beside the ball screw;
+//! - [`companions`]: the models that run beside the ball screw or the feed drive: the shaker,
+//!   the controller, the servo motor and the feed axis's position control;
 //! - [`solver`]: the integrators (the crate `ballscrew-solver`), re-exported.
 //!
 //! The model, its variables, parameters and equations are described in `docs/model.md` of the
