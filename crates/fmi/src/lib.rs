@@ -31,7 +31,7 @@ pub mod variables;
 pub mod xml;
 pub mod xml3;
 
-pub use model::{FmuModel, ModelInfo};
+pub use model::{FmuModel, ModelInfo, StepError};
 
 use instance::{Component, Instance, Logger};
 use std::any::TypeId;

@@ -20,6 +20,51 @@ use super::variables::{Unit, Value, Variable};
 use ballscrew_decl::ParamError;
 use ballscrew_solver::SolverError;
 use std::fmt;
+use thiserror::Error;
+
+/// Why a model refused or failed a step, in the words a host acts on. The model maps its own
+/// errors onto these: its integrator's ([`SolverError`]), its work budget per call, and
+/// anything else it refuses (an input out of range, an overflowing value, the validity
+/// domain) as its own message.
+#[derive(Clone, Debug, PartialEq, Error)]
+pub enum StepError {
+    /// The integration failed.
+    #[error(transparent)]
+    Solver(SolverError),
+    /// The step would need more work than one call may take; nothing was run.
+    #[error(
+        "this step needs {needed:.3e} {unit}, more than the budget of {budget} per call \
+         (about 0.1 s of work); use shorter communication steps"
+    )]
+    Budget {
+        /// What is counted (e.g. "RK4 steps", "controller samples").
+        unit: &'static str,
+        /// How many the step would need (at least).
+        needed: f64,
+        /// How many one call may take.
+        budget: u64,
+    },
+    /// The model refused the step for a reason of its own, explained.
+    #[error("{0}")]
+    Refused(String),
+}
+
+impl From<SolverError> for StepError {
+    fn from(e: SolverError) -> Self {
+        match e {
+            SolverError::Budget {
+                unit,
+                needed,
+                budget,
+            } => StepError::Budget {
+                unit,
+                needed,
+                budget,
+            },
+            e => StepError::Solver(e),
+        }
+    }
+}
 
 /// Model-wide facts for the modelDescription, the documentation and the log.
 pub struct ModelInfo {
@@ -85,7 +130,7 @@ pub trait FmuModel: Sized + Clone + fmt::Debug + 'static {
     fn set_input_rate(&mut self, i: usize, rate: f64);
 
     /// Advances to exactly `t_end`; on error the run is unchanged.
-    fn do_step(&mut self, t_end: f64) -> Result<(), SolverError>;
+    fn do_step(&mut self, t_end: f64) -> Result<(), StepError>;
 
     /// The value of an output or calculated parameter now.
     fn output(&mut self, o: Self::Output) -> Value;

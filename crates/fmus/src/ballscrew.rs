@@ -5,12 +5,13 @@
 use crate::fmi::model::{FmuModel, ModelInfo};
 use crate::fmi::state::{Reader, StateError, Writer};
 use crate::fmi::variables::{self as v, base, si, variable, Access, Kind, Unit, Value, Variable};
+use crate::fmi::StepError;
 use crate::model::domain::{self, Violation};
 use crate::model::{
     Derived, Model, OnInvalid, ParamError, Params, SolverKind, N_STATE, STATE_NAMES,
 };
 use crate::simulation::{Outputs, Simulation, Snapshot};
-use crate::solver::SolverError;
+use ballscrew_physics::error::RunError;
 use std::sync::LazyLock;
 
 /// An output or calculated parameter of the ball screw.
@@ -323,7 +324,7 @@ impl BallScrewFmu {
     }
 
     /// Every state component and output must be finite.
-    fn check_finite(&self) -> Result<(), SolverError> {
+    fn check_finite(&self) -> Result<(), RunError> {
         const STATE: [&str; N_STATE] = [
             "x", "y", "z", "phi_x", "phi_y", "v_x", "v_y", "v_z", "w_x", "w_y",
         ];
@@ -339,7 +340,7 @@ impl BallScrewFmu {
             .chain(extra);
         for (name, value) in values {
             if !value.is_finite() {
-                return Err(SolverError::NonFiniteValue { name, value, t });
+                return Err(RunError::NonFiniteValue { name, value, t });
             }
         }
         Ok(())
@@ -416,7 +417,7 @@ impl FmuModel for BallScrewFmu {
     /// Refuses a step that would take more than [`BALL_EVALUATIONS_PER_STEP`] ball-contact
     /// evaluations, or whose state or outputs are not finite, or (with `on_invalid` = 2) that
     /// ends outside the validity domain; on error the run is unchanged.
-    fn do_step(&mut self, t_end: f64) -> Result<(), SolverError> {
+    fn do_step(&mut self, t_end: f64) -> Result<(), StepError> {
         let before = self.sim.snapshot();
         self.sim.advance_within(t_end, BALL_EVALUATIONS_PER_STEP)?;
         self.changed();
@@ -425,7 +426,7 @@ impl FmuModel for BallScrewFmu {
                 return Ok(());
             }
             match self.violation() {
-                Some(v) => Err(SolverError::OutsideDomain {
+                Some(v) => Err(RunError::OutsideDomain {
                     what: v.what,
                     value: v.value,
                     limit: v.limit,
@@ -438,7 +439,7 @@ impl FmuModel for BallScrewFmu {
             self.sim.reset_to(before);
             self.changed();
         }
-        verdict
+        verdict.map_err(crate::step_error)
     }
 
     fn output(&mut self, o: Out) -> Value {

@@ -5,6 +5,7 @@
 use crate::fmi::model::{FmuModel, ModelInfo};
 use crate::fmi::state::{Reader, StateError, Writer};
 use crate::fmi::variables::{self as v, base, si, variable, Access, Kind, Unit, Value, Variable};
+use crate::fmi::StepError;
 use crate::model::domain::{self, Violation};
 use crate::model::drive::{
     idx, DriveModel, DriveParams, DriveState, DRIVE_INPUT_NAMES, DRIVE_STATE_NAMES, N_DRIVE_COORDS,
@@ -12,7 +13,7 @@ use crate::model::drive::{
 };
 use crate::model::{Derived, OnInvalid, ParamError, SolverKind, State, N_STATE};
 use crate::simulation::{DriveOutputs, DriveSimulation, DriveSnapshot};
-use crate::solver::SolverError;
+use ballscrew_physics::error::RunError;
 use std::sync::LazyLock;
 
 /// An output or calculated parameter of the feed drive.
@@ -406,7 +407,7 @@ impl DriveFmu {
     }
 
     /// Every state component and output must be finite.
-    fn check_finite(&self) -> Result<(), SolverError> {
+    fn check_finite(&self) -> Result<(), RunError> {
         const LOADS: [&str; 5] = ["F_Nx", "F_Ny", "F_Nz", "M_Nx", "M_Ny"];
         let t = self.sim.time();
         let o = self.sim.outputs();
@@ -426,7 +427,7 @@ impl DriveFmu {
             .chain([("a_t", dy[15]), ("alpha_m", dy[14])]);
         for (name, value) in values {
             if !value.is_finite() {
-                return Err(SolverError::NonFiniteValue { name, value, t });
+                return Err(RunError::NonFiniteValue { name, value, t });
             }
         }
         Ok(())
@@ -525,7 +526,7 @@ impl FmuModel for DriveFmu {
     /// Refuses a step that would take more than [`BALL_EVALUATIONS_PER_STEP`] ball-contact
     /// evaluations, or whose state or outputs are not finite, or (with `on_invalid` = 2) that
     /// ends outside the validity domain; on error the run is unchanged.
-    fn do_step(&mut self, t_end: f64) -> Result<(), SolverError> {
+    fn do_step(&mut self, t_end: f64) -> Result<(), StepError> {
         let before = self.sim.snapshot();
         self.sim.advance_within(t_end, BALL_EVALUATIONS_PER_STEP)?;
         self.changed();
@@ -534,7 +535,7 @@ impl FmuModel for DriveFmu {
                 return Ok(());
             }
             match self.violation() {
-                Some(v) => Err(SolverError::OutsideDomain {
+                Some(v) => Err(RunError::OutsideDomain {
                     what: v.what,
                     value: v.value,
                     limit: v.limit,
@@ -547,7 +548,7 @@ impl FmuModel for DriveFmu {
             self.sim.reset_to(before);
             self.changed();
         }
-        verdict
+        verdict.map_err(crate::step_error)
     }
 
     fn output(&mut self, o: Out) -> Value {

@@ -36,6 +36,15 @@ use ballscrew::BallScrewFmu;
 pub(crate) use ballscrew_fmi as fmi;
 pub(crate) use ballscrew_physics::{companions, model, simulation, solver};
 
+/// A model's or companion's refusal in the FMI layer's terms: the integrator's errors and the
+/// work budget as the layer words them, anything else with the model's own message.
+pub(crate) fn step_error(e: ballscrew_physics::error::RunError) -> fmi::StepError {
+    match e {
+        ballscrew_physics::error::RunError::Solver(s) => s.into(),
+        e => fmi::StepError::Refused(e.to_string()),
+    }
+}
+
 /// The git commit this library was built from (`unknown` outside a checkout); see build.rs.
 pub const GIT_COMMIT: &str = env!("BALLSCREW_GIT_COMMIT");
 
@@ -101,4 +110,40 @@ pub fn model_description_xml() -> String {
 /// The ball screw's documentation/index.html.
 pub fn documentation_html() -> String {
     fmi::documentation_html_of::<BallScrewFmu>(&TOOL)
+}
+
+#[cfg(test)]
+mod step_error_tests {
+    use super::step_error;
+    use crate::fmi::StepError;
+    use crate::solver::SolverError;
+    use ballscrew_physics::error::RunError;
+
+    #[test]
+    fn a_budget_reads_as_advice_to_the_host_and_other_reasons_keep_their_message() {
+        let budget = SolverError::Budget {
+            unit: "RK4 steps",
+            needed: 2.5e6,
+            budget: 1_000_000,
+        };
+        // The integrator speaks of its span only; the host is told what to do.
+        assert!(!budget.to_string().contains("communication"));
+        let host = step_error(RunError::Solver(budget)).to_string();
+        assert_eq!(
+            host,
+            "this step needs 2.500e6 RK4 steps, more than the budget of 1000000 per call \
+             (about 0.1 s of work); use shorter communication steps"
+        );
+        let input = RunError::InputRange {
+            name: "u",
+            value: 1e9,
+            allowed: "|u| <= 1e5 V",
+        };
+        assert_eq!(step_error(input), StepError::Refused(input.to_string()));
+        let underflow = SolverError::StepUnderflow { t: 1.0, h: 1e-20 };
+        assert_eq!(
+            step_error(RunError::Solver(underflow)),
+            StepError::Solver(underflow)
+        );
+    }
 }

@@ -9,8 +9,9 @@ use crate::companions::VarAccessError;
 use crate::fmi::model::{FmuModel, ModelInfo};
 use crate::fmi::state::{Reader, StateError, Writer};
 use crate::fmi::variables::{self as v, base, si, variable, Access, Kind, Unit, Value, Variable};
+use crate::fmi::StepError;
 use crate::model::ParamError;
-use crate::solver::SolverError;
+use ballscrew_physics::error::RunError;
 use std::sync::LazyLock;
 
 /// The servo motor as the registry names it: the physics' [`ServoMotor`] with its FMI face (a
@@ -232,8 +233,9 @@ impl FmuModel for ServoMotorFmu {
     }
 
     /// Refuses a step of more than [`SAMPLES_PER_CALL`] samples before any work.
-    fn do_step(&mut self, t_end: f64) -> Result<(), SolverError> {
+    fn do_step(&mut self, t_end: f64) -> Result<(), StepError> {
         self.advance_within(t_end, SAMPLES_PER_CALL)
+            .map_err(crate::step_error)
     }
 
     fn output(&mut self, o: ServoMotorOut) -> Value {
@@ -368,7 +370,7 @@ impl FmuModel for ServoMotorFmu {
         let time = ServoMotor::time(self);
         match self.run_due_samples(SAMPLES_PER_CALL) {
             Ok(n) => Ok(n > 0),
-            Err(SolverError::Budget { needed, budget, .. }) => Err(format!(
+            Err(RunError::Solver(crate::solver::SolverError::Budget { needed, budget, .. })) => Err(format!(
                 "the time {time} s is {needed:.3e} samples past the last one run, more than {budget} \
                  per event update: stop at each time event (nextEventTime); nothing was run"
             )),

@@ -6,8 +6,9 @@ use crate::companions::VarAccessError;
 use crate::fmi::model::{FmuModel, ModelInfo};
 use crate::fmi::state::{Reader, StateError, Writer};
 use crate::fmi::variables::{self as v, base, si, variable, Access, Kind, Unit, Value, Variable};
+use crate::fmi::StepError;
 use crate::model::ParamError;
-use crate::solver::SolverError;
+use ballscrew_physics::error::RunError;
 use std::sync::LazyLock;
 
 /// The shaker as the registry names it: the physics' [`Shaker`] with its FMI face (a
@@ -310,24 +311,24 @@ impl FmuModel for ShakerFmu {
     }
 
     /// Refuses a step of more than [`RK4_STEPS_PER_CALL`] RK4 steps before any work.
-    fn do_step(&mut self, t_end: f64) -> Result<(), SolverError> {
+    fn do_step(&mut self, t_end: f64) -> Result<(), StepError> {
         // Inputs outside their ranges are refused here too (the instance layer may not check).
         for (j, &(name, limit)) in INPUT_RANGES.iter().enumerate() {
             let value = self.input_now(INPUTS[j]);
             if value.is_nan() || value.abs() > limit {
-                return Err(SolverError::InputRange {
+                return Err(crate::step_error(RunError::InputRange {
                     name,
                     value,
                     allowed: "see the input ranges of the documentation: |u| <= 1e5 V, \
                         |z_load| <= 10 m, |v_load| <= 1e3 m/s",
-                });
+                }));
             }
         }
         crate::solver::Rk4 {
             max_step: self.params().step_size,
         }
         .check_budget(self.time(), t_end, RK4_STEPS_PER_CALL)?;
-        self.advance(t_end)
+        self.advance(t_end).map_err(crate::step_error)
     }
 
     fn output(&mut self, o: ShakerOut) -> Value {

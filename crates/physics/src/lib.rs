@@ -8,6 +8,8 @@
 //! - [`simulation`]: a running model with inputs and excitation, as the FMU and the tools use it;
 //! - [`companions`]: the models that run beside the ball screw or the feed drive: the shaker,
 //!   the controller, the servo motor and the feed axis's position control;
+//! - [`error`]: why a step was refused ([`error::RunError`]: the integrator's errors and the
+//!   model's own);
 //! - [`solver`]: the integrators (the crate `ballscrew-solver`), re-exported.
 //!
 //! The model, its variables, parameters and equations are described in `docs/model.md` of the
@@ -16,6 +18,7 @@
 #![deny(unsafe_code)]
 
 pub mod companions;
+pub mod error;
 pub mod model;
 pub mod simulation;
 

@@ -52,10 +52,7 @@ pub enum SolverError {
     TooManySteps(u64),
     /// The call would need more work than its stated budget; refused before any work is done
     /// (or as soon as the budget is used up), with the state unchanged.
-    #[error(
-        "this step needs {needed:.3e} {unit}, more than the budget of {budget} per call \
-         (about 0.1 s of work); use shorter communication steps"
-    )]
+    #[error("this span needs {needed:.3e} {unit}, more than the budget of {budget} per call")]
     Budget {
         /// What is counted (e.g. "RK4 steps", "controller samples").
         unit: &'static str,
@@ -63,38 +60,6 @@ pub enum SolverError {
         needed: f64,
         /// How many one call may take.
         budget: u64,
-    },
-    /// A computed output or state component is NaN or infinite (overflowed).
-    #[error("`{name}` = {value} is not finite at t = {t} s (overflow)")]
-    NonFiniteValue {
-        /// The variable.
-        name: &'static str,
-        /// Its value.
-        value: f64,
-        /// Time (s).
-        t: f64,
-    },
-    /// An input is so large that the model's state would overflow; the step is refused.
-    #[error("input `{name}` = {value:e} is outside the range the model accepts ({allowed}); the step is refused")]
-    InputRange {
-        /// The input.
-        name: &'static str,
-        /// Its value at the time it would be used.
-        value: f64,
-        /// The allowed range, in words.
-        allowed: &'static str,
-    },
-    /// The run left the model's validity domain and the model is set to refuse that.
-    #[error("the run would leave the model's validity domain at t = {t} s: {what} = {value:.4e} exceeds {limit:.4e} (on_invalid = 2 refuses the step)")]
-    OutsideDomain {
-        /// The quantity, in words.
-        what: &'static str,
-        /// Its value.
-        value: f64,
-        /// The limit.
-        limit: f64,
-        /// Time (s).
-        t: f64,
     },
 }
 

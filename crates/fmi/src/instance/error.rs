@@ -1,9 +1,9 @@
 //! Why an FMI call was refused: one typed error per cause, each with its message.
 
 use super::{Api, Phase, Status};
+use crate::model::StepError;
 use crate::variables::{Causality, Kind};
 use ballscrew_decl::ParamError;
-use ballscrew_solver::SolverError;
 use thiserror::Error;
 
 /// Why an FMI call was refused.
@@ -68,8 +68,8 @@ pub enum FmiError {
     /// The integration failed; the instance stays at `t_last` (s).
     #[error("integration failed: {error}; the FMU stays at its last successful time {t_last} s")]
     Solver {
-        /// The solver's error.
-        error: SolverError,
+        /// The model's reason.
+        error: StepError,
         /// Last successful time (s).
         t_last: f64,
     },

@@ -36,6 +36,7 @@
 //! speed-loop clock of drives of this size).
 
 use super::{check, samples_before, samples_through, VarAccessError};
+use crate::error::RunError;
 use crate::model::decl::{check_ranges, find, Change, Code, Range};
 use crate::model::ParamError;
 use crate::solver::SolverError;
@@ -321,10 +322,10 @@ impl FeedAxisController {
     /// Executes every sample before `t_end` and moves to `t_end`; refuses more than
     /// `max_samples` samples, or a sample with an input out of range or a non-finite result,
     /// and then changes nothing.
-    pub fn advance_within(&mut self, t_end: f64, max_samples: u64) -> Result<(), SolverError> {
+    pub fn advance_within(&mut self, t_end: f64, max_samples: u64) -> Result<(), RunError> {
         let t0 = self.snap.time;
         if !(t0.is_finite() && t_end.is_finite() && t_end >= t0) {
-            return Err(SolverError::InvalidSpan { t0, t1: t_end });
+            return Err(RunError::Solver(SolverError::InvalidSpan { t0, t1: t_end }));
         }
         let n = self.samples_until(t_end);
         self.run_samples(n, max_samples, (t_end - t0) / self.params.Ts)?;
@@ -333,17 +334,17 @@ impl FeedAxisController {
     }
 
     /// As [`advance_within`](Self::advance_within) without a budget.
-    pub fn advance(&mut self, t_end: f64) -> Result<(), SolverError> {
+    pub fn advance(&mut self, t_end: f64) -> Result<(), RunError> {
         self.advance_within(t_end, u64::MAX)
     }
 
-    fn run_samples(&mut self, n: u64, max_samples: u64, needed: f64) -> Result<(), SolverError> {
+    fn run_samples(&mut self, n: u64, max_samples: u64, needed: f64) -> Result<(), RunError> {
         if n > max_samples {
-            return Err(SolverError::Budget {
+            return Err(RunError::Solver(SolverError::Budget {
                 unit: "axis controller samples",
                 needed: (n as f64).max(needed),
                 budget: max_samples,
-            });
+            }));
         }
         let before = self.snap;
         for _ in 0..n {
@@ -364,7 +365,7 @@ impl FeedAxisController {
 
     /// Model Exchange time event: executes every sample at or before the current time not yet
     /// executed; returns how many.
-    pub fn run_due_samples(&mut self, max_samples: u64) -> Result<u64, SolverError> {
+    pub fn run_due_samples(&mut self, max_samples: u64) -> Result<u64, RunError> {
         let due = samples_through(self.snap.t0, self.params.Ts, self.snap.time)
             .saturating_sub(self.snap.next_sample);
         self.run_samples(due, max_samples, due as f64)?;
@@ -376,13 +377,13 @@ impl FeedAxisController {
         self.sample_time(self.snap.next_sample)
     }
 
-    fn sample(&mut self, k: u64) -> Result<(), SolverError> {
+    fn sample(&mut self, k: u64) -> Result<(), RunError> {
         let t_k = self.sample_time(k);
         let mut x = [0.0; 3];
         for (j, name) in ["z_t", "phi_m", "w_m"].into_iter().enumerate() {
             x[j] = self.input_at(j, t_k);
             if x[j].is_nan() || x[j].abs() > INPUT_LIMIT {
-                return Err(SolverError::InputRange {
+                return Err(RunError::InputRange {
                     name,
                     value: x[j],
                     allowed: "|value| <= 1e9; the sample is refused and the controller keeps \
@@ -410,7 +411,7 @@ impl FeedAxisController {
             self.snap.integral + di
         };
         if !(integral.is_finite() && w_ref.is_finite() && i_cmd.is_finite()) {
-            return Err(SolverError::NonFiniteValue {
+            return Err(RunError::NonFiniteValue {
                 name: "velocity loop",
                 value: integral,
                 t: t_k,

@@ -33,6 +33,7 @@
 //! A is therefore constant over every period it is measured in.
 
 use super::{check, samples_before, samples_through, VarAccessError};
+use crate::error::RunError;
 use crate::model::decl::{check_ranges, find, Change, Code, Range};
 use crate::model::ParamError;
 use crate::solver::SolverError;
@@ -352,10 +353,10 @@ impl Controller {
     }
 
     /// Executes every sample before `t_end` (see the module docs) and moves to `t_end`.
-    pub fn advance(&mut self, t_end: f64) -> Result<(), SolverError> {
+    pub fn advance(&mut self, t_end: f64) -> Result<(), RunError> {
         let t0 = self.snap.time;
         if !(t0.is_finite() && t_end.is_finite() && t_end >= t0) {
-            return Err(SolverError::InvalidSpan { t0, t1: t_end });
+            return Err(RunError::Solver(SolverError::InvalidSpan { t0, t1: t_end }));
         }
         self.advance_within(t_end, u64::MAX)
     }
@@ -369,10 +370,10 @@ impl Controller {
     /// before any work, and refuses a step in which a sample would make the controller's
     /// state non-finite (an input so large that the sums overflow): then nothing changes, so
     /// the controller continues normally once the input is sane again.
-    pub fn advance_within(&mut self, t_end: f64, max_samples: u64) -> Result<(), SolverError> {
+    pub fn advance_within(&mut self, t_end: f64, max_samples: u64) -> Result<(), RunError> {
         let t0 = self.snap.time;
         if !(t0.is_finite() && t_end.is_finite() && t_end >= t0) {
-            return Err(SolverError::InvalidSpan { t0, t1: t_end });
+            return Err(RunError::Solver(SolverError::InvalidSpan { t0, t1: t_end }));
         }
         let n = self.samples_until(t_end);
         self.run_samples(n, max_samples, (t_end - t0) / self.params.Ts)?;
@@ -382,13 +383,13 @@ impl Controller {
 
     /// Executes the next `n` samples, or none: refused when `n` exceeds `max_samples`
     /// (`needed` is what the error reports) or when a sample would make the state non-finite.
-    fn run_samples(&mut self, n: u64, max_samples: u64, needed: f64) -> Result<(), SolverError> {
+    fn run_samples(&mut self, n: u64, max_samples: u64, needed: f64) -> Result<(), RunError> {
         if n > max_samples {
-            return Err(SolverError::Budget {
+            return Err(RunError::Solver(SolverError::Budget {
                 unit: "controller samples",
                 needed: (n as f64).max(needed),
                 budget: max_samples,
-            });
+            }));
         }
         let k_end = self.snap.next_sample + n;
         let before = self.snap;
@@ -417,7 +418,7 @@ impl Controller {
     /// [`advance_within`](Self::advance_within) would; returns how many ran. A host that
     /// handles every time event runs exactly one sample per event, at its instant, with the
     /// inputs it set there, the same sample a co-simulation step starting at t_k runs.
-    pub fn run_due_samples(&mut self, max_samples: u64) -> Result<u64, SolverError> {
+    pub fn run_due_samples(&mut self, max_samples: u64) -> Result<u64, RunError> {
         let due = samples_through(self.snap.t0, self.params.Ts, self.snap.time)
             .saturating_sub(self.snap.next_sample);
         self.run_samples(due, max_samples, due as f64)?;
@@ -431,12 +432,12 @@ impl Controller {
 
     /// Every evolving quantity must be finite after sample `k`, and the inputs the sample
     /// read within ±[`INPUT_LIMIT`] (else a later sample could overflow the sums).
-    fn check_finite(&self, k: u64) -> Result<(), SolverError> {
+    fn check_finite(&self, k: u64) -> Result<(), RunError> {
         let t_k = self.sample_time(k);
         for (name, j) in [("measurement", 1), ("setpoint", 0)] {
             let value = self.input_at(j, t_k);
             if value.is_nan() || value.abs() > INPUT_LIMIT {
-                return Err(SolverError::InputRange {
+                return Err(RunError::InputRange {
                     name,
                     value,
                     allowed: "|value| <= 1e15; the sample is refused and the controller keeps \
@@ -464,7 +465,7 @@ impl Controller {
         } else {
             ("setpoint", r)
         };
-        Err(SolverError::InputRange {
+        Err(RunError::InputRange {
             name,
             value,
             allowed: "small enough that the controller's integrator, filter and sine-fit sums \

@@ -16,6 +16,7 @@
 
 use super::axis::{AxisInput, AxisParams, FeedAxisController};
 use super::servo_motor::{ServoMotor, ServoMotorInput, ServoMotorParams};
+use crate::error::RunError;
 use crate::model::drive::{idx, DriveInputs, DriveModel, DriveParams, DriveState, N_DRIVE_COORDS};
 use crate::model::ModelError;
 use crate::solver::{OdeSystem, Rk4, SolverError};
@@ -76,9 +77,12 @@ pub enum FeedAxisError {
     /// A parameter of the motor or the controller.
     #[error(transparent)]
     Param(#[from] crate::model::ParamError),
-    /// A step of one of the parts.
+    /// The drive's integration.
     #[error(transparent)]
     Solver(#[from] SolverError),
+    /// A step of the controller or the motor.
+    #[error(transparent)]
+    Step(#[from] RunError),
 }
 
 struct Held<'a> {

@@ -48,6 +48,7 @@
 //! 1.5 samples (computation plus hold) costs 34° at 1 kHz, a phase margin of 56°.
 
 use super::{check, samples_before, samples_through, VarAccessError};
+use crate::error::RunError;
 use crate::model::decl::{check_ranges, find, Change, Code, Range};
 use crate::model::ParamError;
 use crate::solver::SolverError;
@@ -281,18 +282,18 @@ impl ServoMotor {
     /// `t_end`. Refuses a step of more than `max_samples` samples before any work, and a step
     /// whose inputs are out of range or whose state would become non-finite; then nothing
     /// changes.
-    pub fn advance_within(&mut self, t_end: f64, max_samples: u64) -> Result<(), SolverError> {
+    pub fn advance_within(&mut self, t_end: f64, max_samples: u64) -> Result<(), RunError> {
         let t0 = self.snap.time;
         if !(t0.is_finite() && t_end.is_finite() && t_end >= t0) {
-            return Err(SolverError::InvalidSpan { t0, t1: t_end });
+            return Err(RunError::Solver(SolverError::InvalidSpan { t0, t1: t_end }));
         }
         let n = self.samples_until(t_end);
         if n > max_samples {
-            return Err(SolverError::Budget {
+            return Err(RunError::Solver(SolverError::Budget {
                 unit: "current-loop samples",
                 needed: (n as f64).max((t_end - t0) / self.params.Ts),
                 budget: max_samples,
-            });
+            }));
         }
         let before = self.snap;
         let result = self.run(n, t_end);
@@ -303,11 +304,11 @@ impl ServoMotor {
     }
 
     /// As [`advance_within`](Self::advance_within) without a budget.
-    pub fn advance(&mut self, t_end: f64) -> Result<(), SolverError> {
+    pub fn advance(&mut self, t_end: f64) -> Result<(), RunError> {
         self.advance_within(t_end, u64::MAX)
     }
 
-    fn run(&mut self, n: u64, t_end: f64) -> Result<(), SolverError> {
+    fn run(&mut self, n: u64, t_end: f64) -> Result<(), RunError> {
         let k_end = self.snap.next_sample + n;
         while self.snap.next_sample < k_end {
             let k = self.snap.next_sample;
@@ -321,7 +322,7 @@ impl ServoMotor {
 
     /// Integrates the circuit from the current time to `t` with the voltage held: the exact
     /// solution for a rotor speed that is linear in time.
-    fn propagate(&mut self, t: f64) -> Result<(), SolverError> {
+    fn propagate(&mut self, t: f64) -> Result<(), RunError> {
         let s = self.snap.time;
         let h = t - s;
         if h > 0.0 {
@@ -339,7 +340,7 @@ impl ServoMotor {
             let decay = (-h / tau).exp();
             let i = alpha + beta * h + (self.snap.i - alpha) * decay;
             if !i.is_finite() {
-                return Err(SolverError::NonFiniteValue {
+                return Err(RunError::NonFiniteValue {
                     name: "i",
                     value: i,
                     t,
@@ -351,11 +352,11 @@ impl ServoMotor {
         Ok(())
     }
 
-    fn check_inputs(&self, t: f64) -> Result<(), SolverError> {
+    fn check_inputs(&self, t: f64) -> Result<(), RunError> {
         for (name, j) in [("i_cmd", 0), ("w_m", 1)] {
             let value = self.input_at(j, t);
             if value.is_nan() || value.abs() > INPUT_LIMIT {
-                return Err(SolverError::InputRange {
+                return Err(RunError::InputRange {
                     name,
                     value,
                     allowed: "|i_cmd| <= 1e6 A, |w_m| <= 1e6 rad/s; the step is refused and \
@@ -367,7 +368,7 @@ impl ServoMotor {
     }
 
     /// One sample of the current loop at t_k.
-    fn sample(&mut self, k: u64) -> Result<(), SolverError> {
+    fn sample(&mut self, k: u64) -> Result<(), RunError> {
         let t_k = self.sample_time(k);
         self.check_inputs(t_k)?;
         let p = &self.params;
@@ -389,7 +390,7 @@ impl ServoMotor {
             }
         }
         if !s.integral.is_finite() {
-            return Err(SolverError::NonFiniteValue {
+            return Err(RunError::NonFiniteValue {
                 name: "integral term of the current loop",
                 value: s.integral,
                 t: t_k,
@@ -410,15 +411,15 @@ impl ServoMotor {
 
     /// Model Exchange time event: executes every sample at or before the current time not yet
     /// executed (at most `max_samples`, else refused with nothing changed); returns how many.
-    pub fn run_due_samples(&mut self, max_samples: u64) -> Result<u64, SolverError> {
+    pub fn run_due_samples(&mut self, max_samples: u64) -> Result<u64, RunError> {
         let due = samples_through(self.snap.t0, self.params.Ts, self.snap.time)
             .saturating_sub(self.snap.next_sample);
         if due > max_samples {
-            return Err(SolverError::Budget {
+            return Err(RunError::Solver(SolverError::Budget {
                 unit: "current-loop samples",
                 needed: due as f64,
                 budget: max_samples,
-            });
+            }));
         }
         let before = self.snap;
         for _ in 0..due {

@@ -36,9 +36,10 @@
 //! stiffness is 1/500 of the screw's axial contact stiffness.
 
 use super::check;
+use crate::error::RunError;
 use crate::model::decl::{check_ranges, Range};
 use crate::model::ParamError;
-use crate::solver::{OdeSystem, Rk4, SolverError};
+use crate::solver::{OdeSystem, Rk4};
 use std::f64::consts::TAU;
 
 /// Number of states: coil current i, armature displacement x_a and velocity v_a.
@@ -251,7 +252,7 @@ impl Shaker {
 
     /// Integrates to exactly `t_end` with RK4, inputs held (or extrapolated with their rates).
     /// On error nothing changes.
-    pub fn advance(&mut self, t_end: f64) -> Result<(), SolverError> {
+    pub fn advance(&mut self, t_end: f64) -> Result<(), RunError> {
         let t0 = self.snap.time;
         let mut y = self.snap.state;
         let system = Driven {
@@ -277,7 +278,7 @@ impl Shaker {
         ];
         if let Some(&(name, value)) = outputs.iter().find(|(_, v)| !v.is_finite()) {
             self.snap = before;
-            return Err(SolverError::NonFiniteValue {
+            return Err(RunError::NonFiniteValue {
                 name,
                 value,
                 t: t_end,
