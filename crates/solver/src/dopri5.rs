@@ -1,4 +1,4 @@
-use super::{all_finite, check_span, initial_step, OdeSystem, SolverError, Stats};
+use super::{all_finite, check_span, initial_step, OdeSystem, PiControl, SolverError, Stats};
 
 /// Tolerances and limits of [`Dopri5`].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -73,9 +73,9 @@ const E: [f64; 7] = [
     -1.0 / 40.0,
 ];
 
-const SAFETY: f64 = 0.9;
-const BETA: f64 = 0.04;
-const ALPHA: f64 = 0.2 - 0.75 * BETA;
+/// The step controller of this pair: its error estimate is of order 5 (the 4th-order
+/// embedded solution's local error).
+const CONTROL: PiControl = PiControl::for_order(5);
 
 impl<const N: usize> Dopri5<N> {
     /// A solver with these options and no step history.
@@ -213,10 +213,7 @@ impl<const N: usize> Dopri5<N> {
                 continue;
             }
             if norm <= 1.0 {
-                let norm = norm.max(1e-10);
-                let mut factor = SAFETY * norm.powf(-ALPHA) * self.last_error.powf(BETA);
-                factor = factor.clamp(0.2, if rejected_last { 1.0 } else { 10.0 });
-                self.last_error = norm.max(1e-4);
+                let factor = CONTROL.accepted(norm, &mut self.last_error, rejected_last);
                 stats.accepted += 1;
                 cur = y_new;
                 k[0] = k[6];
@@ -233,7 +230,7 @@ impl<const N: usize> Dopri5<N> {
                 h = h_next;
             } else {
                 stats.rejected += 1;
-                let factor = (SAFETY * norm.powf(-0.2)).max(0.2);
+                let factor = CONTROL.rejected(norm);
                 h = h_step * factor;
                 rejected_last = true;
             }

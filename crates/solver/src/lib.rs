@@ -82,6 +82,58 @@ impl std::ops::AddAssign for Stats {
     }
 }
 
+/// The step-size controller of the embedded Runge–Kutta pairs: Gustafsson's PI control in
+/// the form of Hairer & Wanner (Solving ODEs I, II.4, and II's dopri5 code), for an error
+/// estimator of order `q`. Written once here so that every embedded pair steps the same way.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct PiControl {
+    /// Exponent of the current error: 1/q − 0.75·β.
+    alpha: f64,
+    /// Exponent of the previous accepted error (the PI term).
+    beta: f64,
+    /// 1/q, the exponent after a rejection.
+    inv_order: f64,
+}
+
+impl PiControl {
+    /// Safety factor on every proposed step.
+    const SAFETY: f64 = 0.9;
+    /// Smallest factor a step may shrink by.
+    const MIN_FACTOR: f64 = 0.2;
+    /// Largest factor a step may grow by (1 right after a rejection).
+    const MAX_FACTOR: f64 = 10.0;
+    /// Smallest error norm remembered for the PI term.
+    const MIN_LAST_ERROR: f64 = 1e-4;
+
+    /// The controller for an error estimator of order `q`, β = 0.04.
+    pub(crate) const fn for_order(q: u32) -> Self {
+        let beta = 0.04;
+        let inv_order = 1.0 / q as f64;
+        PiControl {
+            alpha: inv_order - 0.75 * beta,
+            beta,
+            inv_order,
+        }
+    }
+
+    /// The factor for the next step after an accepted one with error `norm` (≤ 1), given the
+    /// error of the previous accepted step, which it updates.
+    pub(crate) fn accepted(&self, norm: f64, last_error: &mut f64, rejected_last: bool) -> f64 {
+        let norm = norm.max(1e-10);
+        let factor = Self::SAFETY * norm.powf(-self.alpha) * last_error.powf(self.beta);
+        *last_error = norm.max(Self::MIN_LAST_ERROR);
+        factor.clamp(
+            Self::MIN_FACTOR,
+            if rejected_last { 1.0 } else { Self::MAX_FACTOR },
+        )
+    }
+
+    /// The factor for the retry after a rejected step with error `norm` (> 1).
+    pub(crate) fn rejected(&self, norm: f64) -> f64 {
+        (Self::SAFETY * norm.powf(-self.inv_order)).max(Self::MIN_FACTOR)
+    }
+}
+
 fn check_span(t0: f64, t1: f64) -> Result<(), SolverError> {
     if t0.is_finite() && t1.is_finite() && t1 >= t0 {
         Ok(())
