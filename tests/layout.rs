@@ -548,6 +548,36 @@ fn the_fmi_layer_names_no_model() {
 }
 
 #[test]
+fn the_solver_speaks_of_integration_only() {
+    // Code and strings (comments blanked): the integrators' errors and names know no host, no
+    // FMU and no model parameter; the physics and the FMI layer put them in their own words.
+    let words = [
+        "FMU",
+        "FMI",
+        "fmi2DoStep",
+        "communication",
+        "on_invalid",
+        "validity",
+        "ballscrew_physics",
+        "ballscrew_fmi",
+    ];
+    let mut found = Vec::new();
+    for file in sources(&root().join("crates/solver/src")) {
+        let text = lex(&fs::read_to_string(&file).unwrap(), true);
+        for w in words {
+            if has_word(&text, w) {
+                found.push(format!("{} says `{w}`", rel(&file)));
+            }
+        }
+    }
+    assert!(
+        found.is_empty(),
+        "the solver speaks of more than integration:\n{}",
+        found.join("\n")
+    );
+}
+
+#[test]
 fn the_lexer_catches_what_the_old_check_missed() {
     let sneaky = "let a = unsafe{ *p }; // unsafe in a comment\n#[allow(unsafe_code)]\nfn f() {}\nuse std::{fs, io};\nlet s = \"unsafe {\";\nlet r = r#\"fs::read\"#;\nlet c = '\"'; let d: &'static str = \"x\";\n";
     let code = lex(sneaky, false);
