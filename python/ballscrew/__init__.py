@@ -1,6 +1,6 @@
-"""The nonlinear 5-DOF ball screw of MODEL.md, its simulation and analyses, in Python.
+"""The nonlinear 5-DOF ball screw of docs/model.md, its simulation and analyses, in Python.
 
-Everything is SI (m, rad, N, N·m, kg, s) and named as in the model contract (MODEL.md) and
+Everything is SI (m, rad, N, N·m, kg, s) and named as in the model reference (docs/model.md) and
 the FMU: parameters, states (``x`` … ``w_y``), inputs (``F_x`` … ``M_y``) and outputs
 (``F_Nx`` … ``M_Ny``, ``n_contact``, ``Q_max``, ``p_max``). Results are dicts of numpy arrays
 with the column names of the ``ballscrew`` command's CSV and JSON files, and equal them bit
@@ -18,20 +18,26 @@ its size). ``progress(done, total)`` is called from the calling thread about eve
 """
 
 from ._ballscrew import (
+    DRIVE_INPUT_NAMES,
+    DRIVE_OUTPUT_NAMES,
+    DRIVE_STATE_NAMES,
     GIT_COMMIT,
     INPUT_NAMES,
     MAX_SAMPLES,
     OUTPUT_NAMES,
     STATE_NAMES,
+    DriveModel,
     Model,
     bifurcation,
     classify,
     continue_branch,
+    drive_parameters,
     float_text,
     frf,
     lyapunov,
     map,
     parameters,
+    spectrum3d,
 )
 
 try:
@@ -42,18 +48,24 @@ except Exception:  # pragma: no cover - not installed as a distribution
     __version__ = "0+unknown"
 
 __all__ = [
+    "DRIVE_INPUT_NAMES",
+    "DRIVE_OUTPUT_NAMES",
+    "DRIVE_STATE_NAMES",
     "GIT_COMMIT",
     "INPUT_NAMES",
     "MAX_SAMPLES",
     "OUTPUT_NAMES",
     "STATE_NAMES",
+    "DriveModel",
     "Model",
     "bifurcation",
     "classify",
     "continue_branch",
+    "drive_parameters",
     "float_text",
     "frf",
     "lyapunov",
     "map",
     "parameters",
+    "spectrum3d",
 ]

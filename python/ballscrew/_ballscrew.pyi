@@ -1,6 +1,6 @@
 """Type stubs of the extension module ``ballscrew._ballscrew`` (re-exported by ``ballscrew``).
 
-SI units throughout; names as in MODEL.md. Every result is a plain ``dict``; arrays are numpy
+SI units throughout; names as in docs/model.md. Every result is a plain ``dict``; arrays are numpy
 ``float64`` unless said otherwise.
 """
 
@@ -23,6 +23,17 @@ INPUT_NAMES: list[str]
 """The five inputs: F_x, F_y, F_z (N), M_x, M_y (N·m)."""
 OUTPUT_NAMES: list[str]
 """The outputs besides the states: F_Nx … M_Ny, n_contact, Q_max, p_max."""
+DRIVE_STATE_NAMES: list[str]
+"""The feed drive's 16 states in order: x, y, z, phi_x, phi_y, phi_s, phi_m, z_t, then their
+rates v_x, v_y, v_z, w_x, w_y, w_s, w_m, v_t."""
+DRIVE_INPUT_NAMES: list[str]
+"""The feed drive's seven inputs: F_x, F_y, F_z (N), M_x, M_y (N·m) on the shaft, T_m (N·m,
+motor torque on the rotor), F_t (N, force on the table)."""
+DRIVE_OUTPUT_NAMES: list[str]
+"""The feed drive's outputs besides the states: F_Nx … M_Ny, n_contact, Q_max, p_max, T_c
+(coupling torque on the screw), F_a (axial contact force on the table), a_t, alpha_m (the
+table's and the rotor's accelerations), u (the shaft's axial displacement relative to the nut
+along the helix)."""
 MAX_SAMPLES: int
 """Most rows (samples) one call returns."""
 GIT_COMMIT: str
@@ -32,13 +43,17 @@ def parameters() -> list[dict[str, Any]]:
     """Every parameter: name, kind ("real", "integer", "boolean"), default, unit, range,
     tunable, description."""
 
+def drive_parameters() -> list[dict[str, Any]]:
+    """Every parameter of the feed drive (the ball screw's and the drive's own), as
+    ``parameters()`` lists them."""
+
 def float_text(values: Sequence[float], exponent: bool = True) -> list[str]:
     """Each value as the command writes it: shortest round-trip digits, ``1.5e-7`` style
     with ``exponent`` (its ``{:e}`` columns), else plain decimals (``9000``, ``0.25``: its
     swept values). For files identical to the command's."""
 
 class Model:
-    """The rig model of MODEL.md.
+    """The rig model of docs/model.md.
 
     ``Model(**params)`` takes every parameter by its contract name (SI), e.g.
     ``Model(exc_F0=6000.0, exc_omega=9800.0)``. An unknown name, a value outside the
@@ -113,6 +128,119 @@ class Model:
         ``floquet_multipliers`` (complex128, largest modulus first), ``max_abs_multiplier``,
         ``stable``, ``amplitude`` and ``rms`` (dicts x … phi_y), and ``work``. An orbit
         that did not converge is returned with ``converged`` False."""
+
+class DriveModel:
+    """The feed drive BallScrewDrive of docs/model.md ("The feed drive"): a motor turns the
+    screw through a torsional coupling, a fixed bearing holds the shaft axially, the nut
+    carries a table on guideways; the contact is the ball screw's.
+
+    ``DriveModel(**params)`` takes every parameter of BallScrewDrive.fmu by its contract name
+    (SI), e.g. ``DriveModel(m_t=160.0, k_c=2.2e4, F_preload=2200.0)``, and refuses
+    (``ValueError`` naming the parameter, its value and its range) exactly what the FMU refuses
+    to instantiate: a name it does not have, a value outside the declared range, parameters
+    that admit no drive, an RK4 ``step_size`` beyond the stability limit of the fastest mode.
+    """
+
+    def __init__(self, **params: Union[Number, bool]) -> None: ...
+    def replace(self, **params: Union[Number, bool]) -> "DriveModel":
+        """A copy with some parameters changed (checked as in the constructor)."""
+    @property
+    def params(self) -> dict[str, Union[float, int, bool]]:
+        """Every parameter by name, as set."""
+    def calculated(self) -> dict[str, float]:
+        """The FMU's calculated parameters: A, K, z_p, c_r, c_a, c_phi_x, c_phi_y, M_hold,
+        f_nat_1 … f_nat_7 (Hz, phi_m held), k_axial (N/m), p (m/rad); and the contact's axial
+        stiffness statically condensed (``k_contact``) and plain dF_Nz/du
+        (``k_contact_plain``), N/m."""
+    def equilibrium(
+        self, F_t: Optional[float] = None, shaft: Optional[npt.ArrayLike] = None
+    ) -> FloatArray:
+        """The static equilibrium with phi_m held at phi_m_start as a state of 16 numbers
+        (rates zero): without arguments the FMU's start state (start_at_equilibrium); under a
+        constant table force ``F_t`` (N) and shaft loads ``shaft`` (F_x, F_y, F_z, M_x, M_y),
+        solved anew (the motor then holds T_m = -p·F_t; needs k_b > 0 and k_c > 0)."""
+    def modes(self) -> dict[str, Any]:
+        """With phi_m held: ``frequencies`` (7, Hz ascending, f_nat_1 … f_nat_7), ``shapes``
+        (7 × 7, row i the mass-normalised mode of frequency i over ``coordinates`` x, y, z,
+        phi_x, phi_y, phi_s, z_t), ``energy_shares`` (7 × 7, each coordinate's share of the
+        mode's kinetic energy), ``table_mode`` (index of the mode most in z_t) and
+        ``table_share``, ``k_axial`` (N/m), ``equilibrium`` (8 coordinates)."""
+    def simulate(
+        self,
+        t_end: float,
+        dt_out: float,
+        inputs: Optional[Mapping[str, InputValue]] = None,
+        progress: Optional[Progress] = None,
+    ) -> dict[str, npt.NDArray[Any]]:
+        """A time simulation from t = 0, as a host stepping BallScrewDrive.fmu by ``dt_out``
+        runs it (bit for bit the FMU's outputs). Output times t_k = k·dt_out; ``inputs`` maps
+        an input name (``T_m``, ``F_t``, ``F_x`` … ``M_y``; others 0) to a constant, an array
+        of n + 1 values or a callable ``f(t)``; value k is held over [t_k, t_{k+1}). Inputs
+        beyond the FMU's range (|F| <= 1e9 N, |M|, |T_m| <= 1e8 N·m) raise ValueError.
+        Returns ``time`` and every state and output by name; ``a_t`` and ``alpha_m`` at t_k
+        are those after the step ending at t_k (at t_0: with the inputs of t_0), as the host
+        reads them. A step the FMU's doStep would refuse (its work bound, a non-finite state)
+        raises RuntimeError."""
+    def stiffness(
+        self,
+        forces: Optional[npt.ArrayLike] = None,
+        *,
+        f_max: float = 8000.0,
+        points: int = 161,
+    ) -> dict[str, npt.NDArray[Any]]:
+        """Static stiffness of the table with phi_m held at each table force (default
+        ``points`` forces from 0 to ``f_max``), as ``ballscrew drive stiffness``: ``F_t``,
+        ``deflection`` (m), ``k_tangent`` (N/m), ``n_contact`` (int64), ``Q_max`` (N)."""
+    def frf(
+        self,
+        f: Optional[npt.ArrayLike] = None,
+        *,
+        f_min: float = 20.0,
+        f_max: float = 1500.0,
+        points: int = 2000,
+    ) -> dict[str, Any]:
+        """The compliance FRFs of ``ballscrew drive frf`` at ``f_Hz`` (``f``, or ``points``
+        log-spaced from ``f_min`` to ``f_max``): ``held`` z_t/F_t (m/N, phi_m held) and
+        ``torque_to_table`` z_t/T_m (m/(N·m), motor free), complex128, their moduli as the
+        command writes them (``held_abs``, ``torque_to_table_abs``), ``peak_Hz`` and
+        ``peak_m_per_N`` of the held one, ``table_mode_Hz``."""
+    def move(
+        self,
+        time: float = 0.5,
+        *,
+        F_t: float = 0.0,
+        motor: Optional[Mapping[str, Union[Number, bool]]] = None,
+        axis: Optional[Mapping[str, Union[Number, bool]]] = None,
+        progress: Optional[Progress] = None,
+    ) -> dict[str, npt.NDArray[Any]]:
+        """A point-to-point move in closed loop with ServoMotor and FeedAxisController (their
+        parameters by name in ``motor`` and ``axis``; the axis's ``lead`` defaults to the
+        drive's), from the equilibrium under a constant table force ``F_t``, as ``ballscrew
+        drive move``: the columns of its move.csv, ``t``, ``z_ref``, ``z_t``, ``e_pos``,
+        ``v_t``, ``w_m``, ``i_cmd``, ``i``, ``T_m``, ``F_a``, ``n_contact``."""
+
+def spectrum3d(
+    model: Optional[Model] = None,
+    from_: float = ...,
+    to: float = ...,
+    points: int = 100,
+    *,
+    param: str = "exc_omega",
+    mode: str = "fresh",
+    coord: str = "z",
+    samples_per_period: int = 32,
+    fmax_hz: float = 0.0,
+    window: str = "rect",
+    transient_periods: int = 300,
+    transient_time: float = 0.0,
+    periods: int = 100,
+    shard: Optional[Tuple[int, int]] = None,
+    progress: Optional[Progress] = None,
+) -> dict[str, Any]:
+    """The amplitude spectrum of state ``coord`` at each point of a sweep (``ballscrew
+    spectrum3d``), window "rect" or "hann", bins up to ``fmax_hz`` (0: Nyquist): the columns
+    of its CSV (``param``, ``freq_hz``, ``amplitude``), and ``spectra``, one record per point
+    (``value``, ``freq_hz``, ``amplitude``)."""
 
 def bifurcation(
     model: Optional[Model] = None,
@@ -227,6 +355,7 @@ def continue_branch(
     locate: str = "all",
     detect: bool = True,
     window_check: bool = True,
+    switch: bool = False,
     period: int = 1,
     transient_periods: int = 20,
     tol: Optional[float] = None,
@@ -244,4 +373,6 @@ def continue_branch(
     of each point). ``branches``: one record per run (period, points, stop, joined, rhs);
     ``bifurcations``: the records of ``--bifurcations`` (type, param, period, located, state,
     multipliers) with their ``branch`` and ``orbit``; ``seeds``: (parameter, outcome) pairs
-    with ``seeds=N``."""
+    with ``seeds=N``. ``switch=True`` (``--switch``) adds the period-2n branch started next to
+    the first period doubling of the branch and continued within [from_, to]; ``switch`` says
+    "continued", or why there is no such branch (None without ``switch``)."""

@@ -2,7 +2,7 @@
 //! value of the wrong type), and results to Python (dicts of numpy arrays).
 
 use ballscrew::analysis::poincare::RunSpec;
-use ballscrew::model::decl::{self, ParamAccess};
+use ballscrew::model::decl::{self, ParamAccess, ParamDecl};
 use ballscrew::model::{Model, ModelError, Params, N_STATE};
 use numpy::ndarray::Array2;
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
@@ -20,18 +20,24 @@ pub fn run_error(msg: impl std::fmt::Display) -> PyErr {
     PyRuntimeError::new_err(msg.to_string())
 }
 
-/// The contract names of the parameters, in declaration order.
-pub fn parameter_names() -> Vec<&'static str> {
-    Params::DECLS.iter().map(|d| d.name).collect()
+/// The contract names of the parameters of `decls`, in declaration order.
+pub fn parameter_names<P>(decls: &[ParamDecl<P>]) -> Vec<&'static str> {
+    decls.iter().map(|d| d.name).collect()
 }
 
-/// Sets parameter `name` from a Python number or bool through its declaration: the declared
-/// range check and its message (the FMU's), integers whole, booleans 0/1 or True/False.
-pub fn set_param(p: &mut Params, name: &str, value: &Bound<'_, PyAny>) -> PyResult<()> {
-    let Some(d) = decl::find(Params::DECLS, name) else {
+/// Sets parameter `name` of `p` from a Python number or bool through its declaration in
+/// `decls`: the declared range check and its message (the FMU's), integers whole, booleans 0/1
+/// or True/False. An unknown name lists the valid ones (docs/model.md describes them).
+pub fn set_param<P>(
+    decls: &'static [ParamDecl<P>],
+    p: &mut P,
+    name: &str,
+    value: &Bound<'_, PyAny>,
+) -> PyResult<()> {
+    let Some(d) = decl::find(decls, name) else {
         return Err(value_error(format!(
-            "unknown parameter `{name}` (see MODEL.md for the names: {})",
-            parameter_names().join(", ")
+            "unknown parameter `{name}` (see docs/model.md for the names: {})",
+            parameter_names(decls).join(", ")
         )));
     };
     let v = if value.is_instance_of::<PyBool>() {
@@ -60,14 +66,18 @@ pub fn set_param(p: &mut Params, name: &str, value: &Bound<'_, PyAny>) -> PyResu
     d.set_f64(p, v).map_err(value_error)
 }
 
-/// Sets every item of `params` (a dict of name → value).
-pub fn set_params(p: &mut Params, params: Option<&Bound<'_, PyDict>>) -> PyResult<()> {
+/// Sets every item of `params` (a dict of name → value) through `decls`.
+pub fn set_params<P>(
+    decls: &'static [ParamDecl<P>],
+    p: &mut P,
+    params: Option<&Bound<'_, PyDict>>,
+) -> PyResult<()> {
     if let Some(d) = params {
         for (k, v) in d.iter() {
             let name: String = k
                 .extract()
                 .map_err(|_| PyTypeError::new_err("parameter names must be strings"))?;
-            set_param(p, &name, &v)?;
+            set_param(decls, p, &name, &v)?;
         }
     }
     Ok(())
@@ -80,10 +90,14 @@ pub fn build(p: Params) -> PyResult<Model> {
     Model::new(p).map_err(|e: ModelError| value_error(e))
 }
 
-/// Every parameter of `p` by name: floats, ints and bools as declared.
-pub fn params_dict<'py>(py: Python<'py>, p: &Params) -> PyResult<Bound<'py, PyDict>> {
+/// Every parameter of `p` by name: floats, ints and bools as declared in `decls`.
+pub fn params_dict<'py, P>(
+    py: Python<'py>,
+    decls: &[ParamDecl<P>],
+    p: &P,
+) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
-    for decl in Params::DECLS {
+    for decl in decls {
         match decl.access {
             ParamAccess::Real(get, _) => d.set_item(decl.name, get(p))?,
             ParamAccess::Integer(get, _) => d.set_item(decl.name, get(p))?,
@@ -91,6 +105,46 @@ pub fn params_dict<'py>(py: Python<'py>, p: &Params) -> PyResult<Bound<'py, PyDi
         }
     }
     Ok(d)
+}
+
+/// The declarations of `decls` with the defaults of `default`: (name, kind, default, unit,
+/// range, tunable, description), as `ballscrew.parameters()` lists them.
+pub fn declarations<'py, P>(
+    py: Python<'py>,
+    decls: &[ParamDecl<P>],
+    default: &P,
+) -> PyResult<Vec<Bound<'py, PyDict>>> {
+    let defaults = params_dict(py, decls, default)?;
+    decls
+        .iter()
+        .map(|d| {
+            let row = PyDict::new(py);
+            row.set_item("name", d.name)?;
+            row.set_item(
+                "kind",
+                match d.access {
+                    ParamAccess::Real(..) => "real",
+                    ParamAccess::Integer(..) => "integer",
+                    ParamAccess::Boolean(..) => "boolean",
+                },
+            )?;
+            row.set_item("default", defaults.get_item(d.name)?)?;
+            row.set_item("unit", d.unit.unwrap_or(""))?;
+            row.set_item("range", d.range.to_string())?;
+            row.set_item("tunable", d.change == decl::Change::Tunable)?;
+            row.set_item("description", d.description)?;
+            Ok(row)
+        })
+        .collect()
+}
+
+/// The parameters of `p` that differ from `default`, as `name=value` (for `__repr__`).
+pub fn changed<P>(decls: &[ParamDecl<P>], p: &P, default: &P) -> Vec<String> {
+    decls
+        .iter()
+        .filter(|d| d.get_f64(p).to_bits() != d.get_f64(default).to_bits())
+        .map(|d| format!("{}={}", d.name, d.get_f64(p)))
+        .collect()
 }
 
 /// A real argument: any Python number except bool; NaN passes (the checks refuse it).
@@ -178,9 +232,43 @@ pub fn float_array<'py>(v: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray1<f
     Ok(a.cast_into::<PyArray1<f64>>()?)
 }
 
+/// `v` as a vector of floats when it is a 1-D sequence or array of numbers.
+pub fn vector(v: &Bound<'_, PyAny>) -> Option<Vec<f64>> {
+    let a = float_array(v).ok()?;
+    let a = a.readonly();
+    let a = a.as_array();
+    (a.ndim() == 1).then(|| a.to_vec())
+}
+
 /// Most rows (samples) one call returns: bounds the memory a call takes (2e6 rows of the
 /// 18 columns of `simulate` are 290 MB).
 pub const MAX_SAMPLES: u64 = 2_000_000;
+
+/// The output grid t_k = k·dt_out (k = 0 … n, n·dt_out = t_end) of `simulate`, checked:
+/// both finite and > 0, t_end a whole number of steps, at most [`MAX_SAMPLES`] steps.
+pub fn output_grid(t_end: &Bound<'_, PyAny>, dt_out: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
+    let t_end = finite("t_end", t_end)?;
+    let dt = finite("dt_out", dt_out)?;
+    if !(dt > 0.0 && t_end > 0.0) {
+        return Err(value_error(format!(
+            "t_end = {t_end} s and dt_out = {dt} s must be > 0"
+        )));
+    }
+    let n = (t_end / dt).round();
+    if n > MAX_SAMPLES as f64 {
+        return Err(value_error(format!(
+            "t_end / dt_out = {} output steps is more than {MAX_SAMPLES}",
+            t_end / dt
+        )));
+    }
+    let n = (n as u64).max(1);
+    if ((n as f64) * dt - t_end).abs() > 1e-9 * t_end {
+        return Err(value_error(format!(
+            "t_end = {t_end} s is not a whole number of dt_out = {dt} s steps"
+        )));
+    }
+    Ok((0..=n).map(|k| k as f64 * dt).collect())
+}
 
 /// Most forcing periods of one run (transient or sampled): bounds a call's work.
 pub const MAX_PERIODS: u64 = 10_000_000;
@@ -219,6 +307,41 @@ pub fn run_spec(
         samples_per_period,
         tail: 10,
     })
+}
+
+/// A run's transient and sampled periods as given from Python; `None` takes the command's
+/// defaults (300 transient periods, no transient time, 100 sampled periods).
+#[derive(Clone, Copy)]
+pub struct RunArgs<'a, 'py> {
+    /// Transient in forcing periods.
+    pub transient_periods: Option<&'a Bound<'py, PyAny>>,
+    /// Transient in seconds (the larger of the two, in whole periods).
+    pub transient_time: Option<&'a Bound<'py, PyAny>>,
+    /// Sampled periods after the transient.
+    pub periods: Option<&'a Bound<'py, PyAny>>,
+}
+
+impl<'py> RunArgs<'_, 'py> {
+    /// The run at each of `points` points sampled `samples_per_period` times per period,
+    /// checked and bounded as [`run_spec`].
+    pub fn spec(&self, py: Python<'py>, samples_per_period: u32, points: u64) -> PyResult<RunSpec> {
+        run_spec(
+            &int_or(py, self.transient_periods, 300),
+            &real_or(py, self.transient_time, 0.0),
+            &int_or(py, self.periods, 100),
+            samples_per_period,
+            points,
+        )
+    }
+}
+
+/// Samples per forcing period: `v`, or `default` when not given; 2 … 1e6.
+pub fn samples_per_period<'py>(
+    py: Python<'py>,
+    v: Option<&Bound<'py, PyAny>>,
+    default: i64,
+) -> PyResult<u32> {
+    Ok(int("samples_per_period", &int_or(py, v, default), 2, 1_000_000)? as u32)
 }
 
 /// The transient of `run` at `omega`, bounded by [`MAX_PERIODS`].

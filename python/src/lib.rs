@@ -10,6 +10,7 @@
 #![deny(unsafe_code)]
 
 mod args;
+mod drive;
 mod model;
 mod run;
 mod studies;
@@ -35,8 +36,11 @@ fn _ballscrew(m: &Bound<'_, PyModule>) -> PyResult<()> {
     run::quiet_cancellation();
     m.add_class::<model::Model>()?;
     m.add_function(wrap_pyfunction!(model::parameters, m)?)?;
+    m.add_class::<drive::DriveModel>()?;
+    m.add_function(wrap_pyfunction!(drive::drive_parameters, m)?)?;
     m.add_function(wrap_pyfunction!(float_text, m)?)?;
     m.add_function(wrap_pyfunction!(studies::bifurcation, m)?)?;
+    m.add_function(wrap_pyfunction!(studies::spectrum3d, m)?)?;
     m.add_function(wrap_pyfunction!(studies::frf, m)?)?;
     m.add_function(wrap_pyfunction!(studies::classify, m)?)?;
     m.add_function(wrap_pyfunction!(studies::lyapunov, m)?)?;
@@ -45,6 +49,15 @@ fn _ballscrew(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("STATE_NAMES", ballscrew::model::STATE_NAMES.to_vec())?;
     m.add("INPUT_NAMES", model::INPUT_NAMES.to_vec())?;
     m.add("OUTPUT_NAMES", model::OUTPUT_NAMES.to_vec())?;
+    m.add(
+        "DRIVE_STATE_NAMES",
+        ballscrew::model::drive::DRIVE_STATE_NAMES.to_vec(),
+    )?;
+    m.add(
+        "DRIVE_INPUT_NAMES",
+        ballscrew::model::drive::DRIVE_INPUT_NAMES.to_vec(),
+    )?;
+    m.add("DRIVE_OUTPUT_NAMES", drive::DRIVE_OUTPUT_NAMES.to_vec())?;
     m.add("MAX_SAMPLES", args::MAX_SAMPLES)?;
     m.add("GIT_COMMIT", ballscrew::GIT_COMMIT)?;
     Ok(())

@@ -1,8 +1,8 @@
-//! `ballscrew.Model`: the rig model of MODEL.md built from its parameters, with its
+//! `ballscrew.Model`: the rig model of docs/model.md built from its parameters, with its
 //! equilibrium, modes, time simulation, the command's periodic run and periodic orbits.
 
-use crate::args::{self, array1, array2, column, value_error, MAX_SAMPLES};
-use crate::run::{run_long, run_steps};
+use crate::args::{self, array1, array2, column, value_error};
+use crate::run::{run_grid, run_long};
 use ballscrew::analysis::attractor::{self, AttractorOptions};
 use ballscrew::analysis::orbit::{BallScrew, ForcedSystem, Orbit, ShootOptions};
 use ballscrew::analysis::poincare;
@@ -28,41 +28,17 @@ pub const OUTPUT_NAMES: [&str; 8] = [
     "p_max",
 ];
 
-/// The rig model of MODEL.md with every parameter set by its contract name (SI units).
+/// The rig model of docs/model.md with every parameter set by its contract name (SI units).
 #[pyclass(frozen, module = "ballscrew")]
 pub struct Model {
     pub inner: ballscrew::model::Model,
 }
 
-/// The parameters in declaration order: (name, kind, default, unit, range, description).
+/// The parameters of the rig model in declaration order: (name, kind, default, unit, range,
+/// tunable, description).
 #[pyfunction]
 pub fn parameters(py: Python<'_>) -> PyResult<Vec<Bound<'_, PyDict>>> {
-    let p = Params::default();
-    let defaults = args::params_dict(py, &p)?;
-    Params::DECLS
-        .iter()
-        .map(|d| {
-            let row = PyDict::new(py);
-            row.set_item("name", d.name)?;
-            row.set_item(
-                "kind",
-                match d.access {
-                    ballscrew::model::decl::ParamAccess::Real(..) => "real",
-                    ballscrew::model::decl::ParamAccess::Integer(..) => "integer",
-                    ballscrew::model::decl::ParamAccess::Boolean(..) => "boolean",
-                },
-            )?;
-            row.set_item("default", defaults.get_item(d.name)?)?;
-            row.set_item("unit", d.unit.unwrap_or(""))?;
-            row.set_item("range", d.range.to_string())?;
-            row.set_item(
-                "tunable",
-                d.change == ballscrew::model::decl::Change::Tunable,
-            )?;
-            row.set_item("description", d.description)?;
-            Ok(row)
-        })
-        .collect()
+    args::declarations(py, Params::DECLS, &Params::default())
 }
 
 /// Start of a run: the forcing must be on (exc_omega > 0) for periodic runs and orbits.
@@ -111,25 +87,26 @@ fn states_and_outputs(
 
 /// The input values at the n + 1 output times: `inputs` maps an input name to a number, an
 /// array of n + 1 values or a callable of time (called at each output time before the run).
-fn input_table(
+pub fn input_table<const N: usize>(
+    names: &[&str; N],
     inputs: Option<&Bound<'_, PyAny>>,
     times: &[f64],
-) -> PyResult<Option<Vec<[f64; 5]>>> {
+) -> PyResult<Option<Vec<[f64; N]>>> {
     let Some(inputs) = inputs.filter(|v| !v.is_none()) else {
         return Ok(None);
     };
     let d = inputs
         .cast::<PyDict>()
         .map_err(|_| PyTypeError::new_err("inputs must be a dict of input name -> value"))?;
-    let mut table = vec![[0.0; 5]; times.len()];
+    let mut table = vec![[0.0; N]; times.len()];
     for (k, v) in d.iter() {
         let name: String = k
             .extract()
             .map_err(|_| PyTypeError::new_err("input names must be strings"))?;
-        let Some(i) = INPUT_NAMES.iter().position(|n| *n == name) else {
+        let Some(i) = names.iter().position(|n| *n == name) else {
             return Err(value_error(format!(
                 "unknown input `{name}` (one of {})",
-                INPUT_NAMES.join(", ")
+                names.join(", ")
             )));
         };
         let bad = |what: String| {
@@ -255,7 +232,7 @@ impl Model {
     #[pyo3(signature = (**params))]
     fn new(params: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
         let mut p = Params::default();
-        args::set_params(&mut p, params)?;
+        args::set_params(Params::DECLS, &mut p, params)?;
         Ok(Model {
             inner: args::build(p)?,
         })
@@ -265,7 +242,7 @@ impl Model {
     #[pyo3(signature = (**params))]
     fn replace(&self, params: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
         let mut p = self.inner.params().clone();
-        args::set_params(&mut p, params)?;
+        args::set_params(Params::DECLS, &mut p, params)?;
         Ok(Model {
             inner: args::build(p)?,
         })
@@ -274,7 +251,7 @@ impl Model {
     /// Every parameter by name.
     #[getter]
     fn params<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        args::params_dict(py, self.inner.params())
+        args::params_dict(py, Params::DECLS, self.inner.params())
     }
 
     /// The calculated parameters (the FMU's): A, K, z_p, c_r, c_a, c_phi_x, c_phi_y, M_hold,
@@ -329,47 +306,10 @@ impl Model {
         inputs: Option<&Bound<'py, PyAny>>,
         progress: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let t_end = args::finite("t_end", t_end)?;
-        let dt = args::finite("dt_out", dt_out)?;
-        if !(dt > 0.0 && t_end > 0.0) {
-            return Err(value_error(format!(
-                "t_end = {t_end} s and dt_out = {dt} s must be > 0"
-            )));
-        }
-        let n = (t_end / dt).round();
-        if n > MAX_SAMPLES as f64 {
-            return Err(value_error(format!(
-                "t_end / dt_out = {} output steps is more than {MAX_SAMPLES}",
-                t_end / dt
-            )));
-        }
-        let n = (n as u64).max(1);
-        if ((n as f64) * dt - t_end).abs() > 1e-9 * t_end {
-            return Err(value_error(format!(
-                "t_end = {t_end} s is not a whole number of dt_out = {dt} s steps"
-            )));
-        }
-        let times: Vec<f64> = (0..=n).map(|k| k as f64 * dt).collect();
-        let table = input_table(inputs, &times)?;
+        let times = args::output_grid(t_end, dt_out)?;
+        let table = input_table(&INPUT_NAMES, inputs, &times)?;
         let mut sim = Simulation::new(self.inner.clone(), 0.0);
-        let mut states = Vec::with_capacity(times.len());
-        states.push(*sim.state());
-        let mut k = 0usize;
-        let outcome = run_steps(py, n, progress, || {
-            if let Some(u) = &table {
-                for (i, v) in u[k].iter().enumerate() {
-                    sim.set_input(i, *v);
-                }
-            }
-            sim.advance(times[k + 1])?;
-            if sim.state().iter().any(|v| !v.is_finite()) {
-                return Err(ballscrew::solver::SolverError::NonFinite { t: times[k + 1] });
-            }
-            states.push(*sim.state());
-            k += 1;
-            Ok((k as u64, k as u64 == n))
-        })?;
-        outcome.map_err(|e| args::run_error(format!("at t = {} s: {e}", times[k])))?;
+        let (states, _) = run_grid(py, &mut sim, &times, table.as_deref(), u64::MAX, progress)?;
         let d = PyDict::new(py);
         d.set_item("time", array1(py, times))?;
         states_and_outputs(&d, &self.inner, &states)?;
@@ -389,19 +329,13 @@ impl Model {
         samples_per_period: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyDict>> {
         let omega = forced(self.inner.params())?;
-        let spp = args::int(
-            "samples_per_period",
-            &args::int_or(py, samples_per_period, 64),
-            2,
-            1_000_000,
-        )? as u32;
-        let spec = args::run_spec(
-            &args::int_or(py, transient_periods, 300),
-            &args::real_or(py, transient_time, 0.0),
-            &args::int_or(py, periods, 100),
-            spp,
-            1,
-        )?;
+        let spp = args::samples_per_period(py, samples_per_period, 64)?;
+        let spec = args::RunArgs {
+            transient_periods,
+            transient_time,
+            periods,
+        }
+        .spec(py, spp, 1)?;
         args::check_transient(&spec, omega)?;
         let model = &self.inner;
         let traj = run_long(py, 0, None, |_| {
@@ -483,13 +417,7 @@ impl Model {
     }
 
     fn __repr__(&self) -> String {
-        let p = self.inner.params();
-        let default = Params::default();
-        let changed: Vec<String> = Params::DECLS
-            .iter()
-            .filter(|d| d.get_f64(p).to_bits() != d.get_f64(&default).to_bits())
-            .map(|d| format!("{}={}", d.name, d.get_f64(p)))
-            .collect();
+        let changed = args::changed(Params::DECLS, self.inner.params(), &Params::default());
         format!("ballscrew.Model({})", changed.join(", "))
     }
 }

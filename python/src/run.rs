@@ -4,6 +4,8 @@
 //! the library's progress hooks cannot return an error, and every value the unwinding drops
 //! is local to the call, so nothing half-done is left behind.
 
+use ballscrew::simulation::{Dynamics, Run};
+use ballscrew::solver::SolverError;
 use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -161,4 +163,45 @@ pub fn run_steps<E: Send>(
             return Ok(Ok(()));
         }
     }
+}
+
+/// A time simulation on the output grid `times` (from `sim`'s start at `times[0]`): before
+/// each step the inputs of `table` at its start are set (held over the step, as an FMU host
+/// sets them), each step limited to `max_ball_evaluations` (the FMU's doStep bound, or
+/// `u64::MAX`), a non-finite state refused. The states and excitation phases at every output
+/// time; GIL released, Ctrl-C and `progress` between steps.
+pub fn run_grid<M, const N: usize, const NI: usize>(
+    py: Python<'_>,
+    sim: &mut Run<M, N, NI>,
+    times: &[f64],
+    table: Option<&[[f64; NI]]>,
+    max_ball_evaluations: u64,
+    progress: Option<&Bound<'_, PyAny>>,
+) -> PyResult<(Vec<[f64; N]>, Vec<f64>)>
+where
+    M: Dynamics<N, NI> + Send,
+{
+    let n = (times.len() - 1) as u64;
+    let mut states = Vec::with_capacity(times.len());
+    let mut phases = Vec::with_capacity(times.len());
+    states.push(*sim.state());
+    phases.push(sim.phase());
+    let mut k = 0usize;
+    let outcome = run_steps(py, n, progress, || {
+        if let Some(u) = table {
+            for (i, v) in u[k].iter().enumerate() {
+                sim.set_input(i, *v);
+            }
+        }
+        sim.advance_within(times[k + 1], max_ball_evaluations)?;
+        if sim.state().iter().any(|v| !v.is_finite()) {
+            return Err(SolverError::NonFinite { t: times[k + 1] });
+        }
+        states.push(*sim.state());
+        phases.push(sim.phase());
+        k += 1;
+        Ok((k as u64, k as u64 == n))
+    })?;
+    outcome.map_err(|e| crate::args::run_error(format!("at t = {} s: {e}", times[k])))?;
+    Ok((states, phases))
 }

@@ -2,20 +2,21 @@
 //! `map`, `continue`) and the Lyapunov exponent at one point, with the command's options,
 //! defaults and checks, results as dicts of numpy arrays with the command's column names.
 
-use crate::args::{self, array1, array2, column, int_or, real_or, value_error};
+use crate::args::{self, array1, array2, column, int_or, value_error, RunArgs};
 use crate::model::{multipliers, orbit_dict, shoot_options, Model, ShootDefaults};
 use crate::run::run_long;
 use ballscrew::analysis::attractor;
 use ballscrew::analysis::branches::{seeded_search, SeedOutcome};
 use ballscrew::analysis::classify::{self as motion, Metric};
 use ballscrew::analysis::continuation::{
-    self, BallScrewFamily, Branch, ContError, ContOptions, Family, Locate,
+    self, BallScrewFamily, BifurcationKind, Branch, ContError, ContOptions, Family, Locate,
 };
 use ballscrew::analysis::map::{Axis, ClassifyOptions, MapSpec};
 use ballscrew::analysis::orbit::{ForcedSystem, ShootOptions, BALLSCREW_AUG};
-use ballscrew::analysis::poincare::{self, RunSpec};
+use ballscrew::analysis::poincare;
 use ballscrew::analysis::rms::rms;
 use ballscrew::analysis::setter::{self, Kind};
+use ballscrew::analysis::spectrum::{amplitude_spectrum, Window};
 use ballscrew::analysis::sweep::{self, Mode, PointResult, SweepSpec};
 use ballscrew::model::{Params, N_STATE, STATE_NAMES};
 use ballscrew::simulation::Simulation;
@@ -36,7 +37,7 @@ fn base_params(model: Option<PyRef<'_, Model>>) -> Params {
 fn swept(what: &str, name: &str) -> PyResult<()> {
     match setter::kind(name) {
         None => Err(value_error(format!(
-            "{what}: unknown parameter `{name}` (see MODEL.md for the names)"
+            "{what}: unknown parameter `{name}` (see docs/model.md for the names)"
         ))),
         Some(Kind::Boolean) => Err(value_error(format!(
             "{what}: parameter `{name}` is a boolean and cannot be swept"
@@ -57,21 +58,26 @@ fn shard_range(shard: Option<&Bound<'_, PyAny>>, points: usize) -> PyResult<Rang
     Ok(sweep::shard_range(points, k, n))
 }
 
-/// The sweep of `bifurcation`, `frf` and `classify`, checked as the command checks it.
+/// The sweep of `bifurcation`, `spectrum3d`, `frf` and `classify`, checked as the command
+/// checks it: `points` values (default 100) of `param`, each run as `run` says with
+/// `samples_per_period` samples per period, `runs` runs per point (bounding the samples).
 #[allow(clippy::too_many_arguments)]
-fn sweep_spec(
+fn sweep_spec<'py>(
+    py: Python<'py>,
     model: Option<PyRef<'_, Model>>,
     param: &str,
-    from: &Bound<'_, PyAny>,
-    to: &Bound<'_, PyAny>,
-    points: &Bound<'_, PyAny>,
+    (from, to): (&Bound<'py, PyAny>, &Bound<'py, PyAny>),
+    points: Option<&Bound<'py, PyAny>>,
     mode: &str,
-    run: RunSpec,
+    run: RunArgs<'_, 'py>,
+    samples_per_period: u32,
+    runs: u64,
 ) -> PyResult<SweepSpec> {
+    let points = args::int("points", &int_or(py, points, 100), 1, MAX_POINTS)? as usize;
+    let run = run.spec(py, samples_per_period, runs * points as u64)?;
     swept("param", param)?;
     let from = args::finite("from_", from)?;
     let to = args::finite("to", to)?;
-    let points = args::int("points", points, 1, MAX_POINTS)? as usize;
     let mode = match mode {
         "fresh" => Mode::Fresh,
         "up" => Mode::Up,
@@ -90,6 +96,37 @@ fn sweep_spec(
         args::check_transient(&spec.run, m.params().exc_omega)?;
     }
     Ok(spec)
+}
+
+/// The motion classification options of `classify` and `map` (the command's defaults), with
+/// `max_period` at least `min_period`.
+fn classify_options<'py>(
+    py: Python<'py>,
+    tol: f64,
+    max_period: Option<&Bound<'py, PyAny>>,
+    min_period: i64,
+    lyapunov_periods: Option<&Bound<'py, PyAny>>,
+    lyapunov_threshold: f64,
+) -> PyResult<ClassifyOptions> {
+    if tol.is_nan() || tol <= 0.0 {
+        return Err(value_error(format!("tol = {tol} must be > 0")));
+    }
+    if !lyapunov_threshold.is_finite() {
+        return Err(value_error("lyapunov_threshold must be finite"));
+    }
+    let max_period = int_or(py, max_period, 16);
+    let lyapunov_periods = int_or(py, lyapunov_periods, 200);
+    Ok(ClassifyOptions {
+        tol,
+        max_period: args::int("max_period", &max_period, min_period, 100_000)? as usize,
+        lyapunov_periods: args::int(
+            "lyapunov_periods",
+            &lyapunov_periods,
+            0,
+            args::MAX_PERIODS as i64,
+        )? as u64,
+        lyapunov_threshold,
+    })
 }
 
 fn run_sweep(
@@ -114,10 +151,6 @@ fn metric_of(r: &PointResult) -> Metric {
     )
 }
 
-fn points_of<'py>(py: Python<'py>, v: Option<&Bound<'py, PyAny>>) -> PyResult<Bound<'py, PyAny>> {
-    Ok(int_or(py, v, 100))
-}
-
 /// Poincaré samples of the states against a swept parameter (`ballscrew bifurcation`): the
 /// columns of its CSV (`param`, `sample`, x … w_y, one row per sample), `values` (the swept
 /// values) and `poincare` (points × periods × 10).
@@ -138,17 +171,22 @@ pub fn bifurcation<'py>(
     shard: Option<&Bound<'py, PyAny>>,
     progress: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let (from, to) = range_args(from_, to)?;
-    let points = points_of(py, points)?;
-    let n = args::int("points", &points, 1, MAX_POINTS)? as u64;
-    let run = args::run_spec(
-        &int_or(py, transient_periods, 300),
-        &real_or(py, transient_time, 0.0),
-        &int_or(py, periods, 100),
+    let run = RunArgs {
+        transient_periods,
+        transient_time,
+        periods,
+    };
+    let spec = sweep_spec(
+        py,
+        model,
+        param,
+        range_args(from_, to)?,
+        points,
+        mode,
+        run,
         0,
-        n,
+        1,
     )?;
-    let spec = sweep_spec(model, param, from, to, &points, mode, run)?;
     let range = shard_range(shard, spec.values.len())?;
     let results = run_sweep(py, &spec, range, progress)?;
     let d = PyDict::new(py);
@@ -194,6 +232,88 @@ pub fn bifurcation<'py>(
     Ok(d)
 }
 
+/// The amplitude spectrum of one coordinate at each point of a sweep (`ballscrew
+/// spectrum3d`): the columns of its CSV (`param`, `freq_hz`, `amplitude`, one row per bin up
+/// to `fmax_hz`, 0 = Nyquist), and `spectra` (one record per point: `value`, `freq_hz`,
+/// `amplitude`). The run samples `samples_per_period` times per forcing period; `window` is
+/// "rect" (exact for the forcing's harmonics) or "hann".
+#[pyfunction]
+#[pyo3(signature = (model=None, from_=None, to=None, points=None, *, param="exc_omega", mode="fresh", coord="z", samples_per_period=None, fmax_hz=0.0, window="rect", transient_periods=None, transient_time=None, periods=None, shard=None, progress=None))]
+#[allow(clippy::too_many_arguments)]
+pub fn spectrum3d<'py>(
+    py: Python<'py>,
+    model: Option<PyRef<'py, Model>>,
+    from_: Option<&Bound<'py, PyAny>>,
+    to: Option<&Bound<'py, PyAny>>,
+    points: Option<&Bound<'py, PyAny>>,
+    param: &str,
+    mode: &str,
+    coord: &str,
+    samples_per_period: Option<&Bound<'py, PyAny>>,
+    fmax_hz: f64,
+    window: &str,
+    transient_periods: Option<&Bound<'py, PyAny>>,
+    transient_time: Option<&Bound<'py, PyAny>>,
+    periods: Option<&Bound<'py, PyAny>>,
+    shard: Option<&Bound<'py, PyAny>>,
+    progress: Option<&Bound<'py, PyAny>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let (from, to) = range_args(from_, to)?;
+    let Some(c) = STATE_NAMES.iter().position(|n| *n == coord) else {
+        return Err(value_error(format!(
+            "coord `{coord}` is not a state (one of {})",
+            STATE_NAMES.join(", ")
+        )));
+    };
+    let window = match window {
+        "rect" => Window::Rectangular,
+        "hann" => Window::Hann,
+        w => return Err(value_error(format!("window `{w}` must be rect or hann"))),
+    };
+    if fmax_hz.is_nan() {
+        return Err(value_error("fmax_hz must be a number (0: Nyquist)"));
+    }
+    let spp = args::samples_per_period(py, samples_per_period, 32)?;
+    let run = RunArgs {
+        transient_periods,
+        transient_time,
+        periods,
+    };
+    let spec = sweep_spec(py, model, param, (from, to), points, mode, run, spp, 1)?;
+    let range = shard_range(shard, spec.values.len())?;
+    let results = run_sweep(py, &spec, range, progress)?;
+    let (mut value, mut freq, mut amp) = (Vec::new(), Vec::new(), Vec::new());
+    let spectra = PyList::empty(py);
+    for r in &results {
+        let x: Vec<f64> = r.trajectory.dense.iter().map(|y| y[c]).collect();
+        let dt = TAU / r.trajectory.omega / spp as f64;
+        let s = amplitude_spectrum(&x, dt, window);
+        let (f, a): (Vec<f64>, Vec<f64>) = s
+            .freq_hz
+            .iter()
+            .zip(&s.amplitude)
+            .filter(|(f, _)| fmax_hz <= 0.0 || **f <= fmax_hz)
+            .map(|(f, a)| (*f, *a))
+            .unzip();
+        value.extend(std::iter::repeat_n(r.value, f.len()));
+        freq.extend_from_slice(&f);
+        amp.extend_from_slice(&a);
+        let one = PyDict::new(py);
+        one.set_item("value", r.value)?;
+        one.set_item("freq_hz", array1(py, f))?;
+        one.set_item("amplitude", array1(py, a))?;
+        spectra.append(one)?;
+    }
+    let d = PyDict::new(py);
+    d.set_item("param", array1(py, value))?;
+    d.set_item("freq_hz", array1(py, freq))?;
+    d.set_item("amplitude", array1(py, amp))?;
+    d.set_item("name", param)?;
+    d.set_item("coord", coord)?;
+    d.set_item("spectra", spectra)?;
+    Ok(d)
+}
+
 fn range_args<'a, 'py>(
     from: Option<&'a Bound<'py, PyAny>>,
     to: Option<&'a Bound<'py, PyAny>>,
@@ -236,22 +356,23 @@ pub fn frf<'py>(
             if args::opt(seeds, |_| Ok(()))?.is_some() {
                 return Err(value_error("seeds needs method=\"continuation\""));
             }
-            let spp = args::int(
-                "samples_per_period",
-                &int_or(py, samples_per_period, 32),
-                2,
-                1_000_000,
-            )? as u32;
-            let points = points_of(py, points)?;
-            let n = args::int("points", &points, 1, MAX_POINTS)? as u64;
-            let run = args::run_spec(
-                &int_or(py, transient_periods, 300),
-                &real_or(py, transient_time, 0.0),
-                &int_or(py, periods, 100),
+            let spp = args::samples_per_period(py, samples_per_period, 32)?;
+            let run = RunArgs {
+                transient_periods,
+                transient_time,
+                periods,
+            };
+            let up = sweep_spec(
+                py,
+                model,
+                "exc_omega",
+                (from, to),
+                points,
+                "up",
+                run,
                 spp,
-                2 * n,
+                2,
             )?;
-            let up = sweep_spec(model, "exc_omega", from, to, &points, "up", run)?;
             let down = SweepSpec {
                 mode: Mode::Down,
                 ..up.clone()
@@ -373,30 +494,19 @@ pub fn classify<'py>(
     shard: Option<&Bound<'py, PyAny>>,
     progress: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let (from, to) = range_args(from_, to)?;
-    if tol.is_nan() || tol <= 0.0 {
-        return Err(value_error(format!("tol = {tol} must be > 0")));
-    }
-    if !lyapunov_threshold.is_finite() {
-        return Err(value_error("lyapunov_threshold must be finite"));
-    }
-    let max_period = args::int("max_period", &int_or(py, max_period, 16), 1, 100_000)? as usize;
-    let lyap_periods = args::int(
-        "lyapunov_periods",
-        &int_or(py, lyapunov_periods, 200),
-        0,
-        args::MAX_PERIODS as i64,
-    )? as u64;
-    let points = points_of(py, points)?;
-    let n = args::int("points", &points, 1, MAX_POINTS)? as u64;
-    let run = args::run_spec(
-        &int_or(py, transient_periods, 300),
-        &real_or(py, transient_time, 0.0),
-        &int_or(py, periods, 100),
-        0,
-        n,
-    )?;
-    let spec = sweep_spec(model, param, from, to, &points, mode, run)?;
+    let range = range_args(from_, to)?;
+    let ClassifyOptions {
+        tol,
+        max_period,
+        lyapunov_periods: lyap_periods,
+        lyapunov_threshold,
+    } = classify_options(py, tol, max_period, 1, lyapunov_periods, lyapunov_threshold)?;
+    let run = RunArgs {
+        transient_periods,
+        transient_time,
+        periods,
+    };
+    let spec = sweep_spec(py, model, param, range, points, mode, run, 0, 1)?;
     let range = shard_range(shard, spec.values.len())?;
     let total = 2 * range.len() as u64;
     let rows = run_long(py, total, progress, |w| {
@@ -492,13 +602,12 @@ pub fn lyapunov<'py>(
         1,
         args::MAX_PERIODS as i64,
     )? as u64;
-    let run = args::run_spec(
-        &int_or(py, transient_periods, 300),
-        &real_or(py, transient_time, 0.0),
-        &int_or(py, sampled_periods, 100),
-        0,
-        1,
-    )?;
+    let run = RunArgs {
+        transient_periods,
+        transient_time,
+        periods: sampled_periods,
+    }
+    .spec(py, 0, 1)?;
     args::check_transient(&run, omega)?;
     let (lambda, amplitude) = run_long(py, 0, progress, |_| {
         let mut sim = Simulation::new(m.clone(), 0.0);
@@ -537,7 +646,7 @@ fn axis(what: &str, v: &Bound<'_, PyAny>) -> PyResult<(String, f64, f64, usize)>
     match setter::kind(&name) {
         None => {
             return Err(value_error(format!(
-                "{what}: unknown parameter `{name}` (see MODEL.md for the names)"
+                "{what}: unknown parameter `{name}` (see docs/model.md for the names)"
             )))
         }
         Some(Kind::Boolean) => {
@@ -587,36 +696,18 @@ pub fn map<'py>(
         )));
     }
     let cells = (nx as u64).saturating_mul(ny as u64);
-    if tol.is_nan() || tol <= 0.0 {
-        return Err(value_error(format!("tol = {tol} must be > 0")));
-    }
-    if !lyapunov_threshold.is_finite() {
-        return Err(value_error("lyapunov_threshold must be finite"));
-    }
-    let max_period = args::int("max_period", &int_or(py, max_period, 16), 0, 100_000)? as usize;
-    let lyap_periods = args::int(
-        "lyapunov_periods",
-        &int_or(py, lyapunov_periods, 200),
-        0,
-        args::MAX_PERIODS as i64,
-    )? as u64;
+    let classify = classify_options(py, tol, max_period, 0, lyapunov_periods, lyapunov_threshold)?;
+    let run = RunArgs {
+        transient_periods,
+        transient_time,
+        periods,
+    };
     let spec = MapSpec {
         base: base_params(model),
         x: Axis::linspace(&xn, x0, x1, nx),
         y: Axis::linspace(&yn, y0, y1, ny),
-        run: args::run_spec(
-            &int_or(py, transient_periods, 300),
-            &real_or(py, transient_time, 0.0),
-            &int_or(py, periods, 100),
-            0,
-            1,
-        )?,
-        classify: ClassifyOptions {
-            tol,
-            max_period,
-            lyapunov_periods: lyap_periods,
-            lyapunov_threshold,
-        },
+        run: run.spec(py, 0, 1)?,
+        classify,
     };
     for k in spec.corners() {
         let m = spec.point_model(k).map_err(value_error)?;
@@ -678,7 +769,7 @@ fn search_error(e: ContError) -> PyErr {
 /// point belongs to); `branches` (one record per run); `bifurcations` (the records of
 /// `--bifurcations`, with their `branch`); `seeds` (parameter, outcome) with `seeds=N`.
 #[pyfunction]
-#[pyo3(signature = (model=None, from_=None, to=None, *, param="exc_omega", step=0.01, max_step=0.05, min_step=1e-6, max_points=None, locate_tol=1e-6, stop_unstable=None, seeds=None, seed_transient=None, locate="all", detect=true, window_check=true, period=None, transient_periods=None, tol=None, max_iter=None, restarts=None, samples_per_period=None, start=None, progress=None))]
+#[pyo3(signature = (model=None, from_=None, to=None, *, param="exc_omega", step=0.01, max_step=0.05, min_step=1e-6, max_points=None, locate_tol=1e-6, stop_unstable=None, seeds=None, seed_transient=None, locate="all", detect=true, window_check=true, switch=false, period=None, transient_periods=None, tol=None, max_iter=None, restarts=None, samples_per_period=None, start=None, progress=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn continue_branch<'py>(
     py: Python<'py>,
@@ -697,6 +788,7 @@ pub fn continue_branch<'py>(
     locate: &str,
     detect: bool,
     window_check: bool,
+    switch: bool,
     period: Option<&Bound<'py, PyAny>>,
     transient_periods: Option<&Bound<'py, PyAny>>,
     tol: Option<&Bound<'py, PyAny>>,
@@ -717,7 +809,7 @@ pub fn continue_branch<'py>(
         }
         None => {
             return Err(value_error(format!(
-                "param: unknown parameter `{param}` (see MODEL.md for the names)"
+                "param: unknown parameter `{param}` (see docs/model.md for the names)"
             )))
         }
     }
@@ -792,9 +884,9 @@ pub fn continue_branch<'py>(
     }
     let (runs, seed_outcomes) = match seeds {
         Some(n) => {
-            if start.is_some() {
+            if start.is_some() || switch {
                 return Err(value_error(
-                    "seeds starts from each seed's equilibrium: no start",
+                    "seeds starts from each seed's equilibrium: no start or switch",
                 ));
             }
             let found = run_long(py, 0, progress, |w| {
@@ -817,7 +909,72 @@ pub fn continue_branch<'py>(
             (vec![b], None)
         }
     };
-    branch_dict(py, param, &runs, seed_outcomes.as_deref())
+    let mut runs = runs;
+    let switched = if switch {
+        let (from_to, name) = ((from, to), param);
+        Some(run_long(py, 0, progress, |w| {
+            switch_branch(&fam, &runs[0], &opts, from_to, name, &|_| w.tick())
+        })?)
+    } else {
+        None
+    };
+    let switch_outcome = switched.map(|s| match s {
+        Ok(b) => {
+            runs.push(b);
+            "continued".to_string()
+        }
+        Err(why) => why,
+    });
+    let d = branch_dict(py, param, &runs, seed_outcomes.as_deref())?;
+    d.set_item("switch", switch_outcome)?;
+    Ok(d)
+}
+
+/// `continue --switch`: the period-2n branch from the first period doubling of `first`,
+/// continued from there towards the farther end of [from, to] and kept within it, with the
+/// command's perturbation (1e-2 of the amplitude) and parameter offset (1e-3 of the range).
+/// Why there is none, in the command's words, otherwise.
+fn switch_branch(
+    fam: &BallScrewFamily,
+    first: &Branch<N_STATE>,
+    opts: &ContOptions,
+    (from, to): (f64, f64),
+    param: &str,
+    tick: &(dyn Fn(f64) + Sync),
+) -> Result<Branch<N_STATE>, String> {
+    let Some(pd) = first
+        .bifurcations
+        .iter()
+        .find(|b| b.kind == BifurcationKind::PeriodDoubling)
+    else {
+        return Err("no period doubling on the branch".into());
+    };
+    let dp = 1e-3 * (to - from).abs();
+    let Some((p2, o2)) = continuation::switch_period_doubling::<_, N_STATE, BALLSCREW_AUG>(
+        fam,
+        pd,
+        &opts.shoot,
+        1e-2,
+        dp,
+    ) else {
+        return Err(format!(
+            "no period-{} orbit found next to the period doubling at {param} = {}",
+            2 * opts.shoot.period,
+            pd.param
+        ));
+    };
+    let mut o = *opts;
+    o.from = p2;
+    o.to = if (to - p2).abs() > (from - p2).abs() {
+        to
+    } else {
+        from
+    };
+    o.shoot.period = 2 * opts.shoot.period;
+    o.shoot.transient_periods = 0;
+    o.bounds = Some((from, to));
+    continuation::continue_branch::<_, N_STATE, BALLSCREW_AUG>(fam, &o2.state, &o, tick)
+        .map_err(|e| e.to_string())
 }
 
 fn branch_dict<'py>(

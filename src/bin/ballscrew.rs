@@ -407,7 +407,7 @@ fn sweep_spec(
     match setter::kind(&a.param) {
         None => {
             return param(format!(
-                "--param: unknown parameter `{}` (see MODEL.md for the names)",
+                "--param: unknown parameter `{}` (see docs/model.md for the names)",
                 a.param
             ))
         }

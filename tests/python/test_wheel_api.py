@@ -214,3 +214,85 @@ def test_continue_branch_equals_ballscrew_continue(bin_path, tmp_path):
         assert same(b["multipliers"].real, [z["re"] for z in r["multipliers"]])
     assert res["branches"][0]["points"] == len(res["param"])
     assert np.all(np.diff(res["arclength"]) > 0)
+
+
+def test_spectrum3d_equals_ballscrew_spectrum3d(bin_path, tmp_path):
+    out = tmp_path / "spec.csv"
+    opts = ["--from", "9000", "--to", "9800", "--points", "3", "--transient-periods", "30",
+            "--periods", "16", "--samples-per-period", "16", "--coord", "x", "--window", "hann",
+            "--fmax-hz", "4000"]
+    cli(bin_path, "spectrum3d", *opts, *SETS, "--out", str(out))
+    ref = read_csv(out)
+    res = ballscrew.spectrum3d(ballscrew.Model(**FORCED), 9000.0, 9800.0, 3, transient_periods=30,
+                               periods=16, samples_per_period=16, coord="x", window="hann", fmax_hz=4000.0)
+    for name in ["param", "freq_hz", "amplitude"]:
+        assert same(res[name], floats(ref[name])), name
+    assert [s["value"] for s in res["spectra"]] == [9000.0, 9400.0, 9800.0]
+    # 16 periods sampled: bin 16 is the forcing frequency ω/2π, and a strong line there.
+    for s in res["spectra"]:
+        assert abs(s["freq_hz"][16] / (s["value"] / (2 * np.pi)) - 1) < 1e-12 and s["freq_hz"][-1] <= 4000.0
+        assert s["amplitude"][16] > 10 * np.median(s["amplitude"])
+
+
+def test_continue_branch_switch_equals_ballscrew_continue_switch(bin_path, tmp_path):
+    out, bif = tmp_path / "branch.csv", tmp_path / "bif.json"
+    cli(bin_path, "continue", "--from", "1515", "--to", "1530", "--set", "exc_F0=6000.0", "--switch",
+        "--out", str(out), "--bifurcations", str(bif))
+    ref = read_csv(out)
+    ref_bif = json.loads(bif.read_text())
+    res = ballscrew.continue_branch(ballscrew.Model(exc_F0=6000.0), 1515.0, 1530.0, switch=True)
+    assert res["switch"] == "continued"
+    assert [b["period"] for b in res["branches"]] == [1, 2]
+    assert len(res["param"]) == len(ref["param"])
+    for name in ref:
+        if name == "stable":
+            assert [str(int(v)) for v in res[name]] == ref[name]
+        else:
+            assert same(res[name], floats(ref[name])), name
+    assert [(b["type"], b["period"], b["branch"]) for b in res["bifurcations"]][0] == ("period_doubling", 1, 0)
+    assert len(res["bifurcations"]) == len(ref_bif)
+    for b, r in zip(res["bifurcations"], ref_bif):
+        assert same(b["param"], r["param"]) and same(b["state"], r["state"])
+    # Without a period doubling the switch says so and the one branch stays.
+    none = ballscrew.continue_branch(ballscrew.Model(**FORCED), 9000.0, 9100.0, switch=True, locate="stability")
+    assert none["switch"] == "no period doubling on the branch" and len(none["branches"]) == 1
+    assert ballscrew.continue_branch(ballscrew.Model(**FORCED), 9000.0, 9050.0)["switch"] is None
+
+
+def test_the_stubs_name_every_entry_point_with_its_arguments():
+    import ast
+    import inspect
+
+    stub = ast.parse((pathlib.Path(ballscrew.__file__).parent / "_ballscrew.pyi").read_text())
+    declared = {}
+    for node in stub.body:
+        if isinstance(node, ast.FunctionDef):
+            declared[node.name] = node
+        elif isinstance(node, ast.ClassDef):
+            declared[node.name] = node
+            for item in node.body:
+                if isinstance(item, ast.FunctionDef):
+                    declared[f"{node.name}.{item.name}"] = item
+        elif isinstance(node, ast.AnnAssign):
+            declared[node.target.id] = node
+    public = [n for n in ballscrew.__all__]
+    for cls in (ballscrew.Model, ballscrew.DriveModel):
+        public += [f"{cls.__name__}.{m}" for m in dir(cls) if not m.startswith("_")]
+    missing = [n for n in public if n not in declared]
+    assert missing == [], missing
+    for name in public:
+        obj = ballscrew
+        for part in name.split("."):
+            obj = getattr(obj, part)
+        if not callable(obj) or isinstance(obj, type) or isinstance(obj, property):
+            continue
+        try:
+            sig = inspect.signature(obj)
+        except (TypeError, ValueError):
+            continue
+        got = [p for p in sig.parameters if p not in ("self",)]
+        args = declared[name].args
+        want = [a.arg for a in args.posonlyargs + args.args + args.kwonlyargs if a.arg != "self"]
+        want += [args.vararg.arg] if args.vararg else []
+        want += [args.kwarg.arg] if args.kwarg else []
+        assert got == want, (name, got, want)

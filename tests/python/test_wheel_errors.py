@@ -19,7 +19,7 @@ FORCED = {"exc_F0": 6000.0, "exc_omega": 9800.0}
 @pytest.mark.parametrize(
     "params, message",
     [
-        ({"foo": 1.0}, r"unknown parameter `foo` \(see MODEL.md"),
+        ({"foo": 1.0}, r"unknown parameter `foo` \(see docs/model.md for the names: d_m, lead, "),
         ({"m": -1.0}, r"parameter `m` = -1 is invalid: must be in \[0\.001, 1000000\]"),
         ({"m": float("nan")}, r"parameter `m` = NaN is invalid: must be in"),
         ({"m": "heavy"}, r"parameter `m` = 'heavy' is invalid: must be a number"),

@@ -89,7 +89,7 @@ fn parse_axis(flag: &str, text: &str) -> CliResult<(String, f64, f64, usize)> {
     match setter::kind(name) {
         None => {
             return param(format!(
-                "{flag}: unknown parameter `{name}` (see MODEL.md for the names)"
+                "{flag}: unknown parameter `{name}` (see docs/model.md for the names)"
             ))
         }
         Some(setter::Kind::Boolean) => {

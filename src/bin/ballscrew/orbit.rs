@@ -417,7 +417,7 @@ pub fn run_continue(a: ContinueArgs) -> CliResult {
         Some(_) => return param(format!("--param `{}` is not a real parameter", a.param)),
         None => {
             return param(format!(
-                "--param: unknown parameter `{}` (see MODEL.md for the names)",
+                "--param: unknown parameter `{}` (see docs/model.md for the names)",
                 a.param
             ))
         }

@@ -964,7 +964,7 @@ impl BallScrewFamily {
             Some(_) => return Err(format!("parameter `{param}` is not real")),
             None => {
                 return Err(format!(
-                    "unknown parameter `{param}` (see MODEL.md for the names)"
+                    "unknown parameter `{param}` (see docs/model.md for the names)"
                 ))
             }
         }

@@ -11,7 +11,7 @@ use thiserror::Error;
 #[derive(Clone, Debug, PartialEq, Error)]
 pub enum SetError {
     /// No MODEL.md parameter has this name.
-    #[error("unknown parameter `{0}` (see MODEL.md for the names)")]
+    #[error("unknown parameter `{0}` (see docs/model.md for the names)")]
     Unknown(String),
     /// The text is not a value of the parameter's type.
     #[error("parameter `{name}`: cannot parse `{value}` as {expected}")]
