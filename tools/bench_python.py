@@ -1,5 +1,5 @@
-"""Benchmark of the Python wheel (not a test): the binding's overhead per `Model.simulate` call
-and per sweep point against the Rust library doing the same work in-process
+"""Benchmark of the Python wheel (not a test): the binding's overhead per `Model.simulate` and
+`DriveModel.simulate` call and per sweep point against the Rust library doing the same work in-process
 (tools/bench_python_ref.rs), and two Python threads against one (the GIL released), side by
 side in one run. Prints medians and ratios.
 
@@ -25,6 +25,7 @@ import ballscrew
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 MODEL = ballscrew.Model(exc_F0=6000.0, exc_omega=9800.0)
+DRIVE = ballscrew.DriveModel(exc_F0=400.0, exc_omega=2500.0)
 
 
 def median_time(repeat: int, fn) -> float:
@@ -66,12 +67,13 @@ def main() -> None:
         "simulate_500": median_time(a.repeat * 10, lambda: MODEL.simulate(5e-2, 1e-4)),
         "sweep_8": median_time(max(1, a.repeat // 3), lambda: ballscrew.bifurcation(
             MODEL, 9000.0, 10000.0, 8, transient_periods=100, periods=10)),
+        "drive_simulate_500": median_time(a.repeat * 10, lambda: DRIVE.simulate(5e-2, 1e-4, inputs={"T_m": 0.5})),
     }
-    print(f"{'case':<14}{'Rust (s)':>12}{'Python (s)':>12}{'overhead':>12}{'ratio':>8}")
-    for case, per in [("simulate_10", 1), ("simulate_500", 1), ("sweep_8", 8)]:
+    print(f"{'case':<20}{'Rust (s)':>12}{'Python (s)':>12}{'overhead':>12}{'ratio':>8}")
+    for case, per in [("simulate_10", 1), ("simulate_500", 1), ("sweep_8", 8), ("drive_simulate_500", 1)]:
         r, q = rust[case], py[case]
         unit = "per call" if per == 1 else "per point"
-        print(f"{case:<14}{r:>12.3e}{q:>12.3e}{(q - r) / per:>12.3e}{q / r:>8.2f}  ({unit})")
+        print(f"{case:<20}{r:>12.3e}{q:>12.3e}{(q - r) / per:>12.3e}{q / r:>8.2f}  ({unit})")
 
     # Two Python threads against one: a single-threaded simulation each, so with the GIL
     # released two threads on two cores take about the time of one.

@@ -6,12 +6,16 @@
 //!
 //! Cases: `simulate_10` and `simulate_500` (Simulation::new, 10 or 500 output steps of
 //! 1e-4 s with the outputs of each sample, as `Model.simulate`), `sweep_8` (an 8-point fresh
-//! bifurcation sweep over ω, 100 transient and 10 sampled periods, as `ballscrew.bifurcation`).
+//! bifurcation sweep over ω, 100 transient and 10 sampled periods, as `ballscrew.bifurcation`),
+//! `drive_simulate_500` (DriveSimulation, 500 steps of 1e-4 s with a motor torque set before
+//! each and the outputs and accelerations of each sample, as `DriveModel.simulate`).
 
 use ballscrew::analysis::poincare::RunSpec;
 use ballscrew::analysis::sweep::{linspace, Mode, SweepSpec};
+use ballscrew::fmus::drive::BALL_EVALUATIONS_PER_STEP;
+use ballscrew::model::drive::{DriveModel, DriveParams};
 use ballscrew::model::{Model, Params};
-use ballscrew::simulation::Simulation;
+use ballscrew::simulation::{DriveSimulation, Simulation};
 use std::hint::black_box;
 use std::time::Instant;
 
@@ -31,6 +35,19 @@ fn simulate(model: &Model, steps: usize) -> f64 {
         let y = sim.state();
         let c = model.contact_state(&[y[0], y[1], y[2], y[3], y[4]]);
         acc += c.load[2] + model.max_pressure(c.q_max.max(1e-9));
+    }
+    acc
+}
+
+fn simulate_drive(model: &DriveModel, steps: usize) -> f64 {
+    let mut sim = DriveSimulation::new(model.clone(), 0.0);
+    let mut acc = 0.0;
+    for k in 1..=steps {
+        sim.set_input(5, 0.5);
+        sim.advance_within(k as f64 * 1e-4, BALL_EVALUATIONS_PER_STEP)
+            .expect("run");
+        let o = sim.outputs();
+        acc += o.contact.load[2] + o.loads.f_a + sim.derivative()[15];
     }
     acc
 }
@@ -83,4 +100,14 @@ fn main() {
         black_box(spec.run(0..8, &|| {}).expect("sweep"));
     });
     println!("sweep_8 {s:e}");
+    let drive = DriveModel::new(DriveParams {
+        exc_F0: 400.0,
+        exc_omega: 2500.0,
+        ..DriveParams::default()
+    })
+    .expect("drive");
+    let s = time(repeat * 10, || {
+        black_box(simulate_drive(&drive, 500));
+    });
+    println!("drive_simulate_500 {s:e}");
 }

@@ -1,5 +1,5 @@
 """docs/notebooks/quickstart.ipynb: committed without outputs, and it runs from top to bottom
-(nbclient, the venv's ipykernel) against the installed wheel, drawing its four figures."""
+(nbclient, the venv's ipykernel) against the installed wheel, drawing its five figures."""
 
 from __future__ import annotations
 
@@ -34,11 +34,13 @@ def test_notebook_runs_and_draws_its_figures(tmp_path):
                 images.append(base64.b64decode(o.data["image/png"]))
             if o.output_type == "stream":
                 text.append(o.text)
-    # One figure each: the four panels, the bifurcation diagram, the multipliers, the branch.
-    assert len(images) == 4 and all(i.startswith(b"\x89PNG") and len(i) > 10_000 for i in images)
+    # One figure each: the four panels, the bifurcation diagram, the multipliers, the branch,
+    # the feed drive's compliance and stiffness.
+    assert len(images) == 5 and all(i.startswith(b"\x89PNG") and len(i) > 10_000 for i in images)
     out = "".join(text)
     assert "converged: True  stable: True" in out, out
     assert "progress reached 31" in out, out
+    assert "k_axial = 2.3975e+08 N/m" in out, out
     keep = os.environ.get("BALLSCREW_NOTEBOOK_PNG")
     if keep:  # to look at the figures: BALLSCREW_NOTEBOOK_PNG=dir
         for k, i in enumerate(images, 1):

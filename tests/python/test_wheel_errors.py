@@ -151,6 +151,20 @@ TEMPLATES = {
     "continue_branch": (lambda **k: ballscrew.continue_branch(**k), {"model": F, "from_": 9000.0, "to": 9010.0, "max_points": 2, "transient_periods": 0, "max_iter": 2, "restarts": 0, "locate": "stability"}),
 }
 
+D = ballscrew.DriveModel(exc_F0=400.0, exc_omega=2500.0)
+
+#: The feed drive's entry points, fuzzed the same way.
+DRIVE_TEMPLATES = {
+    "DriveModel.simulate": (lambda **k: D.simulate(**k), {"t_end": 2e-4, "dt_out": 1e-4, "inputs": {"T_m": 0.5, "F_t": 10.0}}),
+    "DriveModel.simulate inputs": (lambda **k: D.simulate(2e-4, 1e-4, inputs=k), {"T_m": 0.5, "F_t": np.zeros(3), "F_x": 1.0}),
+    "DriveModel.equilibrium": (lambda **k: D.equilibrium(**k), {"F_t": 100.0, "shaft": [0.0] * 5}),
+    "DriveModel.stiffness": (lambda **k: D.stiffness(**k), {"forces": None, "f_max": 1000.0, "points": 3}),
+    "DriveModel.frf": (lambda **k: D.frf(**k), {"f": None, "f_min": 10.0, "f_max": 100.0, "points": 3}),
+    "DriveModel.move": (lambda **k: D.move(**k), {"time": 2e-3, "F_t": 0.0, "motor": None, "axis": None}),
+    "DriveModel.replace": (lambda **k: D.replace(**k), {"m_t": 50.0, "k_c": 1e4}),
+}
+TEMPLATES.update(DRIVE_TEMPLATES)
+
 #: What a hostile argument may raise: the documented errors, and the callables' own.
 ALLOWED = (ValueError, TypeError, RuntimeError, ZeroDivisionError)
 
@@ -181,4 +195,37 @@ def test_fuzzed_arguments_never_crash_the_interpreter():
                 outcomes += 1
             except BaseException as e:  # noqa: BLE001
                 pytest.fail(f"Model({p['name']}={v!r}) raised {type(e).__name__}: {e}")
-    assert calls > 1000 and outcomes > calls // 2
+    for p in ballscrew.drive_parameters():
+        for v in HOSTILE:
+            calls += 1
+            try:
+                ballscrew.DriveModel(**{p["name"]: v})
+            except ValueError:
+                outcomes += 1
+            except BaseException as e:  # noqa: BLE001
+                pytest.fail(f"DriveModel({p['name']}={v!r}) raised {type(e).__name__}: {e}")
+    assert calls > 2500 and outcomes > calls // 2
+
+
+def test_fuzzed_drive_arguments_never_crash_the_interpreter():
+    # Every drive entry point, each argument in turn with every hostile value, and a few
+    # shapes of arrays no call takes (too long, 2-D, empty, of objects).
+    shapes = [np.zeros((3, 2)), np.zeros(0), np.full(10**6, np.nan), np.array(["a", "b", "c"]),
+              np.array([1.0, object(), 2.0], dtype=object), np.full(3, 1e300)]
+    calls = refused = 0
+    for name, (fn, base) in DRIVE_TEMPLATES.items():
+        for key in base:
+            for v in HOSTILE + shapes:
+                kwargs = {**base, key: v}
+                calls += 1
+                try:
+                    fn(**kwargs)
+                except ALLOWED:
+                    refused += 1
+                except BaseException as e:  # noqa: BLE001
+                    pytest.fail(f"{name}({kwargs!r}) raised {type(e).__name__}: {e}")
+    assert calls > 400 and refused > calls // 2
+    # The model is intact after all that: the same call gives the same numbers.
+    a = D.simulate(2e-4, 1e-4, inputs={"T_m": 0.5})
+    b = ballscrew.DriveModel(exc_F0=400.0, exc_omega=2500.0).simulate(2e-4, 1e-4, inputs={"T_m": 0.5})
+    assert all(np.array_equal(a[k], b[k]) for k in a)
