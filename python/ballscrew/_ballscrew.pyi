@@ -204,6 +204,23 @@ class DriveModel:
         ``torque_to_table`` z_t/T_m (m/(N·m), motor free), complex128, their moduli as the
         command writes them (``held_abs``, ``torque_to_table_abs``), ``peak_Hz`` and
         ``peak_m_per_N`` of the held one, ``table_mode_Hz``."""
+    def closed_loop_compliance(
+        self,
+        f: npt.ArrayLike,
+        *,
+        motor: Optional[Mapping[str, Union[Number, bool]]] = None,
+        feedback: str = "full-closed",
+        force: float = 200.0,
+        settle: float = 0.15,
+        periods: Optional[int] = None,
+        progress: Optional[Progress] = None,
+    ) -> dict[str, FloatArray]:
+        """The table's compliance z_t/F_t in closed loop (m/N) at each frequency ``f`` (Hz),
+        by simulation as ``ballscrew drive frf --closed-loop-points`` computes it: the servo
+        motor (``motor`` parameters by name) and the axis controller holding the target
+        ("full-closed": the table's scale, or "semi-closed": the motor's encoder), a table
+        force ``force``·sin(2π f t), the amplitude of z_t over ``periods`` periods (default
+        max(4, ⌈0.05·f⌉)) after ``settle`` s by a sine fit. ``f_Hz``, ``compliance``."""
     def move(
         self,
         time: float = 0.5,

@@ -6,9 +6,10 @@ use crate::args::{self, array1, array2, column, value_error};
 use crate::model::input_table;
 use crate::run::{run_grid, run_long};
 use ballscrew::analysis::feed_drive::{
-    held_compliance, mass_diagonal, peak, stiffness_curve, table_mode, torque_to_table,
+    closed_loop_compliance, held_compliance, mass_diagonal, peak, stiffness_curve, table_mode,
+    torque_to_table,
 };
-use ballscrew::companions::axis::AxisParams;
+use ballscrew::companions::axis::{AxisParams, Feedback};
 use ballscrew::companions::feed_axis::{FeedAxis, FeedAxisOptions};
 use ballscrew::companions::servo_motor::ServoMotorParams;
 use ballscrew::fmi::model::FmuModel;
@@ -418,6 +419,86 @@ impl DriveModel {
         d.set_item("peak_m_per_N", h_peak)?;
         d.set_item("table_mode_Hz", f_table)?;
         Ok(d)
+    }
+
+    /// The table's compliance z_t/F_t in closed loop (m/N) at each frequency `f` (Hz), by
+    /// simulation as `ballscrew drive frf --closed-loop-points` computes it: the loop of the
+    /// servo motor (`motor`, its parameters by name) and the axis controller holding its
+    /// target, a table force `force`·sin(2π f t), the amplitude of z_t over `periods` whole
+    /// periods (default max(4, ⌈0.05·f⌉), the command's) after `settle` seconds by a
+    /// least-squares sine fit. `feedback` "full-closed" (the table's scale) or "semi-closed"
+    /// (the motor's encoder). The frequencies run in parallel; each is the command's number.
+    #[pyo3(signature = (f, *, motor=None, feedback="full-closed", force=200.0, settle=0.15, periods=None, progress=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn closed_loop_compliance<'py>(
+        &self,
+        py: Python<'py>,
+        f: &Bound<'py, PyAny>,
+        motor: Option<&Bound<'py, PyDict>>,
+        feedback: &str,
+        force: f64,
+        settle: f64,
+        periods: Option<&Bound<'py, PyAny>>,
+        progress: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let bad = || value_error("f must be a 1-D array of frequencies in (0, 1e5] Hz");
+        let f = args::vector(f).ok_or_else(bad)?;
+        if f.is_empty() || f.len() > 10_000 || f.iter().any(|x| !(*x > 0.0 && *x <= 1e5)) {
+            return Err(bad());
+        }
+        let feedback = match feedback {
+            "full-closed" => Feedback::FullClosed,
+            "semi-closed" => Feedback::SemiClosed,
+            other => {
+                return Err(value_error(format!(
+                    "feedback `{other}` must be full-closed or semi-closed"
+                )))
+            }
+        };
+        if !(force.is_finite() && force != 0.0 && force.abs() <= 1e9) {
+            return Err(value_error(format!(
+                "force = {force} N must be finite, non-zero and at most 1e9 in size"
+            )));
+        }
+        if !(0.0..=100.0).contains(&settle) {
+            return Err(value_error(format!(
+                "settle = {settle} s must be in [0, 100]"
+            )));
+        }
+        let periods = args::opt(periods, |v| args::int("periods", v, 1, 100_000))?;
+        let m = companion(ServoMotorParams::DECLS, ServoMotorParams::default(), motor)?;
+        m.validate().map_err(value_error)?;
+        let n: Vec<u32> = f
+            .iter()
+            .map(|&fc| periods.map_or(((0.05 * fc).ceil() as u32).max(4), |p| p as u32))
+            .collect();
+        // Bounded work: at most 100 s of the loop per frequency.
+        if let Some((fc, k)) = f
+            .iter()
+            .zip(&n)
+            .find(|(fc, k)| settle + **k as f64 / **fc > 100.0)
+        {
+            return Err(value_error(format!(
+                "at f = {fc} Hz, settle + {k} periods is more than 100 s of simulation"
+            )));
+        }
+        let d = self.inner.params();
+        let c = run_long(py, f.len() as u64, progress, |w| {
+            use rayon::prelude::*;
+            f.par_iter()
+                .zip(&n)
+                .map(|(&fc, &k)| {
+                    let c = closed_loop_compliance(d, &m, feedback, fc, force, settle, k);
+                    w.tick();
+                    c
+                })
+                .collect::<Result<Vec<f64>, _>>()
+        })?
+        .map_err(args::run_error)?;
+        let out = PyDict::new(py);
+        out.set_item("f_Hz", array1(py, f))?;
+        out.set_item("compliance", array1(py, c))?;
+        Ok(out)
     }
 
     /// A point-to-point move in closed loop with the servo motor and the axis controller

@@ -133,6 +133,21 @@ def test_frf_equals_ballscrew_drive_frf(bin_path, tmp_path):
     assert abs(abs(low) * ballscrew.DriveModel(**OTHER).calculated()["k_axial"] - 1) < 1e-6
 
 
+def test_closed_loop_compliance_equals_ballscrew_drive_frf(bin_path, tmp_path):
+    motor = dict(k_t=1.1)
+    cli(bin_path, "drive", "frf", *sets(OTHER), *sets(motor, "--motor"), "--f-min", "20", "--f-max", "400",
+        "--points", "3", "--closed-loop-points", "3", "--out", str(tmp_path))
+    ref = read_csv(tmp_path / "compliance_closed_loop.csv")
+    d = ballscrew.DriveModel(**OTHER)
+    got = d.closed_loop_compliance(ref["f_Hz"], motor=motor)
+    assert same(got["f_Hz"], ref["f_Hz"])
+    assert same(got["compliance"], ref["closed_loop_zt_over_Ft_m_per_N"])
+    assert np.all(np.isfinite(got["compliance"])) and np.all(got["compliance"] > 0)
+    # The feedback reaches the loop: the motor's encoder holds the table less well than its scale.
+    semi = d.closed_loop_compliance(ref["f_Hz"][:1], motor=motor, feedback="semi-closed")
+    assert semi["compliance"][0] != got["compliance"][0]
+
+
 def test_move_equals_ballscrew_drive_move(bin_path, tmp_path):
     motor = dict(k_t=1.1, L=2.2e-3)
     axis = dict(distance=0.02, v_max=0.25)
@@ -166,6 +181,11 @@ def test_move_equals_ballscrew_drive_move(bin_path, tmp_path):
         (lambda: ballscrew.DriveModel().stiffness([np.inf]), ValueError, r"forces must be 1 to 100000 finite"),
         (lambda: ballscrew.DriveModel().frf(f_min=10.0, f_max=5.0), ValueError, r"must satisfy 0 < f_min < f_max"),
         (lambda: ballscrew.DriveModel().frf(np.zeros((2, 2))), ValueError, r"f must be a 1-D array"),
+        (lambda: ballscrew.DriveModel().closed_loop_compliance([0.0]), ValueError, r"f must be a 1-D array of frequencies in \(0, 1e5\] Hz"),
+        (lambda: ballscrew.DriveModel().closed_loop_compliance([50.0], feedback="open"), ValueError, r"feedback `open` must be full-closed or semi-closed"),
+        (lambda: ballscrew.DriveModel().closed_loop_compliance([0.01]), ValueError, r"at f = 0\.01 Hz, settle \+ 4 periods is more than 100 s"),
+        (lambda: ballscrew.DriveModel().closed_loop_compliance([50.0], force=0.0), ValueError, r"force = 0 N must be finite, non-zero"),
+        (lambda: ballscrew.DriveModel().closed_loop_compliance([50.0], motor={"k_t": -1.0}), ValueError, r"parameter `k_t` = -1 is invalid"),
         (lambda: ballscrew.DriveModel().move(0.0), ValueError, r"time = 0 s must be in \(0, 100\]"),
         (lambda: ballscrew.DriveModel().move(0.01, motor={"k_q": 1.0}), ValueError, r"unknown parameter `k_q`"),
         (lambda: ballscrew.DriveModel().move(0.01, axis={"v_max": -1.0}), ValueError, r"parameter `v_max` = -1 is invalid"),

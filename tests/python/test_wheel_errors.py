@@ -161,6 +161,7 @@ DRIVE_TEMPLATES = {
     "DriveModel.stiffness": (lambda **k: D.stiffness(**k), {"forces": None, "f_max": 1000.0, "points": 3}),
     "DriveModel.frf": (lambda **k: D.frf(**k), {"f": None, "f_min": 10.0, "f_max": 100.0, "points": 3}),
     "DriveModel.move": (lambda **k: D.move(**k), {"time": 2e-3, "F_t": 0.0, "motor": None, "axis": None}),
+    "DriveModel.closed_loop_compliance": (lambda **k: D.closed_loop_compliance(**k), {"f": [400.0], "settle": 0.0, "periods": 1, "force": 50.0}),
     "DriveModel.replace": (lambda **k: D.replace(**k), {"m_t": 50.0, "k_c": 1e4}),
 }
 TEMPLATES.update(DRIVE_TEMPLATES)
@@ -185,25 +186,17 @@ def test_fuzzed_arguments_never_crash_the_interpreter():
             outcomes += 1
         except BaseException as e:  # noqa: BLE001 - a PanicException is a BaseException
             pytest.fail(f"{name}({kwargs!r}) raised {type(e).__name__}: {e}")
-    # Every parameter with every hostile value.
-    for p in ballscrew.parameters():
-        for v in HOSTILE:
-            calls += 1
-            try:
-                ballscrew.Model(**{p["name"]: v})
-            except ValueError:
-                outcomes += 1
-            except BaseException as e:  # noqa: BLE001
-                pytest.fail(f"Model({p['name']}={v!r}) raised {type(e).__name__}: {e}")
-    for p in ballscrew.drive_parameters():
-        for v in HOSTILE:
-            calls += 1
-            try:
-                ballscrew.DriveModel(**{p["name"]: v})
-            except ValueError:
-                outcomes += 1
-            except BaseException as e:  # noqa: BLE001
-                pytest.fail(f"DriveModel({p['name']}={v!r}) raised {type(e).__name__}: {e}")
+    # Every parameter of both models with every hostile value.
+    for cls, params in [(ballscrew.Model, ballscrew.parameters()), (ballscrew.DriveModel, ballscrew.drive_parameters())]:
+        for p in params:
+            for v in HOSTILE:
+                calls += 1
+                try:
+                    cls(**{p["name"]: v})
+                except ValueError:
+                    outcomes += 1
+                except BaseException as e:  # noqa: BLE001
+                    pytest.fail(f"{cls.__name__}({p['name']}={v!r}) raised {type(e).__name__}: {e}")
     assert calls > 2500 and outcomes > calls // 2
 
 
