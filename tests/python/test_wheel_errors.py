@@ -19,7 +19,7 @@ FORCED = {"exc_F0": 6000.0, "exc_omega": 9800.0}
 @pytest.mark.parametrize(
     "params, message",
     [
-        ({"foo": 1.0}, r"unknown parameter `foo` \(see MODEL.md"),
+        ({"foo": 1.0}, r"unknown parameter `foo` \(see docs/model.md for the names: d_m, lead, "),
         ({"m": -1.0}, r"parameter `m` = -1 is invalid: must be in \[0\.001, 1000000\]"),
         ({"m": float("nan")}, r"parameter `m` = NaN is invalid: must be in"),
         ({"m": "heavy"}, r"parameter `m` = 'heavy' is invalid: must be a number"),
@@ -151,6 +151,21 @@ TEMPLATES = {
     "continue_branch": (lambda **k: ballscrew.continue_branch(**k), {"model": F, "from_": 9000.0, "to": 9010.0, "max_points": 2, "transient_periods": 0, "max_iter": 2, "restarts": 0, "locate": "stability"}),
 }
 
+D = ballscrew.DriveModel(exc_F0=400.0, exc_omega=2500.0)
+
+#: The feed drive's entry points, fuzzed the same way.
+DRIVE_TEMPLATES = {
+    "DriveModel.simulate": (lambda **k: D.simulate(**k), {"t_end": 2e-4, "dt_out": 1e-4, "inputs": {"T_m": 0.5, "F_t": 10.0}}),
+    "DriveModel.simulate inputs": (lambda **k: D.simulate(2e-4, 1e-4, inputs=k), {"T_m": 0.5, "F_t": np.zeros(3), "F_x": 1.0}),
+    "DriveModel.equilibrium": (lambda **k: D.equilibrium(**k), {"F_t": 100.0, "shaft": [0.0] * 5}),
+    "DriveModel.stiffness": (lambda **k: D.stiffness(**k), {"forces": None, "f_max": 1000.0, "points": 3}),
+    "DriveModel.frf": (lambda **k: D.frf(**k), {"f": None, "f_min": 10.0, "f_max": 100.0, "points": 3}),
+    "DriveModel.move": (lambda **k: D.move(**k), {"time": 2e-3, "F_t": 0.0, "motor": None, "axis": None}),
+    "DriveModel.closed_loop_compliance": (lambda **k: D.closed_loop_compliance(**k), {"f": [400.0], "settle": 0.0, "periods": 1, "force": 50.0}),
+    "DriveModel.replace": (lambda **k: D.replace(**k), {"m_t": 50.0, "k_c": 1e4}),
+}
+TEMPLATES.update(DRIVE_TEMPLATES)
+
 #: What a hostile argument may raise: the documented errors, and the callables' own.
 ALLOWED = (ValueError, TypeError, RuntimeError, ZeroDivisionError)
 
@@ -171,14 +186,39 @@ def test_fuzzed_arguments_never_crash_the_interpreter():
             outcomes += 1
         except BaseException as e:  # noqa: BLE001 - a PanicException is a BaseException
             pytest.fail(f"{name}({kwargs!r}) raised {type(e).__name__}: {e}")
-    # Every parameter with every hostile value.
-    for p in ballscrew.parameters():
-        for v in HOSTILE:
-            calls += 1
-            try:
-                ballscrew.Model(**{p["name"]: v})
-            except ValueError:
-                outcomes += 1
-            except BaseException as e:  # noqa: BLE001
-                pytest.fail(f"Model({p['name']}={v!r}) raised {type(e).__name__}: {e}")
-    assert calls > 1000 and outcomes > calls // 2
+    # Every parameter of both models with every hostile value.
+    for cls, params in [(ballscrew.Model, ballscrew.parameters()), (ballscrew.DriveModel, ballscrew.drive_parameters())]:
+        for p in params:
+            for v in HOSTILE:
+                calls += 1
+                try:
+                    cls(**{p["name"]: v})
+                except ValueError:
+                    outcomes += 1
+                except BaseException as e:  # noqa: BLE001
+                    pytest.fail(f"{cls.__name__}({p['name']}={v!r}) raised {type(e).__name__}: {e}")
+    assert calls > 2500 and outcomes > calls // 2
+
+
+def test_fuzzed_drive_arguments_never_crash_the_interpreter():
+    # Every drive entry point, each argument in turn with every hostile value, and a few
+    # shapes of arrays no call takes (too long, 2-D, empty, of objects).
+    shapes = [np.zeros((3, 2)), np.zeros(0), np.full(10**6, np.nan), np.array(["a", "b", "c"]),
+              np.array([1.0, object(), 2.0], dtype=object), np.full(3, 1e300)]
+    calls = refused = 0
+    for name, (fn, base) in DRIVE_TEMPLATES.items():
+        for key in base:
+            for v in HOSTILE + shapes:
+                kwargs = {**base, key: v}
+                calls += 1
+                try:
+                    fn(**kwargs)
+                except ALLOWED:
+                    refused += 1
+                except BaseException as e:  # noqa: BLE001
+                    pytest.fail(f"{name}({kwargs!r}) raised {type(e).__name__}: {e}")
+    assert calls > 400 and refused > calls // 2
+    # The model is intact after all that: the same call gives the same numbers.
+    a = D.simulate(2e-4, 1e-4, inputs={"T_m": 0.5})
+    b = ballscrew.DriveModel(exc_F0=400.0, exc_omega=2500.0).simulate(2e-4, 1e-4, inputs={"T_m": 0.5})
+    assert all(np.array_equal(a[k], b[k]) for k in a)
