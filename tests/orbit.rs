@@ -1071,7 +1071,9 @@ fn the_multi_start_search_reports_each_stretch_and_bifurcation_once() {
     use ballscrew::analysis::branches::{self, SeedOptions, SeedOutcome};
     // Seeds at 0, 0.5 and 1: the run from 0 covers the whole branch, its window included; the
     // seed at 0.5 lies in the step that ends inside the window (one end stable, one not) and
-    // is on the branch all the same, as is the seed at 1. One run, each crossing once.
+    // is on the branch all the same, as is the seed at 1. One run, each crossing once. The
+    // long transient is 4.5 decay times 2/c (c = 0.003): a shorter one would leave the seed
+    // moving by more than NOT_SETTLING in a period, and it would not be shot.
     let opts = ContOptions {
         from: 0.0,
         to: 1.0,
@@ -1080,7 +1082,7 @@ fn the_multi_start_search_reports_each_stretch_and_bifurcation_once() {
     let seeds = SeedOptions {
         seeds: 3,
         unstable_span: 0.3,
-        transient_time: 20.0,
+        transient_time: 3000.0,
     };
     let found = branches::stable_branches::<_, 2, 6>(
         &DampingWindow,

@@ -13,7 +13,11 @@
 //!    rest); one attempt each, no restarts, all in parallel. The transient is a time,
 //!    not a number of periods, because the decay of a start error is: a lightly damped system
 //!    needs a few of its slowest decay times to come near its attractor at any forcing
-//!    frequency.
+//!    frequency. The long transient runs at tolerances loosened [`TRANSIENT_LOOSENING`]-fold
+//!    (it only brings the state near the attractor; Newton then works at the system's own),
+//!    tries Newton early once it has settled into the orbit's linear neighbourhood
+//!    ([`shoot_settled`]), and a transient still moving by more than [`NOT_SETTLING`] of its
+//!    amplitude in its last period (chaotic, quasi-periodic or of another period) is not shot.
 //! 2. **Branches**: from each stable seed not already on a computed branch, continuation in both
 //!    directions, each run ending at the range's end or once the branch has been unstable over
 //!    `unstable_span` of scaled arclength (the folds, period doublings and Neimark–Sacker points
@@ -34,6 +38,10 @@ use rayon::prelude::*;
 pub enum SeedOutcome {
     /// Shooting found no orbit (chaotic or quasi-periodic motion, or a slow transient).
     NotConverged,
+    /// The long transient had not settled onto a periodic motion of the period sought (its
+    /// stroboscopic map moved the state by more than [`NOT_SETTLING`] of the amplitude in the
+    /// last period): no shooting was tried.
+    NotSettling,
     /// An unstable orbit: not a start for a stable branch.
     Unstable,
     /// A stable orbit on a branch already computed from an earlier seed.
@@ -49,6 +57,7 @@ impl SeedOutcome {
     pub fn name(&self) -> &'static str {
         match self {
             SeedOutcome::NotConverged => "no orbit",
+            SeedOutcome::NotSettling => "not settling",
             SeedOutcome::Unstable => "unstable",
             SeedOutcome::Covered => "on a branch",
             SeedOutcome::Started => "start",
@@ -68,6 +77,8 @@ pub struct Branches<const N: usize> {
     pub branches: Vec<Branch<N>>,
     /// Integrator work, seeds included.
     pub work: Work,
+    /// The part of `work` spent shooting at the seeds (transients included).
+    pub seed_work: Work,
 }
 
 /// Settings of the multi-start search.
@@ -99,6 +110,152 @@ impl SeedOptions {
 
 /// Most transient periods at a seed, whatever `transient_time` asks.
 const MAX_SEED_PERIODS: u64 = 10_000;
+
+/// A seed's shooting: the orbit (none when its transient did not settle) and the work done.
+#[derive(Clone, Debug)]
+pub struct Shot<const N: usize> {
+    /// The orbit Newton found (converged or not), or none for a transient not settling.
+    pub orbit: Option<orbit::Orbit<N>>,
+    /// Integrator work, the transient included.
+    pub work: Work,
+}
+
+/// A long seed transient that moves the state by more than this share of the orbit's weighted
+/// amplitude over its last period (the stroboscopic residual) has not settled onto a periodic
+/// motion of the period sought: chaotic, quasi-periodic or of another period. A stable orbit
+/// approached from rest is, after a few decay times, within a few per cent of the amplitude,
+/// and its residual at most about twice that.
+pub const NOT_SETTLING: f64 = 0.1;
+
+/// A transient whose residual is below this share of the amplitude at a checkpoint is tried
+/// by Newton before its end (see [`shoot_settled`]).
+const SETTLED: f64 = 0.02;
+
+/// The system with its solver tolerances loosened by [`TRANSIENT_LOOSENING`] (the relative one
+/// to at most [`TRANSIENT_REL_TOL`]): the long seed transients only bring the state near the
+/// attractor for Newton, which then runs at the system's own tolerances.
+struct Loosened<'a, S>(&'a S);
+
+/// Factor on the solver tolerances of a long seed transient.
+pub const TRANSIENT_LOOSENING: f64 = 100.0;
+
+/// Loosest relative tolerance of a long seed transient.
+pub const TRANSIENT_REL_TOL: f64 = 1e-5;
+
+impl<S: ForcedSystem<N>, const N: usize> ForcedSystem<N> for Loosened<'_, S> {
+    fn omega(&self) -> f64 {
+        self.0.omega()
+    }
+    #[inline]
+    fn rhs(&self, t: f64, y: &[f64; N], dy: &mut [f64; N]) {
+        self.0.rhs(t, y, dy)
+    }
+    fn jacobian(&self, t: f64, y: &[f64; N]) -> [[f64; N]; N] {
+        self.0.jacobian(t, y)
+    }
+    fn variational(&self, t: f64, y: &[f64; N], cols: &[f64], dcols: &mut [f64]) {
+        self.0.variational(t, y, cols, dcols)
+    }
+    fn tolerances(&self) -> ([f64; N], f64) {
+        let (abs, rel) = self.0.tolerances();
+        let rel_new = (rel * TRANSIENT_LOOSENING).min(TRANSIENT_REL_TOL).max(rel);
+        let f = rel_new / rel;
+        (abs.map(|a| a * f), rel_new)
+    }
+    fn max_step(&self) -> f64 {
+        self.0.max_step()
+    }
+    fn weights(&self) -> [f64; N] {
+        self.0.weights()
+    }
+    fn reference(&self) -> [f64; N] {
+        self.0.reference()
+    }
+}
+
+/// Shooting after a long transient of `periods` forcing periods from `start`, in five stages.
+/// After the second, third and fourth, when the stroboscopic residual is below [`SETTLED`],
+/// Newton is tried; its orbit is taken if it is stable, within [`SETTLED`] of the amplitude of
+/// the transient's state, and one more period of the transient follows its linearisation (the
+/// deviation of the transient from y* + Φ·(y − y*) is at most a quarter of the predicted
+/// change (Φ − I)·(y − y*)): the transient is then inside the orbit's basin, in its linear
+/// neighbourhood, and would have converged to it. Otherwise the transient goes on. At the end,
+/// a transient still moving by more than [`NOT_SETTLING`] in a period is not shot at all (none
+/// returned); else Newton from its end, as [`orbit::shoot`] would.
+pub fn shoot_settled<S: ForcedSystem<N>, const N: usize, const M: usize>(
+    sys: &S,
+    start: &[f64; N],
+    periods: u64,
+    opts: &orbit::ShootOptions,
+) -> Result<Shot<N>, OrbitError> {
+    opts.check()?;
+    let n = opts.period as u64;
+    let w = sys.weights();
+    let mut work = Work::default();
+    let stages: Vec<u64> = if periods >= 10 * n {
+        (2..=5).map(|k| periods * k / 5).collect()
+    } else {
+        vec![periods]
+    };
+    let mut y = *start;
+    let mut done = 0u64;
+    for (i, &stage) in stages.iter().enumerate() {
+        let last = i + 1 == stages.len();
+        // The transient up to the stage, its last n periods sampled for the residual.
+        let ahead = stage.saturating_sub(done + n);
+        y = orbit::transient(&Loosened(sys), &y, ahead, &mut work)?;
+        let m = orbit::map(&Loosened(sys), &y, opts.period, opts.samples_per_period)?;
+        work += m.work;
+        done += ahead + n;
+        let amp = orbit::weighted_amplitude(sys, &m.samples);
+        let step: [f64; N] = std::array::from_fn(|k| m.end[k] - y[k]);
+        let residual = orbit::weighted_norm(&w, &step) / amp;
+        y = m.end;
+        if last {
+            if !(residual <= NOT_SETTLING) {
+                return Ok(Shot { orbit: None, work });
+            }
+            let mut o = orbit::refine::<S, N, M>(sys, &y, opts)?;
+            work += o.work;
+            o.work = work;
+            o.transient_periods = done;
+            return Ok(Shot {
+                orbit: Some(o),
+                work,
+            });
+        }
+        if residual > SETTLED {
+            continue;
+        }
+        let mut o = orbit::refine::<S, N, M>(sys, &y, opts)?;
+        work += o.work;
+        if !o.stable {
+            continue;
+        }
+        let e: [f64; N] = std::array::from_fn(|k| y[k] - o.state[k]);
+        if orbit::weighted_norm(&w, &e) > SETTLED * amp {
+            continue;
+        }
+        let next = orbit::map(&Loosened(sys), &y, opts.period, 1)?;
+        work += next.work;
+        done += n;
+        let phi = o.monodromy;
+        let pe = phi * nalgebra::SVector::<f64, N>::from_column_slice(&e);
+        let dev: [f64; N] = std::array::from_fn(|k| next.end[k] - o.state[k] - pe[k]);
+        let change: [f64; N] = std::array::from_fn(|k| pe[k] - e[k]);
+        let linear = orbit::weighted_norm(&w, &dev) <= 0.25 * orbit::weighted_norm(&w, &change);
+        y = next.end;
+        if linear {
+            o.work = work;
+            o.transient_periods = done;
+            return Ok(Shot {
+                orbit: Some(o),
+                work,
+            });
+        }
+    }
+    unreachable!("the last stage returns")
+}
 
 /// Whether the orbit `state` at `p` lies on a stable stretch of `b`: two neighbouring points,
 /// one of them at least stable, bracket p and the state is within 1 % of the orbit's weighted
@@ -169,27 +326,33 @@ pub fn stable_branches<F: Family<N>, const N: usize, const M: usize>(
         .iter()
         .flat_map(|&p| [(p, false), (p, true)])
         .collect();
-    let shot: Vec<Option<orbit::Orbit<N>>> = starts
+    let shot: Vec<Option<Shot<N>>> = starts
         .par_iter()
         .map(|&(p, long)| {
             let sys = fam.at(p).ok()?;
-            let periods = if long {
-                let n = (seed.transient_time * sys.omega() / std::f64::consts::TAU).ceil();
-                opts.shoot
-                    .transient_periods
-                    .max(n.min(MAX_SEED_PERIODS as f64) as u64)
-            } else {
-                opts.shoot.transient_periods
-            };
             let seed_shoot = orbit::ShootOptions {
                 max_restarts: 0,
-                transient_periods: periods,
                 ..opts.shoot
             };
-            orbit::shoot::<F::System, N, M>(&sys, &start(&sys), &seed_shoot).ok()
+            if long {
+                let n = (seed.transient_time * sys.omega() / std::f64::consts::TAU).ceil();
+                let periods = opts
+                    .shoot
+                    .transient_periods
+                    .max(n.min(MAX_SEED_PERIODS as f64) as u64);
+                shoot_settled::<F::System, N, M>(&sys, &start(&sys), periods, &seed_shoot).ok()
+            } else {
+                orbit::shoot::<F::System, N, M>(&sys, &start(&sys), &seed_shoot)
+                    .ok()
+                    .map(|o| Shot {
+                        work: o.work,
+                        orbit: Some(o),
+                    })
+            }
         })
         .collect();
     let mut work = Work::default();
+    let mut seed_work = Work::default();
     let mut outcomes = Vec::with_capacity(seeds);
     let mut branches: Vec<Branch<N>> = Vec::new();
     let run = ContOptions {
@@ -198,11 +361,16 @@ pub fn stable_branches<F: Family<N>, const N: usize, const M: usize>(
         ..*opts
     };
     for (&(p, _), s) in starts.iter().zip(&shot) {
-        let (Some(o), Ok(sys)) = (s, fam.at(p)) else {
+        let (Some(shot), Ok(sys)) = (s, fam.at(p)) else {
             outcomes.push((p, SeedOutcome::Failed));
             continue;
         };
-        work += o.work;
+        work += shot.work;
+        seed_work += shot.work;
+        let Some(o) = &shot.orbit else {
+            outcomes.push((p, SeedOutcome::NotSettling));
+            continue;
+        };
         let outcome = if !o.converged {
             SeedOutcome::NotConverged
         } else if !o.stable {
@@ -246,7 +414,35 @@ pub fn stable_branches<F: Family<N>, const N: usize, const M: usize>(
         seeds: outcomes,
         branches,
         work,
+        seed_work,
     })
+}
+
+/// The parameter intervals within [lo, hi] where some branch of `found` is stable: stretches
+/// between neighbouring stable points, merged, in increasing order (a run's last step may pass
+/// the end of the range: it is cut there).
+pub fn stable_intervals<const N: usize>(found: &Branches<N>, lo: f64, hi: f64) -> Vec<(f64, f64)> {
+    let (lo, hi) = (lo.min(hi), lo.max(hi));
+    let mut iv: Vec<(f64, f64)> = Vec::new();
+    for b in &found.branches {
+        for w in b.points.windows(2) {
+            if w[0].orbit.stable && w[1].orbit.stable {
+                let (a, e) = (w[0].param.min(w[1].param), w[0].param.max(w[1].param));
+                if e > lo && a < hi {
+                    iv.push((a.max(lo), e.min(hi)));
+                }
+            }
+        }
+    }
+    iv.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut merged: Vec<(f64, f64)> = Vec::new();
+    for (a, b) in iv {
+        match merged.last_mut() {
+            Some(m) if a <= m.1 => m.1 = m.1.max(b),
+            _ => merged.push((a, b)),
+        }
+    }
+    merged
 }
 
 /// The unstable arclength after which a run from a seed of [`seeded_search`] ends when not

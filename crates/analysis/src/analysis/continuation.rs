@@ -74,6 +74,11 @@ pub struct ContOptions {
     /// a stability window the step's two ends do not show, and halve the step if it has one
     /// (default on; about one more correction per such step).
     pub window_check: bool,
+    /// Start each correction with chord iterations (the extended Jacobian of the point the
+    /// step starts from, integrations of the state alone) while they converge, and integrate
+    /// the variational equations only at the converged point and where the chord stalls
+    /// (default on; off: Newton with the monodromy of every iterate).
+    pub chord: bool,
 }
 
 /// A step ending with a multiplier within this distance of the unit circle has its middle
@@ -98,6 +103,7 @@ impl Default for ContOptions {
             bounds: None,
             stop_unstable: None,
             window_check: true,
+            chord: true,
         }
     }
 }
@@ -218,6 +224,10 @@ pub struct Branch<const N: usize> {
     pub joined: Option<usize>,
     /// Integrator work.
     pub work: Work,
+    /// The part of `work` spent locating bifurcations.
+    pub locate_work: Work,
+    /// The part of `work` spent checking steps for hidden stability windows.
+    pub window_work: Work,
 }
 
 impl<const N: usize> Branch<N> {
@@ -385,21 +395,101 @@ fn tangent<const N: usize>(
     Some(if t.dot(prev) < 0.0 { -t } else { t })
 }
 
-/// Corrector from the prediction `z_pred` with the hyperplane normal `t`.
+/// The scaled residual Ĝ = [w·(φ(y, p) − y)/L_y, t·(ẑ − ẑ_pred)] and the relative residual of
+/// the state map alone (no monodromy, no ∂φ/∂p): one chord iteration's evaluation.
+fn evaluate_plain<F: Family<N>, const N: usize>(
+    fam: &F,
+    z: &DVector<f64>,
+    z_pred: &DVector<f64>,
+    t: &DVector<f64>,
+    sc: &Scale<N>,
+    opts: &ContOptions,
+    work: &mut Work,
+) -> Result<(DVector<f64>, f64), String> {
+    let (y, p) = sc.unhat(z);
+    let sys = fam.at(p)?;
+    let m = orbit::map(&sys, &y, opts.shoot.period, opts.shoot.samples_per_period)
+        .map_err(solver_err)?;
+    *work += m.work;
+    let g: [f64; N] = std::array::from_fn(|i| m.end[i] - y[i]);
+    let residual =
+        orbit::weighted_norm(&sys.weights(), &g) / orbit::weighted_amplitude(&sys, &m.samples);
+    let mut gh = DVector::zeros(N + 1);
+    for i in 0..N {
+        gh[i] = sc.w[i] * g[i] / sc.ly;
+    }
+    gh[N] = t.dot(&(z - z_pred));
+    Ok((gh, residual))
+}
+
+/// Chord iterations of the corrector: each is one integration of the state alone, the extended
+/// Jacobian being the one at the previous point `base` (its monodromy and ∂φ/∂p). Converges
+/// linearly, at a rate of order of the step; iterations stop once the residual falls by less
+/// than half in one. Returns the iterate and whether it met the tolerance.
+#[allow(clippy::too_many_arguments)]
+fn chord<F: Family<N>, const N: usize>(
+    fam: &F,
+    base: &PointEval<N>,
+    z_pred: &DVector<f64>,
+    t: &DVector<f64>,
+    sc: &Scale<N>,
+    opts: &ContOptions,
+    work: &mut Work,
+    iterations: &mut u32,
+) -> (DVector<f64>, bool) {
+    let mut z = z_pred.clone();
+    let (a, _) = bordered(base, sc, t);
+    let lu = a.lu();
+    let mut last = f64::INFINITY;
+    for _ in 0..CHORD_ITERATIONS {
+        let Ok((g, residual)) = evaluate_plain(fam, &z, z_pred, t, sc, opts, work) else {
+            break;
+        };
+        if residual <= opts.shoot.tol {
+            return (z, true);
+        }
+        if !(residual < 0.5 * last) {
+            break;
+        }
+        last = residual;
+        let Some(dz) = lu.solve(&(-g)) else { break };
+        if !dz.iter().all(|v| v.is_finite()) {
+            break;
+        }
+        z += dz;
+        *iterations += 1;
+    }
+    (z, false)
+}
+
+/// Most chord iterations per correction before Newton takes over.
+const CHORD_ITERATIONS: u32 = 8;
+
+/// Corrector from the prediction `z_pred` with the hyperplane normal `t`: chord iterations
+/// with the extended Jacobian of `base` (the point the prediction starts from) while they
+/// converge, Newton with the monodromy of each iterate after, and one evaluation with the
+/// monodromy at the converged point (its multipliers and tangent). Returns the evaluation and
+/// the corrector's iteration count in Newton-step equivalents (two chord steps count one).
 fn correct<F: Family<N>, const N: usize, const M: usize>(
     fam: &F,
+    base: Option<&PointEval<N>>,
     z_pred: &DVector<f64>,
     t: &DVector<f64>,
     sc: &Scale<N>,
     opts: &ContOptions,
     work: &mut Work,
 ) -> Result<(PointEval<N>, u32), String> {
-    let mut z = z_pred.clone();
+    let mut chord_steps = 0;
+    let mut z = match base {
+        Some(b) if opts.chord => chord(fam, b, z_pred, t, sc, opts, work, &mut chord_steps).0,
+        _ => z_pred.clone(),
+    };
+    let equivalent = chord_steps.div_ceil(2);
     for it in 0..=opts.max_corrector {
         let (y, p) = sc.unhat(&z);
         let e = evaluate::<F, N, M>(fam, &y, p, opts, work)?;
         if e.residual <= opts.shoot.tol {
-            return Ok((e, it));
+            return Ok((e, it + equivalent));
         }
         if it == opts.max_corrector {
             break;
@@ -596,6 +686,8 @@ pub fn continue_branch_until<F: Family<N>, const N: usize, const M: usize>(
         stop: String::new(),
         joined: None,
         work: Work::default(),
+        locate_work: Work::default(),
+        window_work: Work::default(),
     };
     progress(opts.from);
     let first_stable = first.orbit.stable;
@@ -628,7 +720,7 @@ pub fn continue_branch_until<F: Family<N>, const N: usize, const M: usize>(
             Some(found) => Ok(found),
             None => {
                 let z_pred = &cur.z + &cur.t * h;
-                correct::<F, N, M>(fam, &z_pred, &cur.t, &sc, opts, &mut work)
+                correct::<F, N, M>(fam, Some(&cur.e), &z_pred, &cur.t, &sc, opts, &mut work)
                     .and_then(|(e, it)| node(fam, e, &sc, &cur.t, opts, it).map(|n| (n, it)))
             }
         };
@@ -664,8 +756,11 @@ pub fn continue_branch_until<F: Family<N>, const N: usize, const M: usize>(
                 < WINDOW_MARGIN
         {
             let z_mid = &cur.z + &cur.t * (0.5 * h);
-            let mid = correct::<F, N, M>(fam, &z_mid, &cur.t, &sc, opts, &mut work)
+            let mut w = Work::default();
+            let mid = correct::<F, N, M>(fam, Some(&cur.e), &z_mid, &cur.t, &sc, opts, &mut w)
                 .and_then(|(e, it)| node(fam, e, &sc, &cur.t, opts, it).map(|n| (n, it)));
+            work += w;
+            branch.window_work += w;
             match mid {
                 Ok((m, _)) if !hides_window(&cur, &m, &next) => {}
                 found => {
@@ -677,7 +772,10 @@ pub fn continue_branch_until<F: Family<N>, const N: usize, const M: usize>(
         }
         let ds = (&next.z - &cur.z).norm();
         if opts.detect {
-            locate_all::<F, N, M>(fam, &cur, &next, h, &sc, opts, &mut work, &mut branch);
+            let mut w = Work::default();
+            locate_all::<F, N, M>(fam, &cur, &next, h, &sc, opts, &mut w, &mut branch);
+            work += w;
+            branch.locate_work += w;
         }
         s += ds;
         branch.points.push(BranchPoint {
@@ -829,7 +927,7 @@ fn locate<F: Family<N>, const N: usize, const M: usize>(
             0.5 * (ha + hb)
         };
         let z_pred = &a.z + &a.t * hm;
-        let Ok((e, it)) = correct::<F, N, M>(fam, &z_pred, &a.t, sc, opts, work) else {
+        let Ok((e, it)) = correct::<F, N, M>(fam, Some(&a.e), &z_pred, &a.t, sc, opts, work) else {
             break;
         };
         let Ok(n) = node(fam, e, sc, &a.t, opts, it) else {

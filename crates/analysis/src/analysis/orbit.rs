@@ -537,7 +537,34 @@ pub fn shoot<S: ForcedSystem<N>, const N: usize, const M: usize>(
     ))
 }
 
-/// Newton from y without a transient; returns the best evaluation and the iterations used.
+/// The residual at y from the state map alone (no monodromy): a line-search trial or a chord
+/// iterate.
+fn evaluate_plain<S: ForcedSystem<N>, const N: usize>(
+    sys: &S,
+    y: [f64; N],
+    opts: &ShootOptions,
+    work: &mut Work,
+) -> Result<Eval<N>, SolverError> {
+    let m = map(sys, &y, opts.period, opts.samples_per_period)?;
+    *work += m.work;
+    let g: [f64; N] = std::array::from_fn(|i| m.end[i] - y[i]);
+    let residual = weighted_norm(&sys.weights(), &g) / weighted_amplitude(sys, &m.samples);
+    Ok(Eval {
+        y,
+        map: m,
+        residual,
+    })
+}
+
+/// A Newton step whose residual falls by less than this factor has the monodromy integrated
+/// anew at its end; below it the next step reuses the last monodromy (a chord step).
+const CHORD_RATE: f64 = 0.25;
+
+/// Newton from y without a transient; returns the best evaluation (with its monodromy) and the
+/// iterations used. The monodromy (the variational equations, N + 1 times the work of the state
+/// alone) is integrated at the start and after a step that contracts the residual by less than
+/// [`CHORD_RATE`]; the other steps reuse it (chord steps), and line-search trials integrate the
+/// state alone. The result's monodromy is that at its state.
 fn newton<S: ForcedSystem<N>, const N: usize, const M: usize>(
     sys: &S,
     y: [f64; N],
@@ -545,40 +572,63 @@ fn newton<S: ForcedSystem<N>, const N: usize, const M: usize>(
     work: &mut Work,
 ) -> Result<(Eval<N>, u32), SolverError> {
     let mut cur = evaluate::<S, N, M>(sys, y, opts, work)?;
+    // The monodromy the steps use and whether it is the current iterate's.
+    let mut base = cur.map.monodromy;
+    let mut fresh = true;
     let mut iters = 0;
     while iters < opts.max_iter && cur.residual > opts.tol {
         iters += 1;
-        let Some(step) = newton_step(&cur) else {
-            break;
-        };
-        let mut lambda = 1.0;
+        let step = base.and_then(|phi| newton_step(&phi, &cur));
         let mut accepted = None;
-        for _ in 0..=opts.max_halvings {
-            let trial: [f64; N] = std::array::from_fn(|i| cur.y[i] + lambda * step[i]);
-            match evaluate::<S, N, M>(sys, trial, opts, work) {
-                Ok(e) if e.residual < cur.residual => {
-                    accepted = Some(e);
+        if let Some(step) = step {
+            let mut lambda = 1.0;
+            for _ in 0..=opts.max_halvings {
+                let trial: [f64; N] = std::array::from_fn(|i| cur.y[i] + lambda * step[i]);
+                match evaluate_plain(sys, trial, opts, work) {
+                    Ok(e) if e.residual < cur.residual => {
+                        accepted = Some(e);
+                        break;
+                    }
+                    // A diverging trial (non-finite state) counts as no decrease.
+                    Ok(_)
+                    | Err(SolverError::NonFinite { .. })
+                    | Err(SolverError::StepUnderflow { .. }) => {}
+                    Err(e) => return Err(e),
+                }
+                lambda *= 0.5;
+                if !fresh {
+                    // A chord step that does not decrease at once: Newton from here.
                     break;
                 }
-                // A diverging trial (non-finite state) counts as no decrease.
-                Ok(_)
-                | Err(SolverError::NonFinite { .. })
-                | Err(SolverError::StepUnderflow { .. }) => {}
-                Err(e) => return Err(e),
             }
-            lambda *= 0.5;
         }
         match accepted {
-            Some(e) => cur = e,
+            Some(e) => {
+                let rate = e.residual / cur.residual;
+                cur = e;
+                fresh = false;
+                if rate > CHORD_RATE && cur.residual > opts.tol {
+                    cur = evaluate::<S, N, M>(sys, cur.y, opts, work)?;
+                    base = cur.map.monodromy;
+                    fresh = true;
+                }
+            }
+            None if !fresh => {
+                cur = evaluate::<S, N, M>(sys, cur.y, opts, work)?;
+                base = cur.map.monodromy;
+                fresh = true;
+            }
             None => break,
         }
+    }
+    if cur.map.monodromy.is_none() {
+        cur = evaluate::<S, N, M>(sys, cur.y, opts, work)?;
     }
     Ok((cur, iters))
 }
 
 /// The Newton step Δ solving (Φ − I)·Δ = −(φ(y) − y), or None when Φ − I is singular.
-fn newton_step<const N: usize>(e: &Eval<N>) -> Option<[f64; N]> {
-    let phi = e.map.monodromy?;
+fn newton_step<const N: usize>(phi: &SMatrix<f64, N, N>, e: &Eval<N>) -> Option<[f64; N]> {
     let a = DMatrix::from_column_slice(N, N, phi.as_slice()) - DMatrix::identity(N, N);
     let g = DVector::from_fn(N, |i, _| e.y[i] - e.map.end[i]);
     let d = a.lu().solve(&g)?;
