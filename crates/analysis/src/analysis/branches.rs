@@ -445,36 +445,4 @@ pub fn stable_intervals<const N: usize>(found: &Branches<N>, lo: f64, hi: f64) -
     merged
 }
 
-/// The unstable arclength after which a run from a seed of [`seeded_search`] ends when not
-/// given: the unstable stretch of a hysteresis loop between two Neimark–Sacker points of the
-/// F0 = 6000 N resonance of the ball screw is about 0.25 long.
-pub const DEFAULT_UNSTABLE_SPAN: f64 = 0.3;
-
-/// The multi-start search on the ball screw (`continue --seeds`, `frf --method continuation
-/// --seeds`, the wheel's `continue_branch(seeds=…)`): [`stable_branches`] with each seed shot
-/// from its equilibrium, runs ending after [`DEFAULT_UNSTABLE_SPAN`] of unstable branch, and a
-/// seed transient of `transient` seconds (default
-/// [`default_transient_time`](super::attractor::default_transient_time) of the model at
-/// `opts.from`).
-pub fn seeded_search(
-    fam: &continuation::BallScrewFamily,
-    seeds: usize,
-    transient: Option<f64>,
-    opts: &ContOptions,
-    progress: &(dyn Fn(f64) + Sync),
-) -> Result<Branches<{ crate::model::N_STATE }>, ContError> {
-    use super::orbit::{BallScrew, BALLSCREW_AUG};
-    let sys0 = fam.at(opts.from).map_err(ContError::Family)?;
-    stable_branches::<_, { crate::model::N_STATE }, BALLSCREW_AUG>(
-        fam,
-        &|s: &BallScrew| s.equilibrium(),
-        &SeedOptions {
-            seeds,
-            unstable_span: DEFAULT_UNSTABLE_SPAN,
-            transient_time: transient
-                .unwrap_or_else(|| super::attractor::default_transient_time(&sys0)),
-        },
-        opts,
-        progress,
-    )
-}
+pub use super::ballscrew::{seeded_search, DEFAULT_UNSTABLE_SPAN};

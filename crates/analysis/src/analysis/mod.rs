@@ -4,6 +4,7 @@
 //! does the files, plots and progress bars.
 
 pub mod attractor;
+pub mod ballscrew;
 pub mod branches;
 pub mod classify;
 pub mod coexist;

@@ -12,8 +12,6 @@
 //! formulas, so the monodromy matrix is the derivative of the discrete map the solver computes
 //! (internal numerical differentiation). Newton then converges quadratically on that map.
 
-use crate::model::{Applied, Model, N_STATE};
-use crate::simulation::absolute_tolerances;
 use crate::solver::{Dopri5, Dopri5Options, OdeSystem, SolverError, Stats};
 use nalgebra::{Complex, DMatrix, DVector, SMatrix};
 use std::f64::consts::TAU;
@@ -654,116 +652,5 @@ pub fn refine<S: ForcedSystem<N>, const N: usize, const M: usize>(
     ))
 }
 
-/// Augmented dimension of the ball screw: 10 + 10·10.
-pub const BALLSCREW_AUG: usize = N_STATE * (N_STATE + 1);
-
-/// The ball-screw model as a forced system: zero inputs, excitation F0·sin(ω·t), tolerances and
-/// largest step from the model's parameters, amplitudes from the held equilibrium q_eq.
-#[derive(Clone, Debug)]
-pub struct BallScrew {
-    model: Model,
-    inv_mass: [f64; 5],
-    damping: [f64; 5],
-}
-
-impl BallScrew {
-    /// Wraps a model; `exc_omega` must be > 0 for a forcing period to exist.
-    pub fn new(model: Model) -> Self {
-        let p = model.params();
-        let d = model.derived();
-        let inv_mass = [1.0 / p.m, 1.0 / p.m, 1.0 / p.m, 1.0 / p.I_x, 1.0 / p.I_y];
-        let damping = [d.c_r, d.c_r, d.c_a, d.c_phi_x, d.c_phi_y];
-        BallScrew {
-            model,
-            inv_mass,
-            damping,
-        }
-    }
-
-    /// The model.
-    pub fn model(&self) -> &Model {
-        &self.model
-    }
-
-    /// The held equilibrium at rest: the start of the default transient.
-    pub fn equilibrium(&self) -> [f64; N_STATE] {
-        let mut y = [0.0; N_STATE];
-        y[..5].copy_from_slice(&self.model.derived().q_eq);
-        y
-    }
-}
-
-impl ForcedSystem<N_STATE> for BallScrew {
-    fn omega(&self) -> f64 {
-        self.model.params().exc_omega
-    }
-
-    #[inline]
-    fn rhs(&self, t: f64, y: &[f64; N_STATE], dy: &mut [f64; N_STATE]) {
-        let applied = Applied {
-            inputs: [0.0; 5],
-            phase: self.omega() * t,
-        };
-        self.model.rhs(y, &applied, dy);
-    }
-
-    fn jacobian(&self, _t: f64, y: &[f64; N_STATE]) -> [[f64; N_STATE]; N_STATE] {
-        let k = self.model.jacobian(&[y[0], y[1], y[2], y[3], y[4]]);
-        let mut j = [[0.0; N_STATE]; N_STATE];
-        for i in 0..5 {
-            j[i][i + 5] = 1.0;
-            for c in 0..5 {
-                j[i + 5][c] = -k[(i, c)] * self.inv_mass[i];
-            }
-            j[i + 5][i + 5] = -self.damping[i] * self.inv_mass[i];
-        }
-        j
-    }
-
-    #[inline]
-    fn variational(&self, _t: f64, y: &[f64; N_STATE], cols: &[f64], dcols: &mut [f64]) {
-        let k = self.model.jacobian(&[y[0], y[1], y[2], y[3], y[4]]);
-        for c in 0..N_STATE {
-            let col = &cols[c * N_STATE..(c + 1) * N_STATE];
-            let out = &mut dcols[c * N_STATE..(c + 1) * N_STATE];
-            for i in 0..5 {
-                out[i] = col[i + 5];
-                let mut f = 0.0;
-                for m in 0..5 {
-                    f += k[(i, m)] * col[m];
-                }
-                out[i + 5] = -(f + self.damping[i] * col[i + 5]) * self.inv_mass[i];
-            }
-        }
-    }
-
-    fn tolerances(&self) -> ([f64; N_STATE], f64) {
-        (
-            absolute_tolerances(&self.model),
-            self.model.params().rel_tol,
-        )
-    }
-
-    fn max_step(&self) -> f64 {
-        self.model.params().max_step
-    }
-
-    fn weights(&self) -> [f64; N_STATE] {
-        let r = 0.5 * self.model.params().d_m;
-        let w = 1.0 / self.omega();
-        [1.0, 1.0, 1.0, r, r, w, w, w, r * w, r * w]
-    }
-
-    fn reference(&self) -> [f64; N_STATE] {
-        self.equilibrium()
-    }
-}
-
-/// Newton shooting on the ball screw from `start` (e.g. [`BallScrew::equilibrium`]).
-pub fn shoot_ballscrew(
-    sys: &BallScrew,
-    start: &[f64; N_STATE],
-    opts: &ShootOptions,
-) -> Result<Orbit<N_STATE>, OrbitError> {
-    shoot::<_, N_STATE, BALLSCREW_AUG>(sys, start, opts)
-}
+// The ball screw's adapter lives beside the other ball-screw adapters; the old paths stay.
+pub use super::ballscrew::{shoot_ballscrew, BallScrew, BALLSCREW_AUG};
