@@ -129,7 +129,7 @@ pub const NOT_SETTLING: f64 = 0.1;
 
 /// A transient whose residual is below this share of the amplitude at a checkpoint is tried
 /// by Newton before its end (see [`shoot_settled`]).
-const SETTLED: f64 = 0.02;
+pub const SETTLED: f64 = 0.02;
 
 /// The system with its solver tolerances loosened by [`TRANSIENT_LOOSENING`] (the relative one
 /// to at most [`TRANSIENT_REL_TOL`]): the long seed transients only bring the state near the
