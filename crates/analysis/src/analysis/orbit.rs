@@ -12,8 +12,6 @@
 //! formulas, so the monodromy matrix is the derivative of the discrete map the solver computes
 //! (internal numerical differentiation). Newton then converges quadratically on that map.
 
-use crate::model::{Applied, Model, N_STATE};
-use crate::simulation::absolute_tolerances;
 use crate::solver::{Dopri5, Dopri5Options, OdeSystem, SolverError, Stats};
 use nalgebra::{Complex, DMatrix, DVector, SMatrix};
 use std::f64::consts::TAU;
@@ -537,7 +535,34 @@ pub fn shoot<S: ForcedSystem<N>, const N: usize, const M: usize>(
     ))
 }
 
-/// Newton from y without a transient; returns the best evaluation and the iterations used.
+/// The residual at y from the state map alone (no monodromy): a line-search trial or a chord
+/// iterate.
+fn evaluate_plain<S: ForcedSystem<N>, const N: usize>(
+    sys: &S,
+    y: [f64; N],
+    opts: &ShootOptions,
+    work: &mut Work,
+) -> Result<Eval<N>, SolverError> {
+    let m = map(sys, &y, opts.period, opts.samples_per_period)?;
+    *work += m.work;
+    let g: [f64; N] = std::array::from_fn(|i| m.end[i] - y[i]);
+    let residual = weighted_norm(&sys.weights(), &g) / weighted_amplitude(sys, &m.samples);
+    Ok(Eval {
+        y,
+        map: m,
+        residual,
+    })
+}
+
+/// A Newton step whose residual falls by less than this factor has the monodromy integrated
+/// anew at its end; below it the next step reuses the last monodromy (a chord step).
+const CHORD_RATE: f64 = 0.25;
+
+/// Newton from y without a transient; returns the best evaluation (with its monodromy) and the
+/// iterations used. The monodromy (the variational equations, N + 1 times the work of the state
+/// alone) is integrated at the start and after a step that contracts the residual by less than
+/// [`CHORD_RATE`]; the other steps reuse it (chord steps), and line-search trials integrate the
+/// state alone. The result's monodromy is that at its state.
 fn newton<S: ForcedSystem<N>, const N: usize, const M: usize>(
     sys: &S,
     y: [f64; N],
@@ -545,40 +570,63 @@ fn newton<S: ForcedSystem<N>, const N: usize, const M: usize>(
     work: &mut Work,
 ) -> Result<(Eval<N>, u32), SolverError> {
     let mut cur = evaluate::<S, N, M>(sys, y, opts, work)?;
+    // The monodromy the steps use and whether it is the current iterate's.
+    let mut base = cur.map.monodromy;
+    let mut fresh = true;
     let mut iters = 0;
     while iters < opts.max_iter && cur.residual > opts.tol {
         iters += 1;
-        let Some(step) = newton_step(&cur) else {
-            break;
-        };
-        let mut lambda = 1.0;
+        let step = base.and_then(|phi| newton_step(&phi, &cur));
         let mut accepted = None;
-        for _ in 0..=opts.max_halvings {
-            let trial: [f64; N] = std::array::from_fn(|i| cur.y[i] + lambda * step[i]);
-            match evaluate::<S, N, M>(sys, trial, opts, work) {
-                Ok(e) if e.residual < cur.residual => {
-                    accepted = Some(e);
+        if let Some(step) = step {
+            let mut lambda = 1.0;
+            for _ in 0..=opts.max_halvings {
+                let trial: [f64; N] = std::array::from_fn(|i| cur.y[i] + lambda * step[i]);
+                match evaluate_plain(sys, trial, opts, work) {
+                    Ok(e) if e.residual < cur.residual => {
+                        accepted = Some(e);
+                        break;
+                    }
+                    // A diverging trial (non-finite state) counts as no decrease.
+                    Ok(_)
+                    | Err(SolverError::NonFinite { .. })
+                    | Err(SolverError::StepUnderflow { .. }) => {}
+                    Err(e) => return Err(e),
+                }
+                lambda *= 0.5;
+                if !fresh {
+                    // A chord step that does not decrease at once: Newton from here.
                     break;
                 }
-                // A diverging trial (non-finite state) counts as no decrease.
-                Ok(_)
-                | Err(SolverError::NonFinite { .. })
-                | Err(SolverError::StepUnderflow { .. }) => {}
-                Err(e) => return Err(e),
             }
-            lambda *= 0.5;
         }
         match accepted {
-            Some(e) => cur = e,
+            Some(e) => {
+                let rate = e.residual / cur.residual;
+                cur = e;
+                fresh = false;
+                if rate > CHORD_RATE && cur.residual > opts.tol {
+                    cur = evaluate::<S, N, M>(sys, cur.y, opts, work)?;
+                    base = cur.map.monodromy;
+                    fresh = true;
+                }
+            }
+            None if !fresh => {
+                cur = evaluate::<S, N, M>(sys, cur.y, opts, work)?;
+                base = cur.map.monodromy;
+                fresh = true;
+            }
             None => break,
         }
+    }
+    if cur.map.monodromy.is_none() {
+        cur = evaluate::<S, N, M>(sys, cur.y, opts, work)?;
     }
     Ok((cur, iters))
 }
 
 /// The Newton step Δ solving (Φ − I)·Δ = −(φ(y) − y), or None when Φ − I is singular.
-fn newton_step<const N: usize>(e: &Eval<N>) -> Option<[f64; N]> {
-    let phi = e.map.monodromy?;
+fn newton_step<const N: usize>(phi: &SMatrix<f64, N, N>, e: &Eval<N>) -> Option<[f64; N]> {
     let a = DMatrix::from_column_slice(N, N, phi.as_slice()) - DMatrix::identity(N, N);
     let g = DVector::from_fn(N, |i, _| e.y[i] - e.map.end[i]);
     let d = a.lu().solve(&g)?;
@@ -604,130 +652,5 @@ pub fn refine<S: ForcedSystem<N>, const N: usize, const M: usize>(
     ))
 }
 
-/// Augmented dimension of the ball screw: 10 + 10·10.
-pub const BALLSCREW_AUG: usize = N_STATE * (N_STATE + 1);
-
-/// The ball-screw model as a forced system: zero inputs, excitation F0·sin(ω·t), tolerances and
-/// largest step from the model's parameters, amplitudes from the held equilibrium q_eq.
-#[derive(Clone, Debug)]
-pub struct BallScrew {
-    model: Model,
-    inv_mass: [f64; 5],
-    damping: [f64; 5],
-}
-
-impl BallScrew {
-    /// Wraps a model; `exc_omega` must be > 0 for a forcing period to exist.
-    pub fn new(model: Model) -> Self {
-        let p = model.params();
-        let d = model.derived();
-        let inv_mass = [1.0 / p.m, 1.0 / p.m, 1.0 / p.m, 1.0 / p.I_x, 1.0 / p.I_y];
-        let damping = [d.c_r, d.c_r, d.c_a, d.c_phi_x, d.c_phi_y];
-        BallScrew {
-            model,
-            inv_mass,
-            damping,
-        }
-    }
-
-    /// The model.
-    pub fn model(&self) -> &Model {
-        &self.model
-    }
-
-    /// The held equilibrium at rest: the start of the default transient.
-    pub fn equilibrium(&self) -> [f64; N_STATE] {
-        let mut y = [0.0; N_STATE];
-        y[..5].copy_from_slice(&self.model.derived().q_eq);
-        y
-    }
-}
-
-impl ForcedSystem<N_STATE> for BallScrew {
-    fn omega(&self) -> f64 {
-        self.model.params().exc_omega
-    }
-
-    #[inline]
-    fn rhs(&self, t: f64, y: &[f64; N_STATE], dy: &mut [f64; N_STATE]) {
-        let applied = Applied {
-            inputs: [0.0; 5],
-            phase: self.omega() * t,
-        };
-        self.model.rhs(y, &applied, dy);
-    }
-
-    fn jacobian(&self, _t: f64, y: &[f64; N_STATE]) -> [[f64; N_STATE]; N_STATE] {
-        let k = self.model.jacobian(&[y[0], y[1], y[2], y[3], y[4]]);
-        let mut j = [[0.0; N_STATE]; N_STATE];
-        for i in 0..5 {
-            j[i][i + 5] = 1.0;
-            for c in 0..5 {
-                j[i + 5][c] = -k[(i, c)] * self.inv_mass[i];
-            }
-            j[i + 5][i + 5] = -self.damping[i] * self.inv_mass[i];
-        }
-        j
-    }
-
-    #[inline]
-    fn variational(&self, _t: f64, y: &[f64; N_STATE], cols: &[f64], dcols: &mut [f64]) {
-        let k = self.model.jacobian(&[y[0], y[1], y[2], y[3], y[4]]);
-        for c in 0..N_STATE {
-            let col = &cols[c * N_STATE..(c + 1) * N_STATE];
-            let out = &mut dcols[c * N_STATE..(c + 1) * N_STATE];
-            for i in 0..5 {
-                out[i] = col[i + 5];
-                let mut f = 0.0;
-                for m in 0..5 {
-                    f += k[(i, m)] * col[m];
-                }
-                out[i + 5] = -(f + self.damping[i] * col[i + 5]) * self.inv_mass[i];
-            }
-        }
-    }
-
-    fn tolerances(&self) -> ([f64; N_STATE], f64) {
-        (
-            absolute_tolerances(&self.model),
-            self.model.params().rel_tol,
-        )
-    }
-
-    fn max_step(&self) -> f64 {
-        self.model.params().max_step
-    }
-
-    fn weights(&self) -> [f64; N_STATE] {
-        let r = 0.5 * self.model.params().d_m;
-        let w = 1.0 / self.omega();
-        [1.0, 1.0, 1.0, r, r, w, w, w, r * w, r * w]
-    }
-
-    fn reference(&self) -> [f64; N_STATE] {
-        self.equilibrium()
-    }
-}
-
-/// Newton shooting on the ball screw from `start` (e.g. [`BallScrew::equilibrium`]).
-///
-/// ```
-/// use ballscrew_analysis::analysis::orbit::{shoot_ballscrew, BallScrew, ShootOptions};
-/// use ballscrew_physics::model::{Model, Params};
-///
-/// // Far above the resonances a small forcing gives one stable period-1 orbit.
-/// let model = Model::new(Params { exc_F0: 500.0, exc_omega: 15000.0, ..Params::default() })?;
-/// let sys = BallScrew::new(model);
-/// let opts = ShootOptions { tol: 1e-6, ..ShootOptions::default() };
-/// let orbit = shoot_ballscrew(&sys, &sys.equilibrium(), &opts)?;
-/// assert!(orbit.converged && orbit.stable);
-/// assert!(orbit.multipliers.iter().all(|m| m.norm() < 1.0));
-/// # Ok::<(), Box<dyn std::error::Error>>(())
-/// ```
-pub fn shoot_ballscrew(
-    sys: &BallScrew,
-    start: &[f64; N_STATE],
-    opts: &ShootOptions,
-) -> Result<Orbit<N_STATE>, OrbitError> {
-    shoot::<_, N_STATE, BALLSCREW_AUG>(sys, start, opts)
-}
+// The ball screw's adapter lives beside the other ball-screw adapters; the old paths stay.
+pub use super::ballscrew::{shoot_ballscrew, BallScrew, BALLSCREW_AUG};
