@@ -1,108 +1,38 @@
 //! The FMI 2.0 C API: every common and co-simulation function under its standard name.
 //!
-//! Each function is a short shim: the panic boundary ([`with_instance`]), the instance and
-//! pointer checks, one call of a safe [`Instance`](super::instance::Instance) method, and the
-//! status. Errors become a status and a logger message in `Instance::report` only.
+//! Each function is a short shim: the instance lookup and the panic boundary
+//! ([`with_instance`]), the pointer checks, one call of a safe
+//! [`Instance`](super::instance::Instance) method, and the status. Errors become a status and a
+//! logger message in `Instance::report` only.
 //!
-//! With `export_me`, `export3` and the export macro this is the C boundary, the only code with
-//! `unsafe` (the crate denies it elsewhere; `tests/layout.rs` checks). Its functions define
-//! no C symbol: [`export_fmu!`](crate::export_fmu) does, in the FMU crate. Instances and
-//! FMU states are looked up in a registry of live handles before any pointer is used, so a
-//! freed, never-instantiated or foreign `fmi2Component` (or `fmi2FMUstate`) gets fmi2Error
-//! instead of touching memory; array and out-parameter pointers are trusted as the FMI
-//! standard says, after the NULL checks, and become references only in the small helpers
-//! `slice`, `slice_mut` and `out`. Every unsafe block says why it is sound.
+//! The handles, the panic boundary, the instantiation checks and the pointer helpers are
+//! those of [`export_boundary`](crate::export_boundary), shared with Model Exchange and
+//! FMI 3.0; its module doc argues once why the pointer conversions are sound. These functions
+//! define no C symbol: [`export_fmu!`](crate::export_fmu) does, in the FMU crate.
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 #![allow(unsafe_code)]
 #![deny(unsafe_op_in_unsafe_fn)]
 #![warn(clippy::undocumented_unsafe_blocks)]
 
-use super::instance::{Api, Component, FmiError, FmuState, Logger, Status};
+pub use super::export_boundary::install_panic_hook;
+use super::export_boundary::{
+    c_string, category_names, check_interface, find_model, instance_name, out, slice, slice_mut,
+    Handles,
+};
+use super::instance::{Api, Component, FmiError, Logger, Status};
 use super::types::*;
 use super::Entry;
-use std::any::Any;
-use std::cell::Cell;
-use std::collections::HashMap;
-use std::ffi::{c_char, c_int, CStr, CString};
-use std::panic::{self, catch_unwind, AssertUnwindSafe};
+use std::ffi::{c_char, c_int, CString};
 use std::ptr;
-use std::sync::{LazyLock, Mutex, MutexGuard, Once};
 
-/// What an fmi2Component points to: an instance of any model.
-struct Handle {
-    instance: Box<dyn Component>,
-}
-
-/// What an fmi2FMUstate points to.
-struct SavedState {
-    state: FmuState,
-}
-
-/// The live handles this library gave out: every instance (by address) with the FMU states
-/// it created, so that only live handles are ever dereferenced and fmi2FreeInstance can free
-/// the states a host forgot.
-/// The FMI 3.0 boundary keeps one of its own, so a handle of one API is refused by the other.
-#[derive(Default)]
-pub(super) struct Registry {
-    /// Live instance address → addresses of the live FMU states it created.
-    instances: HashMap<usize, Vec<usize>>,
-    /// Live FMU state address → the instance that created it.
-    states: HashMap<usize, usize>,
-}
-
-impl Registry {
-    /// Records a new live instance.
-    pub(super) fn add_instance(&mut self, c: usize) {
-        self.instances.insert(c, Vec::new());
-    }
-
-    /// Whether `c` is a live instance.
-    pub(super) fn is_instance(&self, c: usize) -> bool {
-        self.instances.contains_key(&c)
-    }
-
-    /// Unregisters instance `c`, returning the live states it created (`None` if `c` was not
-    /// live).
-    pub(super) fn remove_instance(&mut self, c: usize) -> Option<Vec<usize>> {
-        self.instances.remove(&c)
-    }
-
-    /// Records a new live state of instance `owner`.
-    pub(super) fn add_state(&mut self, s: usize, owner: usize) {
-        self.states.insert(s, owner);
-        if let Some(owned) = self.instances.get_mut(&owner) {
-            owned.push(s);
-        }
-    }
-
-    /// Whether `s` is a live state.
-    pub(super) fn is_state(&self, s: usize) -> bool {
-        self.states.contains_key(&s)
-    }
-
-    /// Unregisters state `s`; `false` if it was not live.
-    pub(super) fn remove_state(&mut self, s: usize) -> bool {
-        let Some(owner) = self.states.remove(&s) else {
-            return false;
-        };
-        if let Some(owned) = self.instances.get_mut(&owner) {
-            owned.retain(|&x| x != s);
-        }
-        true
-    }
-}
-
-static REGISTRY: LazyLock<Mutex<Registry>> = LazyLock::new(Mutex::default);
-
-/// The registry; a panic while it was held cannot leave it inconsistent (every update is one
-/// insert or remove), so a poisoned lock is taken over.
-fn registry() -> MutexGuard<'static, Registry> {
-    REGISTRY.lock().unwrap_or_else(|e| e.into_inner())
-}
+/// The live FMI 2.0 handles (the FMI 3.0 boundary keeps its own, so a handle of one API is
+/// refused by the other).
+static HANDLES: Handles<()> =
+    Handles::new(0x4253_4632_494e_5354, 0x4253_4632_5354_4154, "FMUstate");
 
 /// Whether `c` is a live instance of this library.
 pub fn is_live_instance(c: fmi2Component) -> bool {
-    registry().is_instance(c as usize)
+    HANDLES.is_live(c)
 }
 
 /// The importer's logger callback with its environment and the instance name.
@@ -146,56 +76,6 @@ fn to_c(status: Status) -> fmi2Status {
     }
 }
 
-thread_local! {
-    /// Depth of FMI calls on this thread: a panic inside one goes to the importer's logger.
-    static IN_FMI_CALL: Cell<u32> = const { Cell::new(0) };
-    /// Message of the last panic caught on this thread.
-    static LAST_PANIC: Cell<Option<String>> = const { Cell::new(None) };
-}
-
-/// Keeps panics inside FMI calls off stderr (their message is logged instead); other panics of
-/// the process still reach the previous hook.
-pub fn install_panic_hook() {
-    static HOOK: Once = Once::new();
-    HOOK.call_once(|| {
-        let previous = panic::take_hook();
-        panic::set_hook(Box::new(move |info| {
-            if IN_FMI_CALL.with(Cell::get) > 0 {
-                LAST_PANIC.with(|m| m.set(Some(info.to_string())));
-            } else {
-                previous(info);
-            }
-        }));
-    });
-}
-
-/// Runs `f` inside the panic boundary, with the hook diverting panic messages.
-pub(super) fn guarded<T>(f: impl FnOnce() -> T) -> Result<T, String> {
-    IN_FMI_CALL.with(|d| d.set(d.get() + 1));
-    let result = catch_unwind(AssertUnwindSafe(f));
-    IN_FMI_CALL.with(|d| d.set(d.get() - 1));
-    result.map_err(|payload: Box<dyn Any + Send>| {
-        LAST_PANIC.with(|m| m.take()).unwrap_or_else(|| {
-            payload
-                .downcast_ref::<&str>()
-                .map(|s| s.to_string())
-                .or_else(|| payload.downcast_ref::<String>().cloned())
-                .unwrap_or_else(|| "panic".into())
-        })
-    })
-}
-
-/// The instance behind `c`, if the registry knows it as live.
-fn handle<'a>(c: fmi2Component) -> Option<&'a mut Handle> {
-    if !is_live_instance(c) {
-        return None;
-    }
-    // SAFETY: the registry holds exactly the addresses of boxed Handles created by
-    // fmi2Instantiate and not yet freed; FMI forbids using an instance from two threads at
-    // once or freeing it during a call, so no other reference to it exists now.
-    Some(unsafe { &mut *(c as *mut Handle) })
-}
-
 /// The panic boundary and error mapping of every instance function: NULL or foreign instance →
 /// fmi2Error; `Err` → [`Component::report`]; panic → fmi2Fatal and the instance unusable.
 pub fn with_instance(
@@ -203,105 +83,17 @@ pub fn with_instance(
     api: Api,
     body: impl FnOnce(&mut dyn Component) -> Result<Status, FmiError>,
 ) -> fmi2Status {
-    let Some(h) = handle(c) else {
+    let Some(h) = HANDLES.instance(c) else {
         return fmi2Status::fmi2Error;
     };
-    let instance: *mut dyn Component = &mut *h.instance;
-    let outcome = guarded(|| {
-        // SAFETY: `instance` points into the live handle above for the whole call, and this
-        // is the only reference to it in use.
-        let instance = unsafe { &mut *instance };
-        match body(instance) {
+    to_c(super::export_boundary::call(
+        &mut *h.instance,
+        api,
+        |instance| match body(instance) {
             Ok(status) => status,
             Err(error) => instance.report(api, &error),
-        }
-    });
-    match outcome {
-        Ok(status) => to_c(status),
-        Err(why) => {
-            // SAFETY: as above; the reference of the panicked body is gone.
-            let _ = guarded(|| unsafe { &mut *instance }.set_fatal(api, &why));
-            fmi2Status::fmi2Fatal
-        }
-    }
-}
-
-/// `n` elements at `p`; NULL is accepted only for `n == 0`.
-///
-/// # Safety
-/// A non-NULL `p` points to `n` initialised elements valid for the call (the importer's part
-/// of the FMI contract).
-pub(super) unsafe fn slice<'a, T>(
-    p: *const T,
-    n: usize,
-    what: &'static str,
-) -> Result<&'a [T], FmiError> {
-    match n {
-        0 => Ok(&[]),
-        _ if p.is_null() => Err(FmiError::Null(what)),
-        // SAFETY: non-NULL, and valid for `n` elements by this function's contract.
-        _ => Ok(unsafe { std::slice::from_raw_parts(p, n) }),
-    }
-}
-
-/// `n` writable elements at `p`; NULL is accepted only for `n == 0`.
-///
-/// # Safety
-/// A non-NULL `p` points to `n` writable elements valid for the call, not aliased.
-pub(super) unsafe fn slice_mut<'a, T>(
-    p: *mut T,
-    n: usize,
-    what: &'static str,
-) -> Result<&'a mut [T], FmiError> {
-    match n {
-        0 => Ok(&mut []),
-        _ if p.is_null() => Err(FmiError::Null(what)),
-        // SAFETY: non-NULL, and valid and unaliased for `n` elements by this function's
-        // contract.
-        _ => Ok(unsafe { std::slice::from_raw_parts_mut(p, n) }),
-    }
-}
-
-/// A writable out-parameter.
-///
-/// # Safety
-/// A non-NULL `p` points to one writable element valid for the call.
-pub(super) unsafe fn out<'a, T>(p: *mut T, what: &'static str) -> Result<&'a mut T, FmiError> {
-    // SAFETY: NULL is checked by `as_mut`; otherwise valid by this function's contract.
-    unsafe { p.as_mut() }.ok_or(FmiError::Null(what))
-}
-
-/// The saved state behind `s`, if the registry knows it as live.
-fn saved<'a>(s: fmi2FMUstate) -> Result<&'a mut SavedState, FmiError> {
-    if s.is_null() {
-        return Err(FmiError::Null("FMUstate"));
-    }
-    if !registry().is_state(s as usize) {
-        return Err(FmiError::Invalid(
-            "FMUstate is not a live state of this FMU (never created, freed, or foreign)".into(),
-        ));
-    }
-    // SAFETY: the registry holds exactly the addresses of boxed SavedStates created by
-    // new_state and not yet freed; the importer does not use one state from two threads.
-    Ok(unsafe { &mut *(s as *mut SavedState) })
-}
-
-/// A new FMU state owned by instance `owner`, registered as live.
-fn new_state(owner: fmi2Component, state: FmuState) -> fmi2FMUstate {
-    let s = Box::into_raw(Box::new(SavedState { state })) as fmi2FMUstate;
-    registry().add_state(s as usize, owner as usize);
-    s
-}
-
-/// Frees FMU state `s` if it is live (unregistering it first); `false` if it was not.
-fn free_state(s: fmi2FMUstate) -> bool {
-    if !registry().remove_state(s as usize) {
-        return false;
-    }
-    // SAFETY: `s` was live (just unregistered, so no later call can reach it) and was made by
-    // Box::into_raw in new_state.
-    drop(unsafe { Box::from_raw(s as *mut SavedState) });
-    true
+        },
+    ))
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -325,20 +117,8 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     categories: *const fmi2String,
 ) -> fmi2Status {
     with_instance(c, Api::SetDebugLogging, |inst| {
-        // SAFETY: the importer passes nCategories category pointers (FMI contract).
-        let ptrs = unsafe { slice(categories, nCategories, "categories") }?;
-        let mut names = Vec::with_capacity(ptrs.len());
-        for &p in ptrs {
-            if p.is_null() {
-                return Err(FmiError::Null("categories[i]"));
-            }
-            // SAFETY: non-NULL and NUL-terminated (FMI contract).
-            let name = unsafe { CStr::from_ptr(p) };
-            names.push(
-                name.to_str()
-                    .map_err(|_| FmiError::Invalid("category is not UTF-8".into()))?,
-            );
-        }
+        // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
+        let names = unsafe { category_names(slice(categories, nCategories, "categories")?) }?;
         inst.set_debug_logging(loggingOn != fmi2False, &names)
     })
 }
@@ -357,67 +137,57 @@ pub unsafe fn fmi2Instantiate(
     loggingOn: fmi2Boolean,
 ) -> fmi2Component {
     install_panic_hook();
-    guarded(|| {
+    super::export_boundary::guarded(|| {
         // Without a logger nothing could ever be reported: refuse.
-        // SAFETY: a non-NULL `functions` points to the importer's callback table, valid for the
-        // call (FMI 2.0: the table itself need not outlive fmi2Instantiate; its entries do).
-        let Some(functions) = (unsafe { functions.as_ref() }) else { return ptr::null_mut() };
-        let Some(logger) = functions.logger else { return ptr::null_mut() };
-        let name = (!instanceName.is_null()).then(|| {
-            // SAFETY: a non-NULL instanceName is a NUL-terminated C string (FMI contract).
-            unsafe { CStr::from_ptr(instanceName) }.to_string_lossy().into_owned()
-        });
+        // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`); the
+        // callback table need not outlive fmi2Instantiate, its entries do.
+        let (functions, name, guid) = unsafe {
+            (
+                functions.as_ref(),
+                c_string(instanceName),
+                c_string(fmuGUID),
+            )
+        };
+        let Some(functions) = functions else {
+            return ptr::null_mut();
+        };
+        let Some(logger) = functions.logger else {
+            return ptr::null_mut();
+        };
         let logger = CallbackLogger {
             logger,
             environment: functions.componentEnvironment,
             name: c_message(name.as_deref().unwrap_or("")),
         };
         let refuse = |message: String| {
-            logger.log(Status::Error, "logStatusError", &format!("fmi2Instantiate: {message}"));
+            logger.log(
+                Status::Error,
+                "logStatusError",
+                &format!("fmi2Instantiate: {message}"),
+            );
             ptr::null_mut()
         };
-        let name = match name {
-            Some(n) if !n.is_empty() => n,
-            _ => return refuse("instanceName must be a non-empty string".into()),
+        let name = match instance_name(name) {
+            Ok(n) => n,
+            Err(why) => return refuse(why),
         };
         if fmuType != fmi2CoSimulation && fmuType != fmi2ModelExchange {
             return refuse(format!(
                 "fmuType {fmuType} is not supported (fmi2ModelExchange = 0, fmi2CoSimulation = 1)"
             ));
         }
-        let known = || {
-            models
-                .iter()
-                .map(|e| format!("{} {}", e.identifier, (e.guid)()))
-                .collect::<Vec<_>>()
-                .join(", ")
+        let model_exchange = fmuType == fmi2ModelExchange;
+        let entry = match find_model(models, "fmuGUID", guid).and_then(|e| {
+            check_interface(e, model_exchange, "fmuType fmi2ModelExchange").map(|()| e)
+        }) {
+            Ok(e) => e,
+            Err(why) => return refuse(why),
         };
-        if fmuGUID.is_null() {
-            return refuse(format!("fmuGUID must not be NULL (expected one of: {})", known()));
-        }
-        // SAFETY: non-NULL (checked above) and NUL-terminated (FMI contract).
-        let given = unsafe { CStr::from_ptr(fmuGUID) }.to_string_lossy();
-        let Some(entry) = models.iter().find(|e| (e.guid)() == given) else {
-            return refuse(format!(
-                "fmuGUID {given} does not match any model of this binary ({}): the modelDescription.xml belongs to another build",
-                known()
-            ));
-        };
-        if fmuType == fmi2ModelExchange && !entry.model_exchange {
-            return refuse(format!(
-                "{} is a co-simulation FMU only: fmuType fmi2ModelExchange is not supported",
-                entry.identifier
-            ));
-        }
         let mut instance = (entry.instantiate)(&name, Box::new(logger), loggingOn != fmi2False);
-        if fmuType == fmi2ModelExchange
-            && super::instance::ModelExchange::use_model_exchange(&mut *instance).is_err()
-        {
+        if model_exchange && instance.use_model_exchange().is_err() {
             return ptr::null_mut();
         }
-        let c = Box::into_raw(Box::new(Handle { instance })) as fmi2Component;
-        registry().add_instance(c as usize);
-        c
+        HANDLES.adopt(instance, ())
     })
     .unwrap_or(ptr::null_mut())
 }
@@ -425,16 +195,7 @@ pub unsafe fn fmi2Instantiate(
 /// fmi2FreeInstance: releases the instance and every FMU state it created that the host has
 /// not freed (NULL, freed and foreign pointers are ignored: there is no status to return).
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-    let Some(states) = registry().remove_instance(c as usize) else {
-        return;
-    };
-    for s in states {
-        free_state(s as fmi2FMUstate);
-    }
-    // SAFETY: `c` was a live instance, made by Box::into_raw in fmi2Instantiate, and is now
-    // unregistered, so no later call can reach it.
-    let boxed = unsafe { Box::from_raw(c as *mut Handle) };
-    let _ = guarded(move || drop(boxed));
+    HANDLES.free(c)
 }
 
 /// fmi2SetupExperiment: start and stop time (the tolerance is not used).
@@ -491,10 +252,9 @@ pub unsafe extern "C" fn fmi2GetReal(
     value: *mut fmi2Real,
 ) -> fmi2Status {
     with_instance(c, Api::GetReal, |inst| {
-        // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
-        inst.get_real(unsafe { slice(vr, nvr, "vr") }?, unsafe {
-            slice_mut(value, nvr, "value")
-        }?)
+        // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
+        let (vrs, values) = unsafe { (slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?) };
+        inst.get_real(vrs, values)
     })
 }
 
@@ -506,10 +266,9 @@ pub unsafe extern "C" fn fmi2GetInteger(
     value: *mut fmi2Integer,
 ) -> fmi2Status {
     with_instance(c, Api::GetInteger, |inst| {
-        // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
-        inst.get_integer(unsafe { slice(vr, nvr, "vr") }?, unsafe {
-            slice_mut(value, nvr, "value")
-        }?)
+        // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
+        let (vrs, values) = unsafe { (slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?) };
+        inst.get_integer(vrs, values)
     })
 }
 
@@ -521,10 +280,9 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
     with_instance(c, Api::GetBoolean, |inst| {
-        // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
-        inst.get_boolean(unsafe { slice(vr, nvr, "vr") }?, unsafe {
-            slice_mut(value, nvr, "value")
-        }?)
+        // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
+        let (vrs, values) = unsafe { (slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?) };
+        inst.get_boolean(vrs, values)
     })
 }
 
@@ -536,10 +294,12 @@ pub unsafe extern "C" fn fmi2GetString(
     value: *mut fmi2String,
 ) -> fmi2Status {
     with_instance(c, Api::GetString, |inst| {
-        // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
-        unsafe { slice_mut(value, nvr, "value") }?;
-        // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
-        inst.strings(Api::GetString, unsafe { slice(vr, nvr, "vr") }?)
+        // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
+        let vrs = unsafe {
+            slice_mut(value, nvr, "value")?;
+            slice(vr, nvr, "vr")?
+        };
+        inst.strings(Api::GetString, vrs)
     })
 }
 
@@ -551,10 +311,9 @@ pub unsafe extern "C" fn fmi2SetReal(
     value: *const fmi2Real,
 ) -> fmi2Status {
     with_instance(c, Api::SetReal, |inst| {
-        // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
-        inst.set_real(unsafe { slice(vr, nvr, "vr") }?, unsafe {
-            slice(value, nvr, "value")
-        }?)
+        // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
+        let (vrs, values) = unsafe { (slice(vr, nvr, "vr")?, slice(value, nvr, "value")?) };
+        inst.set_real(vrs, values)
     })
 }
 
@@ -566,10 +325,9 @@ pub unsafe extern "C" fn fmi2SetInteger(
     value: *const fmi2Integer,
 ) -> fmi2Status {
     with_instance(c, Api::SetInteger, |inst| {
-        // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
-        inst.set_integer(unsafe { slice(vr, nvr, "vr") }?, unsafe {
-            slice(value, nvr, "value")
-        }?)
+        // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
+        let (vrs, values) = unsafe { (slice(vr, nvr, "vr")?, slice(value, nvr, "value")?) };
+        inst.set_integer(vrs, values)
     })
 }
 
@@ -581,10 +339,9 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     value: *const fmi2Boolean,
 ) -> fmi2Status {
     with_instance(c, Api::SetBoolean, |inst| {
-        // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
-        inst.set_boolean(unsafe { slice(vr, nvr, "vr") }?, unsafe {
-            slice(value, nvr, "value")
-        }?)
+        // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
+        let (vrs, values) = unsafe { (slice(vr, nvr, "vr")?, slice(value, nvr, "value")?) };
+        inst.set_boolean(vrs, values)
     })
 }
 
@@ -596,10 +353,12 @@ pub unsafe extern "C" fn fmi2SetString(
     value: *const fmi2String,
 ) -> fmi2Status {
     with_instance(c, Api::SetString, |inst| {
-        // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
-        unsafe { slice(value, nvr, "value") }?;
-        // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
-        inst.strings(Api::SetString, unsafe { slice(vr, nvr, "vr") }?)
+        // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
+        let vrs = unsafe {
+            slice(value, nvr, "value")?;
+            slice(vr, nvr, "vr")?
+        };
+        inst.strings(Api::SetString, vrs)
     })
 }
 
@@ -615,9 +374,9 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
         // SAFETY: FMUstate is the importer's pointer to one fmi2FMUstate (FMI contract).
         let slot = unsafe { out(FMUstate, "FMUstate") }?;
         if slot.is_null() {
-            *slot = new_state(c, inst.get_fmu_state()?);
+            *slot = HANDLES.new_state(c, inst.get_fmu_state()?);
         } else {
-            let target = saved(*slot)?;
+            let target = HANDLES.state(*slot)?;
             target.state = inst.get_fmu_state()?;
         }
         Ok(Status::Ok)
@@ -627,7 +386,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
 /// fmi2SetFMUstate.
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
     with_instance(c, Api::SetFMUstate, |inst| {
-        inst.set_fmu_state(&saved(FMUstate)?.state)
+        inst.set_fmu_state(&HANDLES.state(FMUstate)?.state)
     })
 }
 
@@ -638,21 +397,8 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
 ) -> fmi2Status {
     with_instance(c, Api::FreeFMUstate, |inst| {
         inst.free_fmu_state()?;
-        // SAFETY: a non-NULL FMUstate is the importer's pointer to one fmi2FMUstate.
-        let Some(slot) = (unsafe { FMUstate.as_mut() }) else {
-            return Ok(Status::Ok);
-        };
-        if slot.is_null() {
-            return Ok(Status::Ok);
-        }
-        if !free_state(*slot) {
-            return Err(FmiError::Invalid(
-                "FMUstate is not a live state of this FMU (never created, freed, or foreign)"
-                    .into(),
-            ));
-        }
-        *slot = ptr::null_mut();
-        Ok(Status::Ok)
+        // SAFETY: the importer's argument, by the FMI contract (see `export_boundary`).
+        HANDLES.free_slot(unsafe { FMUstate.as_mut() })
     })
 }
 
@@ -666,7 +412,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
         // SAFETY: `size` points to one writable usize (FMI contract).
         let size = unsafe { out(size, "size") }?;
         *size = inst
-            .serialize_fmu_state(Api::SerializedFMUstateSize, &saved(FMUstate)?.state)?
+            .serialize_fmu_state(Api::SerializedFMUstateSize, &HANDLES.state(FMUstate)?.state)?
             .len();
         Ok(Status::Ok)
     })
@@ -681,7 +427,8 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     size: usize,
 ) -> fmi2Status {
     with_instance(c, Api::SerializeFMUstate, |inst| {
-        let bytes = inst.serialize_fmu_state(Api::SerializeFMUstate, &saved(FMUstate)?.state)?;
+        let bytes =
+            inst.serialize_fmu_state(Api::SerializeFMUstate, &HANDLES.state(FMUstate)?.state)?;
         if size < bytes.len() {
             return Err(FmiError::Invalid(format!(
                 "buffer of {size} bytes is too small: {} needed",
@@ -704,12 +451,14 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
     with_instance(c, Api::DeSerializeFMUstate, |inst| {
-        // SAFETY: FMUstate points to one fmi2FMUstate; serializedState to `size` bytes (FMI
-        // contract).
-        let slot = unsafe { out(FMUstate, "FMUstate") }?;
-        // SAFETY: as above.
-        let bytes = unsafe { slice(serializedState as *const u8, size, "serializedState") }?;
-        *slot = new_state(c, inst.deserialize_fmu_state(bytes)?);
+        // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
+        let (slot, bytes) = unsafe {
+            (
+                out(FMUstate, "FMUstate")?,
+                slice(serializedState as *const u8, size, "serializedState")?,
+            )
+        };
+        *slot = HANDLES.new_state(c, inst.deserialize_fmu_state(bytes)?);
         Ok(Status::Ok)
     })
 }
@@ -726,14 +475,15 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     value: *const fmi2Real,
 ) -> fmi2Status {
     with_instance(c, Api::SetRealInputDerivatives, |inst| {
-        inst.set_input_derivatives(
-            // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
-            unsafe { slice(vr, nvr, "vr") }?,
-            // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
-            unsafe { slice(order, nvr, "order") }?,
-            // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
-            unsafe { slice(value, nvr, "value") }?,
-        )
+        // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
+        let (vrs, orders, values) = unsafe {
+            (
+                slice(vr, nvr, "vr")?,
+                slice(order, nvr, "order")?,
+                slice(value, nvr, "value")?,
+            )
+        };
+        inst.set_input_derivatives(vrs, orders, values)
     })
 }
 
@@ -746,14 +496,15 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     value: *mut fmi2Real,
 ) -> fmi2Status {
     with_instance(c, Api::GetRealOutputDerivatives, |inst| {
-        inst.get_output_derivatives(
-            // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
-            unsafe { slice(vr, nvr, "vr") }?,
-            // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
-            unsafe { slice(order, nvr, "order") }?,
-            // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
-            unsafe { slice_mut(value, nvr, "value") }?,
-        )
+        // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
+        let (vrs, orders, values) = unsafe {
+            (
+                slice(vr, nvr, "vr")?,
+                slice(order, nvr, "order")?,
+                slice_mut(value, nvr, "value")?,
+            )
+        };
+        inst.get_output_derivatives(vrs, orders, values)
     })
 }
 
@@ -784,7 +535,7 @@ pub unsafe extern "C" fn fmi2GetStatus(
     value: *mut fmi2Status,
 ) -> fmi2Status {
     with_instance(c, Api::GetStatus, |inst| {
-        // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
+        // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
         let value = unsafe { out(value, "value") }?;
         *value = to_c(inst.status(s)?);
         Ok(Status::Ok)
@@ -798,7 +549,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
     value: *mut fmi2Real,
 ) -> fmi2Status {
     with_instance(c, Api::GetRealStatus, |inst| {
-        // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
+        // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
         let value = unsafe { out(value, "value") }?;
         *value = inst.real_status(s)?;
         Ok(Status::Ok)
@@ -812,7 +563,7 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
     value: *mut fmi2Integer,
 ) -> fmi2Status {
     with_instance(c, Api::GetIntegerStatus, |inst| {
-        // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
+        // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
         unsafe { out(value, "value") }?;
         inst.no_status(Api::GetIntegerStatus, s)
     })
@@ -825,7 +576,7 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
     with_instance(c, Api::GetBooleanStatus, |inst| {
-        // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
+        // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
         let value = unsafe { out(value, "value") }?;
         *value = inst.boolean_status(s)? as fmi2Boolean;
         Ok(Status::Ok)
@@ -839,7 +590,7 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     value: *mut fmi2String,
 ) -> fmi2Status {
     with_instance(c, Api::GetStringStatus, |inst| {
-        // SAFETY: the importer's arrays and out-parameters are valid for the given counts (FMI contract).
+        // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
         unsafe { out(value, "value") }?;
         inst.no_status(Api::GetStringStatus, s)
     })
@@ -849,7 +600,5 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
 /// panic boundary with an instance made in Rust).
 #[doc(hidden)]
 pub fn adopt_instance(instance: Box<dyn Component>) -> fmi2Component {
-    let c = Box::into_raw(Box::new(Handle { instance })) as fmi2Component;
-    registry().add_instance(c as usize);
-    c
+    HANDLES.adopt(instance, ())
 }

@@ -22,12 +22,15 @@
 #![allow(unsafe_code)]
 #![deny(unsafe_op_in_unsafe_fn)]
 
-use super::export::{guarded, install_panic_hook, out, slice, slice_mut};
-use super::instance::{Api, Component, EventInfo, FmiError, FmuState, Logger, Phase, Status};
+use super::export_boundary::{
+    c_string, call, category_names, check_interface, find_model, guarded, install_panic_hook,
+    instance_name, out, slice, slice_mut, Handle, Handles,
+};
+use super::instance::{Api, Component, EventInfo, FmiError, Logger, Phase, Status};
 use super::variables::Kind;
 use super::xml3::{type_name, TIME_VR};
 use crate::Entry3;
-use std::ffi::{c_char, c_void, CStr, CString};
+use std::ffi::{c_char, c_void, CString};
 use std::ptr;
 
 /// `fmi3Instance`.
@@ -64,29 +67,22 @@ pub type fmi3LogMessageCallback =
     unsafe extern "C" fn(fmi3InstanceEnvironment, fmi3Status, fmi3String, fmi3String);
 
 /// The live FMI 3.0 handles, in a registry of their own (an FMI 2.0 handle is not among them,
-/// so a handle of one API is refused by the other). Only registered addresses are ever
-/// dereferenced.
-static REGISTRY3: std::sync::LazyLock<std::sync::Mutex<super::export::Registry>> =
-    std::sync::LazyLock::new(Default::default);
+/// so a handle of one API is refused by the other).
+static HANDLES: Handles<Extra3> =
+    Handles::new(0x4253_4633_494e_5354, 0x4253_4633_5354_4154, "FMUState");
 
-fn registry3() -> std::sync::MutexGuard<'static, super::export::Registry> {
-    REGISTRY3.lock().unwrap_or_else(|e| e.into_inner())
-}
-
-/// Marks an FMI 3.0 instance (a second check after the registry).
-const INSTANCE3_TAG: u64 = 0x4253_4633_494e_5354;
-/// Marks a live FMI 3.0 FMU state.
-const STATE3_TAG: u64 = 0x4253_4633_5354_4154;
-
-/// What an fmi3Instance points to.
-struct Handle3 {
-    tag: u64,
-    instance: Box<dyn Component>,
+/// What an FMI 3.0 handle keeps beside its instance.
+struct Extra3 {
     /// A copy of the logger, for the messages logged under FMI 3.0 names.
     logger: CallbackLogger3,
     entry: &'static Entry3,
     /// Between fmi3EnterConfigurationMode and fmi3ExitConfigurationMode.
     configuration: bool,
+}
+
+/// The instance behind `c`, if it is a live FMI 3.0 instance.
+fn handle<'a>(c: fmi3Instance) -> Option<&'a mut Handle<Extra3>> {
+    HANDLES.instance(c)
 }
 
 /// What may be called in Configuration Mode.
@@ -97,12 +93,6 @@ const IN_CONFIGURATION: &[&str] = &[
     "fmi3SetDebugLogging",
     "fmi3Reset",
 ];
-
-/// What an fmi3FMUState points to.
-struct SavedState3 {
-    tag: u64,
-    state: FmuState,
-}
 
 /// The importer's log callback with its environment.
 #[derive(Clone)]
@@ -186,20 +176,6 @@ fn message(name: &str, entry: &Entry3, error: &FmiError) -> String {
     }
 }
 
-/// The instance behind `c`, if the registry knows it as a live FMI 3.0 instance.
-///
-/// # Safety
-/// The importer does not use or free the instance from another thread during the call (FMI
-/// contract).
-unsafe fn handle<'a>(c: fmi3Instance) -> Option<&'a mut Handle3> {
-    if !registry3().is_instance(c as usize) {
-        return None;
-    }
-    // SAFETY: registered addresses are boxed Handle3s made by `instantiate` and not yet freed.
-    let h = unsafe { &mut *(c as *mut Handle3) };
-    (h.tag == INSTANCE3_TAG).then_some(h)
-}
-
 /// The panic boundary and error mapping of every instance function: NULL or foreign
 /// instance → fmi3Error; `Err` → one logged message under `name`; panic → fmi3Fatal and the
 /// instance unusable.
@@ -209,13 +185,12 @@ fn with3(
     name: &'static str,
     body: impl FnOnce(&mut dyn Component, &'static Entry3) -> Result<Status, FmiError>,
 ) -> fmi3Status {
-    // SAFETY: a non-NULL instance is a pointer returned by fmi3Instantiate* (FMI contract).
-    let Some(h) = (unsafe { handle(c) }) else {
+    let Some(h) = handle(c) else {
         return fmi3Status::fmi3Error;
     };
-    let entry = h.entry;
-    let logger = h.logger.clone();
-    if h.configuration && !IN_CONFIGURATION.contains(&name) {
+    let entry = h.extra.entry;
+    let logger = h.extra.logger.clone();
+    if h.extra.configuration && !IN_CONFIGURATION.contains(&name) {
         logger.log(
             Status::Error,
             "logStatusError",
@@ -223,11 +198,8 @@ fn with3(
         );
         return fmi3Status::fmi3Error;
     }
-    let configuration = h.configuration;
-    let instance: *mut dyn Component = &mut *h.instance;
-    let outcome = guarded(|| {
-        // SAFETY: `instance` is valid for this call and only this reference is used.
-        let instance = unsafe { &mut *instance };
+    let configuration = h.extra.configuration;
+    to_c(call(&mut *h.instance, api, |instance| {
         // A getter or setter is refused in a phase that forbids it whatever its sizes (in
         // Configuration Mode the list above has decided).
         let checked = if configuration || !is_get_or_set(api) {
@@ -248,15 +220,7 @@ fn with3(
                 status
             }
         }
-    });
-    match outcome {
-        Ok(status) => to_c(status),
-        Err(why) => {
-            // SAFETY: as above; the panicked call's reference is gone.
-            let _ = guarded(|| unsafe { &mut *instance }.set_fatal(api, &why));
-            fmi3Status::fmi3Fatal
-        }
-    }
+    }))
 }
 
 fn is_get_or_set(api: Api) -> bool {
@@ -290,50 +254,6 @@ fn equal_counts(nvr: usize, n_values: usize) -> Result<(), FmiError> {
     }
 }
 
-/// The saved state behind `s`, if it is one.
-///
-/// # Safety
-/// `s` is NULL or a pointer from fmi3GetFMUState / fmi3DeserializeFMUState.
-unsafe fn saved<'a>(s: fmi3FMUState) -> Result<&'a mut SavedState3, FmiError> {
-    if s.is_null() {
-        return Err(FmiError::Null("FMUState"));
-    }
-    if !registry3().is_state(s as usize) {
-        return Err(FmiError::Invalid(
-            "FMUState is not a live state of this FMU (never created, freed, or foreign)".into(),
-        ));
-    }
-    // SAFETY: registered addresses are boxed SavedState3s made by `new_state`, not yet freed.
-    let st = unsafe { &mut *(s as *mut SavedState3) };
-    if st.tag == STATE3_TAG {
-        Ok(st)
-    } else {
-        Err(FmiError::Invalid(
-            "FMUState is not a state of this FMU".into(),
-        ))
-    }
-}
-
-/// A new FMU state of instance `owner`, registered as live.
-fn new_state(owner: fmi3Instance, state: FmuState) -> fmi3FMUState {
-    let s = Box::into_raw(Box::new(SavedState3 {
-        tag: STATE3_TAG,
-        state,
-    })) as fmi3FMUState;
-    registry3().add_state(s as usize, owner as usize);
-    s
-}
-
-/// Frees state `s` if it is live (unregistering it first); `false` if it was not.
-fn free_state(s: fmi3FMUState) -> bool {
-    if !registry3().remove_state(s as usize) {
-        return false;
-    }
-    // SAFETY: `s` was live, is now unregistered, and was made by Box::into_raw in new_state.
-    drop(unsafe { Box::from_raw(s as *mut SavedState3) });
-    true
-}
-
 // ---------------------------------------------------------------------------------------------
 // Inquiry, logging, instantiation.
 
@@ -350,20 +270,8 @@ pub unsafe extern "C" fn fmi3SetDebugLogging(
     categories: *const fmi3String,
 ) -> fmi3Status {
     with3(c, Api::SetDebugLogging, "fmi3SetDebugLogging", |inst, _| {
-        // SAFETY: the importer passes nCategories strings at categories (FMI contract).
-        let ptrs = unsafe { slice(categories, nCategories, "categories") }?;
-        let mut names = Vec::with_capacity(ptrs.len());
-        for &p in ptrs {
-            if p.is_null() {
-                return Err(FmiError::Null("categories[i]"));
-            }
-            // SAFETY: a non-NULL category is a NUL-terminated string (FMI contract).
-            let name = unsafe { CStr::from_ptr(p) };
-            names.push(
-                name.to_str()
-                    .map_err(|_| FmiError::Invalid("category is not UTF-8".into()))?,
-            );
-        }
+        // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
+        let names = unsafe { category_names(slice(categories, nCategories, "categories")?) }?;
         inst.set_debug_logging(loggingOn, &names)
     })
 }
@@ -402,44 +310,18 @@ unsafe fn instantiate(
             );
             ptr::null_mut()
         };
-        let name = (!instanceName.is_null()).then(|| {
-            // SAFETY: a non-NULL name is NUL-terminated (FMI contract).
-            unsafe { CStr::from_ptr(instanceName) }
-                .to_string_lossy()
-                .into_owned()
-        });
-        let name = match name {
-            Some(n) if !n.is_empty() => n,
-            _ => return refuse("instanceName must be a non-empty string".into()),
+        // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
+        let (name, token) = unsafe { (c_string(instanceName), c_string(instantiationToken)) };
+        let name = match instance_name(name) {
+            Ok(n) => n,
+            Err(why) => return refuse(why),
         };
-        let known = || {
-            models
-                .iter()
-                .map(|e| format!("{} {}", e.entry.identifier, (e.entry.guid)()))
-                .collect::<Vec<_>>()
-                .join(", ")
+        let entry = match find_model(models, "instantiationToken", token)
+            .and_then(|e| check_interface(&e.entry, model_exchange, "Model Exchange").map(|()| e))
+        {
+            Ok(e) => e,
+            Err(why) => return refuse(why),
         };
-        if instantiationToken.is_null() {
-            return refuse(format!(
-                "instantiationToken must not be NULL (expected one of: {})",
-                known()
-            ));
-        }
-        // SAFETY: non-NULL, NUL-terminated (FMI contract).
-        let given = unsafe { CStr::from_ptr(instantiationToken) }.to_string_lossy();
-        let Some(entry) = models.iter().find(|e| (e.entry.guid)() == given) else {
-            return refuse(format!(
-                "instantiationToken {given} does not match any model of this binary ({}): \
-                 the modelDescription.xml belongs to another build",
-                known()
-            ));
-        };
-        if model_exchange && !entry.entry.model_exchange {
-            return refuse(format!(
-                "{} is a co-simulation FMU only: Model Exchange is not supported",
-                entry.entry.identifier
-            ));
-        }
         if event_mode_used {
             return refuse(
                 "eventModeUsed = true is not supported (hasEventMode=\"false\": the models \
@@ -453,15 +335,14 @@ unsafe fn instantiate(
                 return refuse(e.to_string());
             }
         }
-        let c = Box::into_raw(Box::new(Handle3 {
-            tag: INSTANCE3_TAG,
+        HANDLES.adopt(
             instance,
-            logger,
-            entry,
-            configuration: false,
-        })) as fmi3Instance;
-        registry3().add_instance(c as usize);
-        c
+            Extra3 {
+                logger,
+                entry,
+                configuration: false,
+            },
+        )
     })
     .unwrap_or(ptr::null_mut())
 }
@@ -560,15 +441,7 @@ pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
 
 /// fmi3FreeInstance: releases the instance (NULL is ignored).
 pub unsafe extern "C" fn fmi3FreeInstance(c: fmi3Instance) {
-    let Some(states) = registry3().remove_instance(c as usize) else {
-        return;
-    };
-    for s in states {
-        free_state(s as fmi3FMUState);
-    }
-    // SAFETY: `c` was a live instance made by Box::into_raw in `instantiate`, now unregistered.
-    let boxed = unsafe { Box::from_raw(c as *mut Handle3) };
-    let _ = guarded(move || drop(boxed));
+    HANDLES.free(c)
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -629,49 +502,44 @@ pub unsafe extern "C" fn fmi3Terminate(c: fmi3Instance) -> fmi3Status {
 /// fmi3Reset: back to Instantiated with the start values (and out of Configuration Mode).
 pub unsafe extern "C" fn fmi3Reset(c: fmi3Instance) -> fmi3Status {
     let status = with3(c, Api::Reset, "fmi3Reset", |inst, _| inst.reset());
-    // SAFETY: NULL or a pointer from fmi3Instantiate* (FMI contract).
-    if let (fmi3Status::fmi3OK, Some(h)) = (status, unsafe { handle(c) }) {
-        h.configuration = false;
+    if let (fmi3Status::fmi3OK, Some(h)) = (status, handle(c)) {
+        h.extra.configuration = false;
     }
     status
 }
 
 /// Switches Configuration Mode on or off: allowed from Instantiated (on) and from
 /// Configuration Mode (off), for a model with structural parameters.
-///
-/// # Safety
-/// `c` is NULL or a pointer from fmi3Instantiate* (FMI contract).
-unsafe fn configuration(c: fmi3Instance, on: bool, name: &'static str) -> fmi3Status {
-    // SAFETY: see the function's contract.
-    let Some(h) = (unsafe { handle(c) }) else {
+fn configuration(c: fmi3Instance, on: bool, name: &'static str) -> fmi3Status {
+    let Some(h) = handle(c) else {
         return fmi3Status::fmi3Error;
     };
-    if h.entry.structural_vrs.is_empty() {
-        h.logger.log(
+    if h.extra.entry.structural_vrs.is_empty() {
+        h.extra.logger.log(
             Status::Error,
             "logStatusError",
             &format!(
                 "{name}: {} has no structural parameters to set in Configuration Mode",
-                h.entry.entry.identifier
+                h.extra.entry.entry.identifier
             ),
         );
         return fmi3Status::fmi3Error;
     }
     let phase = h.instance.phase();
-    if on == h.configuration || phase != Phase::Instantiated {
-        let state = if h.configuration {
+    if on == h.extra.configuration || phase != Phase::Instantiated {
+        let state = if h.extra.configuration {
             "ConfigurationMode".to_string()
         } else {
             phase.to_string()
         };
-        h.logger.log(
+        h.extra.logger.log(
             Status::Error,
             "logStatusError",
             &format!("Illegal call sequence: {name} called in state {state}"),
         );
         return fmi3Status::fmi3Error;
     }
-    h.configuration = on;
+    h.extra.configuration = on;
     fmi3Status::fmi3OK
 }
 
@@ -687,11 +555,13 @@ pub unsafe extern "C" fn fmi3GetFloat64(
     nValues: usize,
 ) -> fmi3Status {
     with3(c, Api::GetReal, "fmi3GetFloat64", |inst, entry| {
-        // SAFETY: the importer passes nvr references and nValues writable values (FMI
-        // contract); NULL is refused.
-        let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
-        // SAFETY: as above.
-        let values = unsafe { slice_mut(values, nValues, "values") }?;
+        // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
+        let (vrs, values) = unsafe {
+            (
+                slice(valueReferences, nValueReferences, "valueReferences")?,
+                slice_mut(values, nValues, "values")?,
+            )
+        };
         if !vrs
             .iter()
             .any(|&vr| vr == TIME_VR || entry.array(vr).is_some())
@@ -735,11 +605,10 @@ pub unsafe extern "C" fn fmi3GetInt32(
 ) -> fmi3Status {
     with3(c, Api::GetInteger, "fmi3GetInt32", |inst, entry| {
         equal_counts(nValueReferences, nValues)?;
-        // SAFETY: the importer passes nvr references and nValues writable values (FMI
-        // contract); NULL is refused.
+        // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
         let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
         not_structural(entry, vrs, "fmi3GetUInt64")?;
-        // SAFETY: as above.
+        // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
         let values = unsafe { slice_mut(values, nValues, "values") }?;
         inst.get_integer(vrs, values)
     })
@@ -755,11 +624,13 @@ pub unsafe extern "C" fn fmi3GetBoolean(
 ) -> fmi3Status {
     with3(c, Api::GetBoolean, "fmi3GetBoolean", |inst, _| {
         equal_counts(nValueReferences, nValues)?;
-        // SAFETY: the importer passes nvr references and nValues writable values (FMI
-        // contract); NULL is refused.
-        let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
-        // SAFETY: as above; written as whole `bool`s, read back nowhere as bytes.
-        let values = unsafe { slice_mut(values, nValues, "values") }?;
+        // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
+        let (vrs, values) = unsafe {
+            (
+                slice(valueReferences, nValueReferences, "valueReferences")?,
+                slice_mut(values, nValues, "values")?,
+            )
+        };
         let mut ints = vec![0i32; vrs.len()];
         let status = inst.get_boolean(vrs, &mut ints)?;
         for (v, i) in values.iter_mut().zip(ints) {
@@ -779,8 +650,7 @@ pub unsafe extern "C" fn fmi3SetFloat64(
 ) -> fmi3Status {
     with3(c, Api::SetReal, "fmi3SetFloat64", |inst, _| {
         equal_counts(nValueReferences, nValues)?;
-        // SAFETY: the importer passes nvr references and nValues values (FMI contract);
-        // NULL is refused.
+        // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
         let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
         if vrs.contains(&TIME_VR) {
             // FMI 3.0 §2.4.7.4: the independent variable is never set by fmi3Set*.
@@ -789,7 +659,7 @@ pub unsafe extern "C" fn fmi3SetFloat64(
                  fmi3EnterInitializationMode, fmi3DoStep and fmi3SetTime, not by fmi3SetFloat64"
             )));
         }
-        // SAFETY: as above.
+        // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
         let values = unsafe { slice(values, nValues, "values") }?;
         inst.set_real(vrs, values)
     })
@@ -805,11 +675,10 @@ pub unsafe extern "C" fn fmi3SetInt32(
 ) -> fmi3Status {
     with3(c, Api::SetInteger, "fmi3SetInt32", |inst, entry| {
         equal_counts(nValueReferences, nValues)?;
-        // SAFETY: the importer passes nvr references and nValues values (FMI contract);
-        // NULL is refused.
+        // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
         let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
         not_structural(entry, vrs, "fmi3SetUInt64")?;
-        // SAFETY: as above.
+        // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
         let values = unsafe { slice(values, nValues, "values") }?;
         inst.set_integer(vrs, values)
     })
@@ -875,15 +744,16 @@ pub unsafe extern "C" fn fmi3GetUInt64(
     values: *mut u64,
     nValues: usize,
 ) -> fmi3Status {
-    // SAFETY: NULL or a pointer from fmi3Instantiate* (FMI contract).
-    let in_configuration = unsafe { handle(c) }.is_some_and(|h| h.configuration);
+    let in_configuration = handle(c).is_some_and(|h| h.extra.configuration);
     with3(c, Api::GetInteger, "fmi3GetUInt64", |inst, entry| {
         equal_counts(nValueReferences, nValues)?;
-        // SAFETY: the importer passes nvr references and nValues writable values (FMI
-        // contract); NULL is refused.
-        let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
-        // SAFETY: as above.
-        let values = unsafe { slice_mut(values, nValues, "values") }?;
+        // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
+        let (vrs, values) = unsafe {
+            (
+                slice(valueReferences, nValueReferences, "valueReferences")?,
+                slice_mut(values, nValues, "values")?,
+            )
+        };
         only_structural(inst, entry, vrs, false, in_configuration)?;
         let mut ints = vec![0i32; vrs.len()];
         if in_configuration {
@@ -909,15 +779,16 @@ pub unsafe extern "C" fn fmi3SetUInt64(
     values: *const u64,
     nValues: usize,
 ) -> fmi3Status {
-    // SAFETY: NULL or a pointer from fmi3Instantiate* (FMI contract).
-    let in_configuration = unsafe { handle(c) }.is_some_and(|h| h.configuration);
+    let in_configuration = handle(c).is_some_and(|h| h.extra.configuration);
     with3(c, Api::SetInteger, "fmi3SetUInt64", |inst, entry| {
         equal_counts(nValueReferences, nValues)?;
-        // SAFETY: the importer passes nvr references and nValues values (FMI contract);
-        // NULL is refused.
-        let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
-        // SAFETY: as above.
-        let values = unsafe { slice(values, nValues, "values") }?;
+        // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
+        let (vrs, values) = unsafe {
+            (
+                slice(valueReferences, nValueReferences, "valueReferences")?,
+                slice(values, nValues, "values")?,
+            )
+        };
         only_structural(inst, entry, vrs, true, in_configuration)?;
         let mut ints = Vec::with_capacity(values.len());
         for (&vr, &v) in vrs.iter().zip(values) {
@@ -942,11 +813,13 @@ pub unsafe extern "C" fn fmi3SetBoolean(
 ) -> fmi3Status {
     with3(c, Api::SetBoolean, "fmi3SetBoolean", |inst, _| {
         equal_counts(nValueReferences, nValues)?;
-        // SAFETY: the importer passes nvr references and nValues values (FMI contract);
-        // NULL is refused.
-        let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
-        // SAFETY: as above; a C bool is one byte, read as u8 so no byte value is invalid.
-        let bytes = unsafe { slice(values as *const u8, nValues, "values") }?;
+        // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
+        let (vrs, bytes) = unsafe {
+            (
+                slice(valueReferences, nValueReferences, "valueReferences")?,
+                slice(values as *const u8, nValues, "values")?,
+            )
+        };
         let ints: Vec<i32> = bytes.iter().map(|&b| (b != 0) as i32).collect();
         inst.set_boolean(vrs, &ints)
     })
@@ -966,7 +839,7 @@ macro_rules! no_variables_of_type {
         ) -> fmi3Status {
             with3(c, $api, stringify!($name), |inst, _| {
                 equal_counts(nValueReferences, nValues)?;
-                // SAFETY: the importer passes nvr references (FMI contract); NULL is refused.
+                // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
                 let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
                 match vrs.first() {
                     None => Ok(Status::Ok),
@@ -1045,14 +918,13 @@ pub unsafe extern "C" fn fmi3GetFMUState(
     FMUState: *mut fmi3FMUState,
 ) -> fmi3Status {
     with3(c, Api::GetFMUstate, "fmi3GetFMUState", |inst, _| {
-        // SAFETY: a writable slot from the importer (FMI contract); NULL is refused.
+        // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
         let slot = unsafe { out(FMUState, "FMUState") }?;
         let state = inst.get_fmu_state()?;
         if slot.is_null() {
-            *slot = new_state(c, state);
+            *slot = HANDLES.new_state(c, state);
         } else {
-            // SAFETY: `saved` dereferences only a registered live state.
-            unsafe { saved(*slot) }?.state = state;
+            HANDLES.state(*slot)?.state = state;
         }
         Ok(Status::Ok)
     })
@@ -1061,8 +933,7 @@ pub unsafe extern "C" fn fmi3GetFMUState(
 /// fmi3SetFMUState.
 pub unsafe extern "C" fn fmi3SetFMUState(c: fmi3Instance, FMUState: fmi3FMUState) -> fmi3Status {
     with3(c, Api::SetFMUstate, "fmi3SetFMUState", |inst, _| {
-        // SAFETY: a state from fmi3GetFMUState (FMI contract), looked up in the registry.
-        let st = unsafe { saved(FMUState) }?;
+        let st = HANDLES.state(FMUState)?;
         inst.set_fmu_state(&st.state)
     })
 }
@@ -1074,21 +945,8 @@ pub unsafe extern "C" fn fmi3FreeFMUState(
 ) -> fmi3Status {
     with3(c, Api::FreeFMUstate, "fmi3FreeFMUState", |inst, _| {
         inst.free_fmu_state()?;
-        // SAFETY: NULL or a writable slot from the importer (FMI contract).
-        let Some(slot) = (unsafe { FMUState.as_mut() }) else {
-            return Ok(Status::Ok);
-        };
-        if slot.is_null() {
-            return Ok(Status::Ok);
-        }
-        if !free_state(*slot) {
-            return Err(FmiError::Invalid(
-                "FMUState is not a live state of this FMU (never created, freed, or foreign)"
-                    .into(),
-            ));
-        }
-        *slot = ptr::null_mut();
-        Ok(Status::Ok)
+        // SAFETY: the importer's argument, by the FMI contract (see `export_boundary`).
+        HANDLES.free_slot(unsafe { FMUState.as_mut() })
     })
 }
 
@@ -1103,10 +961,9 @@ pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
         Api::SerializedFMUstateSize,
         "fmi3SerializedFMUStateSize",
         |inst, _| {
-            // SAFETY: a writable out-parameter (FMI contract); NULL is refused.
+            // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
             let size = unsafe { out(size, "size") }?;
-            // SAFETY: a state of this FMU, looked up in the registry.
-            let st = unsafe { saved(FMUState) }?;
+            let st = HANDLES.state(FMUState)?;
             *size = inst
                 .serialize_fmu_state(Api::SerializedFMUstateSize, &st.state)?
                 .len();
@@ -1128,8 +985,7 @@ pub unsafe extern "C" fn fmi3SerializeFMUState(
         Api::SerializeFMUstate,
         "fmi3SerializeFMUState",
         |inst, _| {
-            // SAFETY: a state of this FMU, looked up in the registry.
-            let st = unsafe { saved(FMUState) }?;
+            let st = HANDLES.state(FMUState)?;
             let bytes = inst.serialize_fmu_state(Api::SerializeFMUstate, &st.state)?;
             if size < bytes.len() {
                 return Err(FmiError::Invalid(format!(
@@ -1137,7 +993,7 @@ pub unsafe extern "C" fn fmi3SerializeFMUState(
                     bytes.len()
                 )));
             }
-            // SAFETY: the importer's buffer holds `size` >= bytes.len() bytes; NULL is refused.
+            // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
             let buffer = unsafe { slice_mut(serializedState, bytes.len(), "serializedState") }?;
             buffer.copy_from_slice(&bytes);
             Ok(Status::Ok)
@@ -1157,11 +1013,14 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
         Api::DeSerializeFMUstate,
         "fmi3DeserializeFMUState",
         |inst, _| {
-            // SAFETY: a writable slot (FMI contract); NULL is refused.
-            let slot = unsafe { out(FMUState, "FMUState") }?;
-            // SAFETY: `size` readable bytes (FMI contract); NULL is refused.
-            let bytes = unsafe { slice(serializedState, size, "serializedState") }?;
-            *slot = new_state(c, inst.deserialize_fmu_state(bytes)?);
+            // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
+            let (slot, bytes) = unsafe {
+                (
+                    out(FMUState, "FMUState")?,
+                    slice(serializedState, size, "serializedState")?,
+                )
+            };
+            *slot = HANDLES.new_state(c, inst.deserialize_fmu_state(bytes)?);
             Ok(Status::Ok)
         },
     )
@@ -1190,15 +1049,15 @@ pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
         |inst, _| {
             equal_counts(nKnowns, nSeed)?;
             equal_counts(nUnknowns, nSensitivity)?;
-            // SAFETY: arrays of the given lengths from the importer (FMI contract); NULL is
-            // refused.
-            let unknowns = unsafe { slice(unknowns, nUnknowns, "unknowns") }?;
-            // SAFETY: as above.
-            let knowns = unsafe { slice(knowns, nKnowns, "knowns") }?;
-            // SAFETY: as above.
-            let seed = unsafe { slice(seed, nSeed, "seed") }?;
-            // SAFETY: as above, writable.
-            let out = unsafe { slice_mut(sensitivity, nSensitivity, "sensitivity") }?;
+            // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
+            let (unknowns, knowns, seed, out) = unsafe {
+                (
+                    slice(unknowns, nUnknowns, "unknowns")?,
+                    slice(knowns, nKnowns, "knowns")?,
+                    slice(seed, nSeed, "seed")?,
+                    slice_mut(sensitivity, nSensitivity, "sensitivity")?,
+                )
+            };
             inst.get_directional_derivative(unknowns, knowns, seed, out)
         },
     )
@@ -1224,15 +1083,15 @@ pub unsafe extern "C" fn fmi3GetAdjointDerivative(
         |inst, _| {
             equal_counts(nUnknowns, nSeed)?;
             equal_counts(nKnowns, nSensitivity)?;
-            // SAFETY: arrays of the given lengths from the importer (FMI contract); NULL is
-            // refused.
-            let unknowns = unsafe { slice(unknowns, nUnknowns, "unknowns") }?;
-            // SAFETY: as above.
-            let knowns = unsafe { slice(knowns, nKnowns, "knowns") }?;
-            // SAFETY: as above.
-            let seed = unsafe { slice(seed, nSeed, "seed") }?;
-            // SAFETY: as above, writable.
-            let out = unsafe { slice_mut(sensitivity, nSensitivity, "sensitivity") }?;
+            // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
+            let (unknowns, knowns, seed, out) = unsafe {
+                (
+                    slice(unknowns, nUnknowns, "unknowns")?,
+                    slice(knowns, nKnowns, "knowns")?,
+                    slice(seed, nSeed, "seed")?,
+                    slice_mut(sensitivity, nSensitivity, "sensitivity")?,
+                )
+            };
             if let Some(k) = seed.iter().position(|v| !v.is_finite()) {
                 return Err(FmiError::Invalid(format!(
                     "seed[{k}] = {} is not finite",
@@ -1273,13 +1132,14 @@ pub unsafe extern "C" fn fmi3GetOutputDerivatives(
         "fmi3GetOutputDerivatives",
         |inst, _| {
             equal_counts(nValueReferences, nValues)?;
-            // SAFETY: arrays of the given lengths from the importer (FMI contract); NULL is
-            // refused.
-            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
-            // SAFETY: as above.
-            let orders = unsafe { slice(orders, nValueReferences, "orders") }?;
-            // SAFETY: as above, writable.
-            let values = unsafe { slice_mut(values, nValues, "values") }?;
+            // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
+            let (vrs, orders, values) = unsafe {
+                (
+                    slice(valueReferences, nValueReferences, "valueReferences")?,
+                    slice(orders, nValueReferences, "orders")?,
+                    slice_mut(values, nValues, "values")?,
+                )
+            };
             inst.get_output_derivatives(vrs, orders, values)
         },
     )
@@ -1301,14 +1161,15 @@ pub unsafe extern "C" fn fmi3DoStep(
     lastSuccessfulTime: *mut f64,
 ) -> fmi3Status {
     with3(c, Api::DoStep, "fmi3DoStep", |inst, _| {
-        // SAFETY: writable out-parameters (FMI contract); NULL is refused.
-        let event = unsafe { out(eventHandlingNeeded, "eventHandlingNeeded") }?;
-        // SAFETY: as above.
-        let terminate = unsafe { out(terminateSimulation, "terminateSimulation") }?;
-        // SAFETY: as above.
-        let early = unsafe { out(earlyReturn, "earlyReturn") }?;
-        // SAFETY: as above.
-        let last = unsafe { out(lastSuccessfulTime, "lastSuccessfulTime") }?;
+        // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
+        let (event, terminate, early, last) = unsafe {
+            (
+                out(eventHandlingNeeded, "eventHandlingNeeded")?,
+                out(terminateSimulation, "terminateSimulation")?,
+                out(earlyReturn, "earlyReturn")?,
+                out(lastSuccessfulTime, "lastSuccessfulTime")?,
+            )
+        };
         *event = false;
         *terminate = false;
         *early = false;
@@ -1350,7 +1211,7 @@ pub unsafe extern "C" fn fmi3SetContinuousStates(
         Api::SetContinuousStates,
         "fmi3SetContinuousStates",
         |inst, _| {
-            // SAFETY: nx readable values at x (FMI contract); NULL is refused.
+            // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
             let x = unsafe { slice(x, nx, "continuousStates") }?;
             inst.set_continuous_states(x)
         },
@@ -1368,7 +1229,7 @@ pub unsafe extern "C" fn fmi3GetContinuousStates(
         Api::GetContinuousStates,
         "fmi3GetContinuousStates",
         |inst, _| {
-            // SAFETY: nx writable values at x (FMI contract); NULL is refused.
+            // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
             let x = unsafe { slice_mut(x, nx, "continuousStates") }?;
             inst.get_continuous_states(x)
         },
@@ -1386,7 +1247,7 @@ pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
         Api::GetDerivatives,
         "fmi3GetContinuousStateDerivatives",
         |inst, _| {
-            // SAFETY: nx writable values (FMI contract); NULL is refused.
+            // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
             let dx = unsafe { slice_mut(derivatives, nx, "derivatives") }?;
             inst.get_derivatives(dx)
         },
@@ -1404,7 +1265,7 @@ pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
         Api::GetNominalsOfContinuousStates,
         "fmi3GetNominalsOfContinuousStates",
         |inst, _| {
-            // SAFETY: nx writable values (FMI contract); NULL is refused.
+            // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
             let x = unsafe { slice_mut(nominals, nx, "nominals") }?;
             inst.get_nominals(x)
         },
@@ -1483,10 +1344,13 @@ pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
         Api::CompletedIntegratorStep,
         "fmi3CompletedIntegratorStep",
         |inst, _| {
-            // SAFETY: writable out-parameters (FMI contract); NULL is refused.
-            let enter = unsafe { out(enterEventMode, "enterEventMode") }?;
-            // SAFETY: as above.
-            let terminate = unsafe { out(terminateSimulation, "terminateSimulation") }?;
+            // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
+            let (enter, terminate) = unsafe {
+                (
+                    out(enterEventMode, "enterEventMode")?,
+                    out(terminateSimulation, "terminateSimulation")?,
+                )
+            };
             let (status, e, t) = inst.completed_integrator_step()?;
             *enter = e;
             *terminate = t;
@@ -1543,14 +1407,12 @@ const NO_CLOCKS: &str = "the models have no clocks";
 /// fmi3EnterConfigurationMode: from Instantiated, for models with structural parameters
 /// (the ball screw's `N_balls`).
 pub unsafe extern "C" fn fmi3EnterConfigurationMode(c: fmi3Instance) -> fmi3Status {
-    // SAFETY: NULL or a pointer from fmi3Instantiate* (FMI contract).
-    unsafe { configuration(c, true, "fmi3EnterConfigurationMode") }
+    configuration(c, true, "fmi3EnterConfigurationMode")
 }
 
 /// fmi3ExitConfigurationMode: back to Instantiated.
 pub unsafe extern "C" fn fmi3ExitConfigurationMode(c: fmi3Instance) -> fmi3Status {
-    // SAFETY: NULL or a pointer from fmi3Instantiate* (FMI contract).
-    unsafe { configuration(c, false, "fmi3ExitConfigurationMode") }
+    configuration(c, false, "fmi3ExitConfigurationMode")
 }
 
 /// fmi3EvaluateDiscreteStates: not offered (providesEvaluateDiscreteStates = false).

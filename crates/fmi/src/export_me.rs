@@ -7,7 +7,8 @@
 #![allow(unsafe_code)]
 #![deny(unsafe_op_in_unsafe_fn)]
 
-use super::export::{out, slice, slice_mut, with_instance};
+use super::export::with_instance;
+use super::export_boundary::{out, slice, slice_mut};
 use super::instance::{Api, EventInfo};
 use super::types::*;
 
@@ -49,7 +50,7 @@ pub unsafe extern "C" fn fmi2SetContinuousStates(
     nx: usize,
 ) -> fmi2Status {
     with_instance(c, Api::SetContinuousStates, |inst| {
-        // SAFETY: the importer passes nx readable values at x (FMI contract); NULL is refused.
+        // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
         let x = unsafe { slice(x, nx, "x") }?;
         inst.set_continuous_states(x)
     })
@@ -62,7 +63,7 @@ pub unsafe extern "C" fn fmi2GetContinuousStates(
     nx: usize,
 ) -> fmi2Status {
     with_instance(c, Api::GetContinuousStates, |inst| {
-        // SAFETY: the importer passes nx writable values at x (FMI contract); NULL is refused.
+        // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
         let x = unsafe { slice_mut(x, nx, "x") }?;
         inst.get_continuous_states(x)
     })
@@ -75,7 +76,7 @@ pub unsafe extern "C" fn fmi2GetDerivatives(
     nx: usize,
 ) -> fmi2Status {
     with_instance(c, Api::GetDerivatives, |inst| {
-        // SAFETY: the importer passes nx writable values (FMI contract); NULL is refused.
+        // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
         let dx = unsafe { slice_mut(derivatives, nx, "derivatives") }?;
         inst.get_derivatives(dx)
     })
@@ -88,7 +89,7 @@ pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
     nx: usize,
 ) -> fmi2Status {
     with_instance(c, Api::GetNominalsOfContinuousStates, |inst| {
-        // SAFETY: the importer passes nx writable values (FMI contract); NULL is refused.
+        // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
         let x = unsafe { slice_mut(x_nominal, nx, "x_nominal") }?;
         inst.get_nominals(x)
     })
@@ -118,7 +119,7 @@ pub unsafe extern "C" fn fmi2NewDiscreteStates(
     eventInfo: *mut fmi2EventInfo,
 ) -> fmi2Status {
     with_instance(c, Api::NewDiscreteStates, |inst| {
-        // SAFETY: a non-NULL eventInfo points to an fmi2EventInfo (FMI contract).
+        // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
         let slot = unsafe { out(eventInfo, "fmi2eventInfo") }?;
         let mut info = EventInfo::default();
         let status = inst.new_discrete_states(&mut info)?;
@@ -149,10 +150,13 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
     terminateSimulation: *mut fmi2Boolean,
 ) -> fmi2Status {
     with_instance(c, Api::CompletedIntegratorStep, |inst| {
-        // SAFETY: non-NULL out-parameters point to fmi2Booleans (FMI contract).
-        let enter = unsafe { out(enterEventMode, "enterEventMode") }?;
-        // SAFETY: as above.
-        let terminate = unsafe { out(terminateSimulation, "terminateSimulation") }?;
+        // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
+        let (enter, terminate) = unsafe {
+            (
+                out(enterEventMode, "enterEventMode")?,
+                out(terminateSimulation, "terminateSimulation")?,
+            )
+        };
         let (status, e, t) = inst.completed_integrator_step()?;
         *enter = boolean(e);
         *terminate = boolean(t);
@@ -173,15 +177,15 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
     with_instance(c, Api::GetDirectionalDerivative, |inst| {
-        // SAFETY: the importer passes arrays of the given lengths (FMI contract); NULL is
-        // refused for a non-empty array.
-        let unknowns = unsafe { slice(vUnknown_ref, nUnknown, "vUnknown_ref") }?;
-        // SAFETY: as above.
-        let knowns = unsafe { slice(vKnown_ref, nKnown, "vKnown_ref") }?;
-        // SAFETY: as above.
-        let seed = unsafe { slice(dvKnown, nKnown, "dvKnown") }?;
-        // SAFETY: as above; writable.
-        let result = unsafe { slice_mut(dvUnknown, nUnknown, "dvUnknown") }?;
+        // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
+        let (unknowns, knowns, seed, result) = unsafe {
+            (
+                slice(vUnknown_ref, nUnknown, "vUnknown_ref")?,
+                slice(vKnown_ref, nKnown, "vKnown_ref")?,
+                slice(dvKnown, nKnown, "dvKnown")?,
+                slice_mut(dvUnknown, nUnknown, "dvUnknown")?,
+            )
+        };
         inst.get_directional_derivative(unknowns, knowns, seed, result)
     })
 }

@@ -21,6 +21,7 @@
 
 pub mod export;
 pub mod export3;
+pub mod export_boundary;
 mod export_fmu;
 pub mod export_me;
 pub mod instance;
