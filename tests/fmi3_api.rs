@@ -537,6 +537,20 @@ fn per_ball_arrays_follow_n_balls_set_in_configuration_mode() {
         assert_eq!(fmi3SetUInt64(fmu.c, &n_balls, 1, &n_u64, 1), ERROR);
         assert!(fmu.last_message().contains("Configuration Mode"));
         assert_eq!(fmi3EnterConfigurationMode(fmu.c), OK);
+        // A phase of the instance: entered once, left by fmi3Reset (back to Instantiated).
+        assert_eq!(fmi3EnterConfigurationMode(fmu.c), ERROR);
+        assert_eq!(
+            fmu.last_message(),
+            "Illegal call sequence: fmi3EnterConfigurationMode called in state ConfigurationMode"
+        );
+        assert_eq!(fmi3GetFMUState(fmu.c, &mut ptr::null_mut()), ERROR);
+        assert_eq!(fmi3Reset(fmu.c), OK);
+        assert_eq!(fmi3ExitConfigurationMode(fmu.c), ERROR);
+        assert_eq!(
+            fmu.last_message(),
+            "Illegal call sequence: fmi3ExitConfigurationMode called in state Instantiated"
+        );
+        assert_eq!(fmi3EnterConfigurationMode(fmu.c), OK);
         // Only structural parameters in Configuration Mode; no initialization from there.
         assert_eq!(
             fmi3SetUInt64(fmu.c, &Fmu::vr("solver"), 1, &n_u64, 1),

@@ -26,9 +26,8 @@ use super::export_boundary::{
     c_string, call, category_names, check_interface, find_model, guarded, install_panic_hook,
     instance_name, out, slice, slice_mut, Handle, Handles,
 };
+use super::instance::fmi3::{self, equal_counts, not_structural};
 use super::instance::{Api, Component, EventInfo, FmiError, Logger, Phase, Status};
-use super::variables::Kind;
-use super::xml3::{type_name, TIME_VR};
 use crate::Entry3;
 use std::ffi::{c_char, c_void, CString};
 use std::ptr;
@@ -76,23 +75,12 @@ struct Extra3 {
     /// A copy of the logger, for the messages logged under FMI 3.0 names.
     logger: CallbackLogger3,
     entry: &'static Entry3,
-    /// Between fmi3EnterConfigurationMode and fmi3ExitConfigurationMode.
-    configuration: bool,
 }
 
 /// The instance behind `c`, if it is a live FMI 3.0 instance.
 fn handle<'a>(c: fmi3Instance) -> Option<&'a mut Handle<Extra3>> {
     HANDLES.instance(c)
 }
-
-/// What may be called in Configuration Mode.
-const IN_CONFIGURATION: &[&str] = &[
-    "fmi3SetUInt64",
-    "fmi3GetUInt64",
-    "fmi3ExitConfigurationMode",
-    "fmi3SetDebugLogging",
-    "fmi3Reset",
-];
 
 /// The importer's log callback with its environment.
 #[derive(Clone)]
@@ -132,50 +120,6 @@ fn to_c(status: Status) -> fmi3Status {
     }
 }
 
-/// The FMI 3.0 type of a variable: a structural parameter is `UInt64` (FMI 3.0 §2.4.7.2:
-/// a structural parameter a `<Dimension>` references is a UInt64).
-fn type3(entry: &Entry3, vr: u32, kind: Kind) -> &'static str {
-    if entry.structural_vrs.contains(&vr) {
-        "UInt64"
-    } else {
-        type_name(kind)
-    }
-}
-
-/// The FMI 3.0 name of the FMI 2.0 [`Api`] a call maps to, for messages.
-fn message(name: &str, entry: &Entry3, error: &FmiError) -> String {
-    match error {
-        FmiError::WrongType {
-            name: variable,
-            vr,
-            actual,
-            ..
-        } => {
-            // The type of the function called, from its name (fmi3GetUInt64 → UInt64).
-            let wanted = name
-                .strip_prefix("fmi3Get")
-                .or_else(|| name.strip_prefix("fmi3Set"))
-                .unwrap_or(name);
-            format!(
-                "{name}: variable `{variable}` (value reference {vr}) is of type {}, not {wanted}",
-                type3(entry, *vr, *actual)
-            )
-        }
-        FmiError::IllegalCall { phase, .. } => {
-            format!("Illegal call sequence: {name} called in state {phase}")
-        }
-        FmiError::WrongInterface { model_exchange, .. } => format!(
-            "{name} is not available: this instance was instantiated for {}",
-            if *model_exchange {
-                "Model Exchange"
-            } else {
-                "co-simulation"
-            }
-        ),
-        _ => format!("{name}: {error}"),
-    }
-}
-
 /// The panic boundary and error mapping of every instance function: NULL or foreign
 /// instance → fmi3Error; `Err` → one logged message under `name`; panic → fmi3Fatal and the
 /// instance unusable.
@@ -190,7 +134,8 @@ fn with3(
     };
     let entry = h.extra.entry;
     let logger = h.extra.logger.clone();
-    if h.extra.configuration && !IN_CONFIGURATION.contains(&name) {
+    let configuration = h.instance.phase() == Phase::ConfigurationMode;
+    if !fmi3::allowed_in(h.instance.phase(), name) {
         logger.log(
             Status::Error,
             "logStatusError",
@@ -198,7 +143,6 @@ fn with3(
         );
         return fmi3Status::fmi3Error;
     }
-    let configuration = h.extra.configuration;
     to_c(call(&mut *h.instance, api, |instance| {
         // A getter or setter is refused in a phase that forbids it whatever its sizes (in
         // Configuration Mode the list above has decided).
@@ -216,7 +160,11 @@ fn with3(
                 } else {
                     "logStatusError"
                 };
-                logger.log(status, category, &message(name, entry, &error));
+                logger.log(
+                    status,
+                    category,
+                    &fmi3::message(name, entry.structural_vrs, &error),
+                );
                 status
             }
         }
@@ -242,16 +190,6 @@ fn unsupported(c: fmi3Instance, name: &'static str, why: &str) -> fmi3Status {
     with3(c, Api::SetDebugLogging, name, |_, _| {
         Err(FmiError::Invalid(why.to_string()))
     })
-}
-
-fn equal_counts(nvr: usize, n_values: usize) -> Result<(), FmiError> {
-    if nvr == n_values {
-        Ok(())
-    } else {
-        Err(FmiError::Invalid(format!(
-            "nValues = {n_values}, but the {nvr} variables are scalars (nValues must equal nvr)"
-        )))
-    }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -335,14 +273,7 @@ unsafe fn instantiate(
                 return refuse(e.to_string());
             }
         }
-        HANDLES.adopt(
-            instance,
-            Extra3 {
-                logger,
-                entry,
-                configuration: false,
-            },
-        )
+        HANDLES.adopt(instance, Extra3 { logger, entry })
     })
     .unwrap_or(ptr::null_mut())
 }
@@ -499,48 +430,16 @@ pub unsafe extern "C" fn fmi3Terminate(c: fmi3Instance) -> fmi3Status {
     })
 }
 
-/// fmi3Reset: back to Instantiated with the start values (and out of Configuration Mode).
+/// fmi3Reset: back to Instantiated with the start values (also from Configuration Mode).
 pub unsafe extern "C" fn fmi3Reset(c: fmi3Instance) -> fmi3Status {
-    let status = with3(c, Api::Reset, "fmi3Reset", |inst, _| inst.reset());
-    if let (fmi3Status::fmi3OK, Some(h)) = (status, handle(c)) {
-        h.extra.configuration = false;
-    }
-    status
+    with3(c, Api::Reset, "fmi3Reset", |inst, _| inst.reset())
 }
 
-/// Switches Configuration Mode on or off: allowed from Instantiated (on) and from
-/// Configuration Mode (off), for a model with structural parameters.
-fn configuration(c: fmi3Instance, on: bool, name: &'static str) -> fmi3Status {
-    let Some(h) = handle(c) else {
-        return fmi3Status::fmi3Error;
-    };
-    if h.extra.entry.structural_vrs.is_empty() {
-        h.extra.logger.log(
-            Status::Error,
-            "logStatusError",
-            &format!(
-                "{name}: {} has no structural parameters to set in Configuration Mode",
-                h.extra.entry.entry.identifier
-            ),
-        );
-        return fmi3Status::fmi3Error;
-    }
-    let phase = h.instance.phase();
-    if on == h.extra.configuration || phase != Phase::Instantiated {
-        let state = if h.extra.configuration {
-            "ConfigurationMode".to_string()
-        } else {
-            phase.to_string()
-        };
-        h.extra.logger.log(
-            Status::Error,
-            "logStatusError",
-            &format!("Illegal call sequence: {name} called in state {state}"),
-        );
-        return fmi3Status::fmi3Error;
-    }
-    h.extra.configuration = on;
-    fmi3Status::fmi3OK
+/// Enters (`on`) or leaves Configuration Mode, for a model with structural parameters.
+fn configuration(c: fmi3Instance, on: bool, api: Api) -> fmi3Status {
+    with3(c, api, api.name(), |inst, entry| {
+        fmi3::configuration(inst, entry.entry.identifier, entry.structural_vrs, on)
+    })
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -562,36 +461,7 @@ pub unsafe extern "C" fn fmi3GetFloat64(
                 slice_mut(values, nValues, "values")?,
             )
         };
-        if !vrs
-            .iter()
-            .any(|&vr| vr == TIME_VR || entry.array(vr).is_some())
-        {
-            equal_counts(nValueReferences, nValues)?;
-            return inst.get_real(vrs, values);
-        }
-        // Arrays or the independent variable among the references: element by element, in
-        // row-major order; the output is written only once every value is known.
-        let mut all = Vec::with_capacity(nValues.min(1 << 16));
-        for &vr in vrs {
-            match entry.array(vr) {
-                Some(array) => all.extend(inst.array_values(array.name)?),
-                None if vr == TIME_VR => all.push(inst.independent_time(Api::GetReal)?),
-                None => {
-                    let mut one = [0.0];
-                    inst.get_real(&[vr], &mut one)?;
-                    all.push(one[0]);
-                }
-            }
-        }
-        if all.len() != nValues {
-            return Err(FmiError::Invalid(format!(
-                "nValues = {nValues}, but the variables have {} values (arrays follow the \
-                 structural parameters)",
-                all.len()
-            )));
-        }
-        values.copy_from_slice(&all);
-        Ok(Status::Ok)
+        fmi3::get_float64(inst, entry.extras.arrays, vrs, values)
     })
 }
 
@@ -607,7 +477,7 @@ pub unsafe extern "C" fn fmi3GetInt32(
         equal_counts(nValueReferences, nValues)?;
         // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
         let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
-        not_structural(entry, vrs, "fmi3GetUInt64")?;
+        not_structural(entry.structural_vrs, vrs, "fmi3GetUInt64")?;
         // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
         let values = unsafe { slice_mut(values, nValues, "values") }?;
         inst.get_integer(vrs, values)
@@ -652,13 +522,7 @@ pub unsafe extern "C" fn fmi3SetFloat64(
         equal_counts(nValueReferences, nValues)?;
         // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
         let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
-        if vrs.contains(&TIME_VR) {
-            // FMI 3.0 §2.4.7.4: the independent variable is never set by fmi3Set*.
-            return Err(FmiError::Invalid(format!(
-                "`time` (value reference {TIME_VR}) is the independent variable: it is set by \
-                 fmi3EnterInitializationMode, fmi3DoStep and fmi3SetTime, not by fmi3SetFloat64"
-            )));
-        }
+        fmi3::not_time(vrs)?;
         // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
         let values = unsafe { slice(values, nValues, "values") }?;
         inst.set_real(vrs, values)
@@ -677,62 +541,11 @@ pub unsafe extern "C" fn fmi3SetInt32(
         equal_counts(nValueReferences, nValues)?;
         // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
         let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
-        not_structural(entry, vrs, "fmi3SetUInt64")?;
+        not_structural(entry.structural_vrs, vrs, "fmi3SetUInt64")?;
         // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
         let values = unsafe { slice(values, nValues, "values") }?;
         inst.set_integer(vrs, values)
     })
-}
-
-/// Refuses a structural parameter (a UInt64) in an Int32 call.
-fn not_structural(entry: &Entry3, vrs: &[u32], instead: &str) -> Result<(), FmiError> {
-    match vrs.iter().find(|vr| entry.structural_vrs.contains(vr)) {
-        None => Ok(()),
-        Some(vr) => Err(FmiError::Invalid(format!(
-            "value reference {vr} is a structural parameter of type UInt64, not Int32: use \
-             {instead}"
-        ))),
-    }
-}
-
-/// Refuses any variable but a structural parameter in a UInt64 call (only structural
-/// parameters are UInt64), and outside Configuration Mode a set of one.
-fn only_structural(
-    inst: &mut dyn Component,
-    entry: &Entry3,
-    vrs: &[u32],
-    set: bool,
-    in_configuration: bool,
-) -> Result<(), FmiError> {
-    for &vr in vrs {
-        if !entry.structural_vrs.contains(&vr) {
-            // Let the table name the variable's own type (or report an unknown reference),
-            // in any phase: Configuration Mode is Instantiated to the FMI 2.0 machine.
-            let of_type = |kind: Kind| {
-                FmiError::Invalid(format!(
-                    "value reference {vr} is of type {}, not UInt64",
-                    type_name(kind)
-                ))
-            };
-            return Err(match inst.integer_parameter(vr) {
-                Err(FmiError::WrongType {
-                    name, vr, actual, ..
-                }) => FmiError::Invalid(format!(
-                    "variable `{name}` (value reference {vr}) is of type {}, not UInt64",
-                    type_name(actual)
-                )),
-                Err(FmiError::Invalid(_)) | Ok(_) => of_type(Kind::Integer),
-                Err(e) => e,
-            });
-        }
-        if set && !in_configuration {
-            return Err(FmiError::Invalid(format!(
-                "value reference {vr} is a structural parameter: set it in Configuration Mode \
-                 (fmi3EnterConfigurationMode)"
-            )));
-        }
-    }
-    Ok(())
 }
 
 /// fmi3GetUInt64: the structural parameters (the ball screw's `N_balls`), in Configuration
@@ -744,7 +557,6 @@ pub unsafe extern "C" fn fmi3GetUInt64(
     values: *mut u64,
     nValues: usize,
 ) -> fmi3Status {
-    let in_configuration = handle(c).is_some_and(|h| h.extra.configuration);
     with3(c, Api::GetInteger, "fmi3GetUInt64", |inst, entry| {
         equal_counts(nValueReferences, nValues)?;
         // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
@@ -754,20 +566,8 @@ pub unsafe extern "C" fn fmi3GetUInt64(
                 slice_mut(values, nValues, "values")?,
             )
         };
-        only_structural(inst, entry, vrs, false, in_configuration)?;
-        let mut ints = vec![0i32; vrs.len()];
-        if in_configuration {
-            for (n, &vr) in ints.iter_mut().zip(vrs) {
-                *n = inst.integer_parameter(vr)?;
-            }
-        } else {
-            inst.get_integer(vrs, &mut ints)?;
-        }
-        for (v, n) in values.iter_mut().zip(ints) {
-            // Structural parameters are declared with min >= 0.
-            *v = u64::try_from(n).unwrap_or(0);
-        }
-        Ok(Status::Ok)
+        let in_configuration = inst.phase() == Phase::ConfigurationMode;
+        fmi3::get_uint64(inst, entry.structural_vrs, in_configuration, vrs, values)
     })
 }
 
@@ -779,7 +579,6 @@ pub unsafe extern "C" fn fmi3SetUInt64(
     values: *const u64,
     nValues: usize,
 ) -> fmi3Status {
-    let in_configuration = handle(c).is_some_and(|h| h.extra.configuration);
     with3(c, Api::SetInteger, "fmi3SetUInt64", |inst, entry| {
         equal_counts(nValueReferences, nValues)?;
         // SAFETY: the importer's arguments, by the FMI contract (see `export_boundary`).
@@ -789,17 +588,8 @@ pub unsafe extern "C" fn fmi3SetUInt64(
                 slice(values, nValues, "values")?,
             )
         };
-        only_structural(inst, entry, vrs, true, in_configuration)?;
-        let mut ints = Vec::with_capacity(values.len());
-        for (&vr, &v) in vrs.iter().zip(values) {
-            // Beyond i32 is beyond every declared max; refused, not clipped.
-            ints.push(i32::try_from(v).map_err(|_| {
-                FmiError::Invalid(format!(
-                    "value reference {vr} = {v} is beyond its declared max; nothing was changed"
-                ))
-            })?);
-        }
-        inst.set_integer(vrs, &ints)
+        let in_configuration = inst.phase() == Phase::ConfigurationMode;
+        fmi3::set_uint64(inst, entry.structural_vrs, in_configuration, vrs, values)
     })
 }
 
@@ -1092,27 +882,9 @@ pub unsafe extern "C" fn fmi3GetAdjointDerivative(
                     slice_mut(sensitivity, nSensitivity, "sensitivity")?,
                 )
             };
-            if let Some(k) = seed.iter().position(|v| !v.is_finite()) {
-                return Err(FmiError::Invalid(format!(
-                    "seed[{k}] = {} is not finite",
-                    seed[k]
-                )));
-            }
-            let mut column = vec![0.0; unknowns.len()];
-            let mut result = vec![0.0; knowns.len()];
-            for (j, &known) in knowns.iter().enumerate() {
-                inst.get_directional_derivative(unknowns, &[known], &[1.0], &mut column)?;
-                result[j] = column.iter().zip(seed).map(|(a, s)| a * s).sum();
-            }
-            if let Some(k) = result.iter().position(|v| !v.is_finite()) {
-                return Err(FmiError::Invalid(format!(
-                    "sensitivity[{k}] = {} is not finite: the seed is too large for the \
-                     partial derivatives here",
-                    result[k]
-                )));
-            }
-            out.copy_from_slice(&result);
-            Ok(Status::Ok)
+            fmi3::adjoint(unknowns, knowns, seed, out, |u, k, s, r| {
+                inst.get_directional_derivative(u, k, s, r)
+            })
         },
     )
 }
@@ -1407,12 +1179,12 @@ const NO_CLOCKS: &str = "the models have no clocks";
 /// fmi3EnterConfigurationMode: from Instantiated, for models with structural parameters
 /// (the ball screw's `N_balls`).
 pub unsafe extern "C" fn fmi3EnterConfigurationMode(c: fmi3Instance) -> fmi3Status {
-    configuration(c, true, "fmi3EnterConfigurationMode")
+    configuration(c, true, Api::EnterConfigurationMode)
 }
 
 /// fmi3ExitConfigurationMode: back to Instantiated.
 pub unsafe extern "C" fn fmi3ExitConfigurationMode(c: fmi3Instance) -> fmi3Status {
-    configuration(c, false, "fmi3ExitConfigurationMode")
+    configuration(c, false, Api::ExitConfigurationMode)
 }
 
 /// fmi3EvaluateDiscreteStates: not offered (providesEvaluateDiscreteStates = false).

@@ -48,6 +48,10 @@ pub trait Component: super::me::ModelExchange {
     fn exit_initialization_mode(&mut self) -> Result<Status, FmiError>;
     /// fmi2Terminate.
     fn terminate(&mut self) -> Result<Status, FmiError>;
+    /// fmi3EnterConfigurationMode: from `Instantiated` into [`Phase::ConfigurationMode`].
+    fn enter_configuration_mode(&mut self) -> Result<Status, FmiError>;
+    /// fmi3ExitConfigurationMode: back to `Instantiated`, with the structural parameters set.
+    fn exit_configuration_mode(&mut self) -> Result<Status, FmiError>;
     /// fmi2Reset: back to `Instantiated` with the start values; every value set is discarded.
     fn reset(&mut self) -> Result<Status, FmiError>;
     /// fmi2GetReal.
@@ -250,6 +254,18 @@ impl<M: FmuModel> Component for Instance<M> {
         self.require(Api::Terminate)?;
         self.core.phase = Phase::Terminated;
         self.log_event("terminated");
+        Ok(Status::Ok)
+    }
+
+    fn enter_configuration_mode(&mut self) -> Result<Status, FmiError> {
+        self.require(Api::EnterConfigurationMode)?;
+        self.core.phase = Phase::ConfigurationMode;
+        Ok(Status::Ok)
+    }
+
+    fn exit_configuration_mode(&mut self) -> Result<Status, FmiError> {
+        self.require(Api::ExitConfigurationMode)?;
+        self.core.phase = Phase::Instantiated;
         Ok(Status::Ok)
     }
 

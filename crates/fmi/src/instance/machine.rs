@@ -37,6 +37,9 @@ pub enum Phase {
     ContinuousTimeMode,
     /// After a panic: only fmi2FreeInstance is useful.
     Fatal,
+    /// FMI 3.0: between fmi3EnterConfigurationMode and fmi3ExitConfigurationMode, where the
+    /// structural parameters are set (never saved in an FMU state).
+    ConfigurationMode,
 }
 
 impl fmt::Display for Phase {
@@ -112,11 +115,13 @@ pub enum Api {
     NewDiscreteStates,
     EnterContinuousTimeMode,
     CompletedIntegratorStep,
+    EnterConfigurationMode,
+    ExitConfigurationMode,
 }
 
 use Phase::{
-    ContinuousTimeMode, EventMode, InitializationMode, Instantiated, StepComplete, StepFailed,
-    Terminated,
+    ConfigurationMode, ContinuousTimeMode, EventMode, InitializationMode, Instantiated,
+    StepComplete, StepFailed, Terminated,
 };
 const ALIVE: &[Phase] = &[
     Instantiated,
@@ -127,6 +132,17 @@ const ALIVE: &[Phase] = &[
     EventMode,
     ContinuousTimeMode,
 ];
+/// Every phase but `Fatal`: what fmi3Reset may leave.
+const ALIVE_OR_CONFIGURING: &[Phase] = &[
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    StepFailed,
+    Terminated,
+    EventMode,
+    ContinuousTimeMode,
+    ConfigurationMode,
+];
 const READABLE: &[Phase] = &[
     InitializationMode,
     StepComplete,
@@ -135,8 +151,11 @@ const READABLE: &[Phase] = &[
     EventMode,
     ContinuousTimeMode,
 ];
+/// ConfigurationMode: FMI 3.0 sets only its structural parameters there (the other setters
+/// are refused by name, [`super::fmi3::allowed_in`]).
 const SETTABLE: &[Phase] = &[
     Instantiated,
+    ConfigurationMode,
     InitializationMode,
     StepComplete,
     EventMode,
@@ -189,6 +208,8 @@ impl Api {
             NewDiscreteStates => "fmi2NewDiscreteStates",
             EnterContinuousTimeMode => "fmi2EnterContinuousTimeMode",
             CompletedIntegratorStep => "fmi2CompletedIntegratorStep",
+            EnterConfigurationMode => "fmi3EnterConfigurationMode",
+            ExitConfigurationMode => "fmi3ExitConfigurationMode",
         }
     }
 
@@ -197,8 +218,8 @@ impl Api {
     pub fn allowed(self) -> &'static [Phase] {
         use Api::*;
         match self {
+            Reset => ALIVE_OR_CONFIGURING,
             SetDebugLogging
-            | Reset
             | GetFMUstate
             | SetFMUstate
             | FreeFMUstate
@@ -234,6 +255,9 @@ impl Api {
             GetNominalsOfContinuousStates => {
                 &[Instantiated, EventMode, ContinuousTimeMode, Terminated]
             }
+            // FMI 3.0 (§3.2: the structural parameters are set between these two).
+            EnterConfigurationMode => &[Instantiated],
+            ExitConfigurationMode => &[ConfigurationMode],
         }
     }
 

@@ -15,6 +15,7 @@
 
 mod component;
 mod error;
+pub mod fmi3;
 mod log;
 mod machine;
 mod me;
