@@ -149,6 +149,19 @@ fn committed_model_descriptions_are_the_generated_ones() {
             "{path} differs from the generated one: run `cargo xtask fmu --update-descriptions` and commit it"
         );
     }
+    for e in ballscrew::fmus::fmi3::MODELS3 {
+        let path = format!(
+            "{}/modelDescription/fmi3/{}.xml",
+            env!("CARGO_MANIFEST_DIR"),
+            e.entry.identifier
+        );
+        let committed =
+            std::fs::read_to_string(&path).unwrap_or_else(|_| panic!("{path} is committed"));
+        assert!(
+            committed == ballscrew::fmi::xml::without_commit(&(e.model_description)(&ballscrew::fmus::TOOL)),
+            "{path} differs from the generated one: run `cargo xtask fmu --update-descriptions` and commit it"
+        );
+    }
 }
 
 #[test]

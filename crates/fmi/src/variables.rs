@@ -285,6 +285,7 @@ pub fn find_by_name<P, O>(
 
 /// A unit: name, SI base-unit exponents (kg, m, s, A, K, mol, cd, rad) and display units with
 /// their factors (display = factor · value).
+#[derive(Clone, Copy, Debug)]
 pub struct Unit {
     /// Unit name, as used by the variables.
     pub name: &'static str,
@@ -298,6 +299,26 @@ pub struct Unit {
 /// Base-unit exponents of kg, m, s, A, rad (K, mol, cd are never needed here).
 pub const fn base(kg: i32, m: i32, s: i32, a: i32, rad: i32) -> Option<[i32; 8]> {
     Some([kg, m, s, a, 0, 0, 0, rad])
+}
+
+/// The unit table of a model that uses every unit of `first` and adds `more`, in that order
+/// (`N` = both lengths; checked when the constant is evaluated).
+pub const fn join_units<const N: usize>(first: &[Unit], more: &[Unit]) -> [Unit; N] {
+    assert!(
+        first.len() + more.len() == N,
+        "N must be the sum of the lengths"
+    );
+    let mut table = [si::M; N];
+    let mut i = 0;
+    while i < N {
+        table[i] = if i < first.len() {
+            first[i]
+        } else {
+            more[i - first.len()]
+        };
+        i += 1;
+    }
+    table
 }
 
 /// Units that several models define the same way, to list in their unit tables.

@@ -4,7 +4,9 @@
 
 use crate::fmi::model::{FmuModel, ModelInfo};
 use crate::fmi::state::{Reader, StateError, Writer};
-use crate::fmi::variables::{self as v, base, si, variable, Access, Kind, Unit, Value, Variable};
+use crate::fmi::variables::{
+    self as v, base, join_units, variable, Access, Kind, Unit, Value, Variable,
+};
 use crate::model::domain::{self, Violation};
 use crate::model::drive::{
     idx, DriveModel, DriveParams, DriveState, DRIVE_INPUT_NAMES, DRIVE_STATE_NAMES, N_DRIVE_COORDS,
@@ -246,80 +248,29 @@ const OTHERS: [Var; 71] = [
 ];
 
 /// Every unit the variables use: the ball screw's and the drive's stiffnesses and gear ratio.
-pub const UNITS: &[Unit] = &[
-    si::M,
-    Unit {
-        name: "rad",
-        base: base(0, 0, 0, 0, 1),
-        display: &[("deg", 57.29577951308232)],
-    },
-    si::N,
-    Unit {
-        name: "N.m",
-        base: base(1, 2, -2, 0, 0),
-        display: &[],
-    },
-    si::KG,
-    Unit {
-        name: "kg.m2",
-        base: base(1, 2, 0, 0, 0),
-        display: &[],
-    },
-    si::S,
-    Unit {
-        name: "Pa",
-        base: base(1, -1, -2, 0, 0),
-        display: &[("MPa", 1e-6), ("GPa", 1e-9)],
-    },
-    Unit {
-        name: "Hz",
-        base: base(0, 0, -1, 0, 0),
-        display: &[("kHz", 1e-3)],
-    },
-    // The Hertz constant has m^-0.5: not expressible with integer exponents.
-    Unit {
-        name: "N/m1.5",
-        base: None,
-        display: &[],
-    },
-    si::N_S_PER_M,
-    Unit {
-        name: "N.m.s/rad",
-        base: base(1, 2, -1, 0, -1),
-        display: &[],
-    },
-    si::M_PER_S,
-    Unit {
-        name: "rad/s",
-        base: base(0, 0, -1, 0, 1),
-        display: &[("rpm", 9.549296585513721)],
-    },
-    Unit {
-        name: "m/s2",
-        base: base(0, 1, -2, 0, 0),
-        display: &[],
-    },
-    Unit {
-        name: "rad/s2",
-        base: base(0, 0, -2, 0, 1),
-        display: &[],
-    },
-    Unit {
-        name: "N/m",
-        base: base(1, 0, -2, 0, 0),
-        display: &[],
-    },
-    Unit {
-        name: "N.m/rad",
-        base: base(1, 2, -2, 0, -1),
-        display: &[],
-    },
-    Unit {
-        name: "m/rad",
-        base: base(0, 1, 0, 0, -1),
-        display: &[],
-    },
-];
+pub const UNITS: &[Unit] = &DRIVE_UNITS;
+
+/// The ball screw's units, then the stiffnesses and the lead the drive adds.
+const DRIVE_UNITS: [Unit; super::ballscrew::UNITS.len() + 3] = join_units(
+    super::ballscrew::UNITS,
+    &[
+        Unit {
+            name: "N/m",
+            base: base(1, 0, -2, 0, 0),
+            display: &[],
+        },
+        Unit {
+            name: "N.m/rad",
+            base: base(1, 2, -2, 0, -1),
+            display: &[],
+        },
+        Unit {
+            name: "m/rad",
+            base: base(0, 1, 0, 0, -1),
+            display: &[],
+        },
+    ],
+);
 
 /// The feed drive's documentation sections.
 const DOCUMENTATION: &str = include_str!("doc/drive.html");
