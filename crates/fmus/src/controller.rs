@@ -5,75 +5,25 @@
 use crate::companions::controller::{
     Controller, ControllerInput, ControllerOut, ControllerParams, ControllerSnapshot, SineFitSums,
 };
-use crate::companions::VarAccessError;
+use crate::face::{companion_face, input_of, set_input_or_tunable};
 use crate::fmi::model::{FmuModel, ModelInfo};
 use crate::fmi::state::{Reader, StateError, Writer};
-use crate::fmi::variables::{self as v, base, si, variable, Access, Kind, Unit, Value, Variable};
+use crate::fmi::variables::{base, si, variable, Access, Kind, Unit, Value};
 use crate::model::ParamError;
-use crate::solver::SolverError;
-use std::sync::LazyLock;
 
-/// The controller as the registry names it: the physics' [`Controller`] with its FMI face (a
-/// wrapper, because the FMI trait and the model live in different crates).
-#[derive(Clone, Debug)]
-pub struct ControllerFmu(pub Controller);
+companion_face!(
+    /// The controller as the registry names it: the physics' [`Controller`] with its FMI face (a
+    /// wrapper, because the FMI trait and the model live in different crates).
+    ControllerFmu(Controller),
+    ControllerVar = Variable<ControllerParams, ControllerOut>
+);
 
-impl std::ops::Deref for ControllerFmu {
-    type Target = Controller;
-    fn deref(&self) -> &Controller {
-        &self.0
-    }
-}
+set_input_or_tunable!(Controller);
 
-impl std::ops::DerefMut for ControllerFmu {
-    fn deref_mut(&mut self) -> &mut Controller {
-        &mut self.0
-    }
-}
-
-/// Every FMI variable of the controller, in value-reference order: the rows below and one
-/// row per parameter declaration.
-pub static VARIABLES: LazyLock<Vec<ControllerVar>> =
-    LazyLock::new(|| v::table_with_params(ControllerParams::DECLS, OTHERS));
-
-/// Any variable of `c` by value reference: parameters, inputs, outputs.
-pub fn value(c: &Controller, vr: u32) -> Option<f64> {
-    let var = v::find(&VARIABLES, vr)?;
-    if let Some(x) = var.param_value(c.params()) {
-        return Some(x.as_f64());
-    }
-    Some(match var.access {
-        Access::Input(j) => c.input_now(INPUTS[j]),
-        Access::Output(_, o) => c.output_value(o),
-        _ => return None,
-    })
-}
-
-/// Sets an input or a tunable parameter of `c` by value reference. NaN and infinite values
-/// are refused, leaving everything unchanged.
-pub fn set(c: &mut Controller, vr: u32, value: f64) -> Result<(), VarAccessError> {
-    let var = v::find(&VARIABLES, vr).ok_or(VarAccessError::Unknown(vr.to_string()))?;
-    crate::companions::check(var.name, value, true, "finite")?;
-    match var.access {
-        Access::Input(j) => c.set_input(INPUTS[j], value),
-        _ => c.set_tunable(var.name, value)?,
-    }
-    Ok(())
-}
-
-/// The input for `fmi2SetRealInputDerivatives` by value reference.
-pub fn input_of(vr: u32) -> Option<ControllerInput> {
-    match v::find(&VARIABLES, vr)?.access {
-        Access::Input(j) => Some(INPUTS[j]),
-        _ => None,
-    }
-}
+input_of!(ControllerInput);
 
 /// The inputs in table order (`Access::Input(j)` is `INPUTS[j]`).
 const INPUTS: [ControllerInput; 2] = [ControllerInput::Setpoint, ControllerInput::Measurement];
-
-/// A row of the controller's table.
-pub type ControllerVar = Variable<ControllerParams, ControllerOut>;
 
 use crate::fmi::variables::Causality::{Input as In, Output as Out};
 use crate::fmi::variables::Variability::{Continuous as Cont, Discrete as Disc};
@@ -171,46 +121,14 @@ impl FmuModel for ControllerFmu {
 
     /// Inputs are refused beyond |value| = [`INPUT_LIMIT`].
     fn check_input(i: usize, value: f64) -> Result<(), String> {
-        if value.is_finite() && value.abs() <= INPUT_LIMIT {
-            Ok(())
-        } else {
-            let name = ["setpoint", "measurement"][i];
-            Err(format!(
-                "input `{name}` = {value:e} is outside its range [-{INPUT_LIMIT:e}, {INPUT_LIMIT:e}]"
-            ))
-        }
+        crate::face::check_input_range(&["setpoint", "measurement"], i, value, INPUT_LIMIT)
     }
 
     fn set_input_rate(&mut self, i: usize, rate: f64) {
         Controller::set_input_rate(self, INPUTS[i], rate)
     }
 
-    /// Refuses a step of more than [`SAMPLES_PER_CALL`] samples before any work, and a step
-    /// whose samples would make the state non-finite (the state is kept).
-    fn do_step(&mut self, t_end: f64) -> Result<(), SolverError> {
-        self.advance_within(t_end, SAMPLES_PER_CALL)
-    }
-
-    fn me_set_time(&mut self, t: f64) {
-        self.set_clock(t)
-    }
-
-    /// The samples due now, within the same budget as one `fmi2DoStep`.
-    fn me_time_event(&mut self) -> Result<bool, String> {
-        let time = Controller::time(self);
-        match self.run_due_samples(SAMPLES_PER_CALL) {
-            Ok(n) => Ok(n > 0),
-            Err(SolverError::Budget { needed, budget, .. }) => Err(format!(
-                "the time {time} s is {needed:.3e} samples past the last one run, more than {budget} \
-                 per event update: stop at each time event (nextEventTime); nothing was run"
-            )),
-            Err(e) => Err(e.to_string()),
-        }
-    }
-
-    fn me_next_time_event(&self) -> Option<f64> {
-        Some(self.next_sample_time())
-    }
+    crate::face::sampled_time_events!(Controller, SAMPLES_PER_CALL);
 
     fn output(&mut self, o: ControllerOut) -> Value {
         Value::Real(self.output_value(o))

@@ -14,7 +14,9 @@
 //! Each face holds its variable table (parameter rows generated from the model's parameter
 //! declarations; inputs, outputs and calculated parameters declared here), its units, its
 //! documentation page (`doc/*.html`, pulled in with `include_str!`) and its
-//! [`FmuModel`](crate::fmi::FmuModel) implementation. The generic FMI layer ([`crate::fmi`])
+//! [`FmuModel`](crate::fmi::FmuModel) implementation. What the companions' faces share (the
+//! wrapper around the physics' model, reading and setting by value reference, the input range
+//! check, a sampled controller's time events) is written once in `face.rs`. The generic FMI layer ([`crate::fmi`])
 //! names no model; it finds them in [`MODELS`] and [`fmi3::MODELS3`], which this crate hands
 //! to [`export_fmu!`](ballscrew_fmi::export_fmu) in [`c_api`]: the only place the `fmi2*` /
 //! `fmi3*` C symbols of the FMUs' shared library are defined.
@@ -25,6 +27,7 @@ pub mod axis_controller;
 pub mod ballscrew;
 pub mod controller;
 pub mod drive;
+pub(crate) mod face;
 pub mod fmi3;
 pub mod servo_motor;
 pub mod shaker;

@@ -5,67 +5,25 @@
 use crate::companions::servo_motor::{
     ServoMotor, ServoMotorInput, ServoMotorOut, ServoMotorParams, ServoMotorSnapshot, INPUT_LIMIT,
 };
-use crate::companions::VarAccessError;
+use crate::face::{companion_face, set_input_or_tunable};
 use crate::fmi::model::{FmuModel, ModelInfo};
 use crate::fmi::state::{Reader, StateError, Writer};
-use crate::fmi::variables::{self as v, base, si, variable, Access, Kind, Unit, Value, Variable};
+use crate::fmi::variables::{self as v, base, si, variable, Access, Kind, Unit, Value};
 use crate::model::ParamError;
 use crate::solver::SolverError;
 use std::sync::LazyLock;
 
-/// The servo motor as the registry names it: the physics' [`ServoMotor`] with its FMI face (a
-/// wrapper, because the FMI trait and the model live in different crates).
-#[derive(Clone, Debug)]
-pub struct ServoMotorFmu(pub ServoMotor);
+companion_face!(
+    /// The servo motor as the registry names it: the physics' [`ServoMotor`] with its FMI face (a
+    /// wrapper, because the FMI trait and the model live in different crates).
+    ServoMotorFmu(ServoMotor),
+    ServoMotorVar = Variable<ServoMotorParams, ServoMotorOut>
+);
 
-impl std::ops::Deref for ServoMotorFmu {
-    type Target = ServoMotor;
-    fn deref(&self) -> &ServoMotor {
-        &self.0
-    }
-}
-
-impl std::ops::DerefMut for ServoMotorFmu {
-    fn deref_mut(&mut self) -> &mut ServoMotor {
-        &mut self.0
-    }
-}
-
-/// Every FMI variable of the motor, in value-reference order: the rows below and one row per
-/// parameter declaration.
-pub static VARIABLES: LazyLock<Vec<ServoMotorVar>> =
-    LazyLock::new(|| v::table_with_params(ServoMotorParams::DECLS, OTHERS));
-
-/// Any variable of `m` by value reference: parameters, calculated parameters, inputs, outputs.
-pub fn value(m: &ServoMotor, vr: u32) -> Option<f64> {
-    let var = v::find(&VARIABLES, vr)?;
-    if let Some(x) = var.param_value(m.params()) {
-        return Some(x.as_f64());
-    }
-    Some(match var.access {
-        Access::Input(j) => m.input_now(INPUTS[j]),
-        Access::Output(_, o) => m.output_value(o),
-        _ => return None,
-    })
-}
-
-/// Sets an input or a tunable parameter of `m` by value reference. NaN and infinite values
-/// are refused, leaving everything unchanged.
-pub fn set(m: &mut ServoMotor, vr: u32, value: f64) -> Result<(), VarAccessError> {
-    let var = v::find(&VARIABLES, vr).ok_or(VarAccessError::Unknown(vr.to_string()))?;
-    crate::companions::check(var.name, value, true, "finite")?;
-    match var.access {
-        Access::Input(j) => m.set_input(INPUTS[j], value),
-        _ => m.set_tunable(var.name, value)?,
-    }
-    Ok(())
-}
+set_input_or_tunable!(ServoMotor);
 
 /// The inputs in table order (`Access::Input(j)` is `INPUTS[j]`).
 const INPUTS: [ServoMotorInput; 2] = [ServoMotorInput::ICmd, ServoMotorInput::WM];
-
-/// A row of the motor's table.
-pub type ServoMotorVar = Variable<ServoMotorParams, ServoMotorOut>;
 
 use crate::fmi::variables::Causality::{
     CalculatedParameter as Calc, Input as In, Local, Output as Out,
@@ -217,14 +175,7 @@ impl FmuModel for ServoMotorFmu {
 
     /// Inputs are refused beyond |value| = [`INPUT_LIMIT`].
     fn check_input(i: usize, value: f64) -> Result<(), String> {
-        if value.is_finite() && value.abs() <= INPUT_LIMIT {
-            Ok(())
-        } else {
-            let name = ["i_cmd", "w_m"][i];
-            Err(format!(
-                "input `{name}` = {value:e} is outside its range [-{INPUT_LIMIT:e}, {INPUT_LIMIT:e}]"
-            ))
-        }
+        crate::face::check_input_range(&["i_cmd", "w_m"], i, value, INPUT_LIMIT)
     }
 
     fn set_input_rate(&mut self, i: usize, rate: f64) {

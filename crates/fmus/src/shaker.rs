@@ -3,48 +3,20 @@
 
 use crate::companions::shaker::{Shaker, ShakerInput, ShakerOut, ShakerParams, ShakerSnapshot};
 use crate::companions::VarAccessError;
+use crate::face::{companion_face, input_of};
 use crate::fmi::model::{FmuModel, ModelInfo};
 use crate::fmi::state::{Reader, StateError, Writer};
-use crate::fmi::variables::{self as v, base, si, variable, Access, Kind, Unit, Value, Variable};
+use crate::fmi::variables::{self as v, base, si, variable, Access, Kind, Unit, Value};
 use crate::model::ParamError;
 use crate::solver::SolverError;
 use std::sync::LazyLock;
 
-/// The shaker as the registry names it: the physics' [`Shaker`] with its FMI face (a
-/// wrapper, because the FMI trait and the model live in different crates).
-#[derive(Clone, Debug)]
-pub struct ShakerFmu(pub Shaker);
-
-impl std::ops::Deref for ShakerFmu {
-    type Target = Shaker;
-    fn deref(&self) -> &Shaker {
-        &self.0
-    }
-}
-
-impl std::ops::DerefMut for ShakerFmu {
-    fn deref_mut(&mut self) -> &mut Shaker {
-        &mut self.0
-    }
-}
-
-/// Every FMI variable of the shaker, in value-reference order: the rows below and one row per
-/// parameter declaration.
-pub static VARIABLES: LazyLock<Vec<ShakerVar>> =
-    LazyLock::new(|| v::table_with_params(ShakerParams::DECLS, OTHERS));
-
-/// Any variable of `s` by value reference: parameters, calculated parameters, inputs, outputs.
-pub fn value(s: &Shaker, vr: u32) -> Option<f64> {
-    let var = v::find(&VARIABLES, vr)?;
-    if let Some(x) = var.param_value(s.params()) {
-        return Some(x.as_f64());
-    }
-    Some(match var.access {
-        Access::Input(j) => s.input_now(INPUTS[j]),
-        Access::Output(_, o) => s.output_value(o),
-        _ => return None,
-    })
-}
+companion_face!(
+    /// The shaker as the registry names it: the physics' [`Shaker`] with its FMI face (a
+    /// wrapper, because the FMI trait and the model live in different crates).
+    ShakerFmu(Shaker),
+    ShakerVar = Variable<ShakerParams, ShakerOut>
+);
 
 /// Sets an input of `s` by value reference (the shaker has no tunable parameters). NaN and
 /// infinite values are refused, leaving the input unchanged.
@@ -58,19 +30,10 @@ pub fn set(s: &mut Shaker, vr: u32, value: f64) -> Result<(), VarAccessError> {
     Ok(())
 }
 
-/// The input for `fmi2SetRealInputDerivatives` by value reference.
-pub fn input_of(vr: u32) -> Option<ShakerInput> {
-    match v::find(&VARIABLES, vr)?.access {
-        Access::Input(j) => Some(INPUTS[j]),
-        _ => None,
-    }
-}
+input_of!(ShakerInput);
 
 /// The inputs in table order (`Access::Input(j)` is `INPUTS[j]`).
 const INPUTS: [ShakerInput; 3] = [ShakerInput::U, ShakerInput::ZLoad, ShakerInput::VLoad];
-
-/// A row of the shaker's table.
-pub type ShakerVar = Variable<ShakerParams, ShakerOut>;
 
 use crate::fmi::variables::Causality::{CalculatedParameter, Input, Output};
 use crate::fmi::variables::Variability::{Continuous, Fixed};
