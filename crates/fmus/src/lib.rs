@@ -16,8 +16,9 @@
 //! documentation page (`doc/*.html`, pulled in with `include_str!`) and its
 //! [`FmuModel`](crate::fmi::FmuModel) implementation. What the companions' faces share (the
 //! wrapper around the physics' model, reading and setting by value reference, the input range
-//! check, a sampled controller's time events) is written once in `face.rs`. The generic FMI layer ([`crate::fmi`])
-//! names no model; it finds them in [`MODELS`] and [`fmi3::MODELS3`], which this crate hands
+//! check, a sampled controller's time events) is written once in `face.rs`.
+//!
+//! The generic FMI layer ([`crate::fmi`]) names no model; it finds them in [`MODELS`] and [`fmi3::MODELS3`], which this crate hands
 //! to [`export_fmu!`](ballscrew_fmi::export_fmu) in [`c_api`]: the only place the `fmi2*` /
 //! `fmi3*` C symbols of the FMUs' shared library are defined.
 #![deny(missing_docs)]
