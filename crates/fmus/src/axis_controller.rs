@@ -142,7 +142,7 @@ impl FmuModel for FeedAxisControllerFmu {
 
     /// Inputs are refused beyond |value| = [`INPUT_LIMIT`].
     fn check_input(i: usize, value: f64) -> Result<(), String> {
-        crate::face::check_input_range(&["z_t", "phi_m", "w_m"], i, value, INPUT_LIMIT)
+        crate::face::check_input_range(["z_t", "phi_m", "w_m"][i], value, INPUT_LIMIT)
     }
 
     fn set_input_rate(&mut self, i: usize, rate: f64) {

@@ -337,12 +337,7 @@ impl BallScrewFmu {
             .zip(self.sim.state().iter().copied())
             .chain(LOADS.iter().copied().zip(o.load.iter().copied()))
             .chain(extra);
-        for (name, value) in values {
-            if !value.is_finite() {
-                return Err(SolverError::NonFiniteValue { name, value, t });
-            }
-        }
-        Ok(())
+        crate::face::all_finite(values, t)
     }
 }
 
@@ -399,13 +394,7 @@ impl FmuModel for BallScrewFmu {
     fn check_input(i: usize, value: f64) -> Result<(), String> {
         let name = ["F_x", "F_y", "F_z", "M_x", "M_y"][i];
         let limit = if i < 3 { 1e9 } else { 1e8 };
-        if value.is_finite() && value.abs() <= limit {
-            Ok(())
-        } else {
-            Err(format!(
-                "input `{name}` = {value:e} is outside its range [-{limit:e}, {limit:e}]"
-            ))
-        }
+        crate::face::check_input_range(name, value, limit)
     }
 
     fn set_input_rate(&mut self, i: usize, rate: f64) {

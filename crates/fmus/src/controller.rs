@@ -121,7 +121,7 @@ impl FmuModel for ControllerFmu {
 
     /// Inputs are refused beyond |value| = [`INPUT_LIMIT`].
     fn check_input(i: usize, value: f64) -> Result<(), String> {
-        crate::face::check_input_range(&["setpoint", "measurement"], i, value, INPUT_LIMIT)
+        crate::face::check_input_range(["setpoint", "measurement"][i], value, INPUT_LIMIT)
     }
 
     fn set_input_rate(&mut self, i: usize, rate: f64) {

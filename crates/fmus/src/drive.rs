@@ -375,12 +375,7 @@ impl DriveFmu {
             .chain(LOADS.iter().copied().zip(o.contact.load.iter().copied()))
             .chain(extra)
             .chain([("a_t", dy[15]), ("alpha_m", dy[14])]);
-        for (name, value) in values {
-            if !value.is_finite() {
-                return Err(SolverError::NonFiniteValue { name, value, t });
-            }
-        }
-        Ok(())
+        crate::face::all_finite(values, t)
     }
 
     /// The Jacobian rows of ẏ over the 17 Model Exchange states and the 7 inputs.
@@ -458,13 +453,7 @@ impl FmuModel for DriveFmu {
     fn check_input(i: usize, value: f64) -> Result<(), String> {
         let name = DRIVE_INPUT_NAMES[i];
         let limit = if matches!(i, 0..3 | 6) { 1e9 } else { 1e8 };
-        if value.is_finite() && value.abs() <= limit {
-            Ok(())
-        } else {
-            Err(format!(
-                "input `{name}` = {value:e} is outside its range [-{limit:e}, {limit:e}]"
-            ))
-        }
+        crate::face::check_input_range(name, value, limit)
     }
 
     fn set_input_rate(&mut self, i: usize, rate: f64) {

@@ -1,8 +1,9 @@
-//! The pieces every companion model's FMI face shares, written once: the wrapper that gives
-//! the physics' model its FMI face (the FMI trait and the models live in different crates),
+//! The pieces the models' FMI faces share, written once: the wrapper that gives a companion
+//! model of the physics its FMI face (the FMI trait and the models live in different crates),
 //! its variable table built from the parameter declarations, reading and setting by value
-//! reference, the inputs by value reference, the range check of an input, and the time
-//! events of a sampled controller.
+//! reference, the inputs by value reference, the range check of an input (every model), the
+//! time events of a sampled controller, and the finiteness check of a run's values (the ball
+//! screw, the feed drive).
 
 /// The wrapper `$fmu` around the physics' `$model` (with `Deref` to it), the table `VARIABLES`
 /// (the face's rows `OTHERS` and one row per declaration of `$params`), the row type `$row`
@@ -94,20 +95,26 @@ macro_rules! input_of {
 }
 pub(crate) use input_of;
 
-/// Refuses input `names[i]` beyond |value| = `limit` (and a non-finite one).
-pub(crate) fn check_input_range(
-    names: &[&str],
-    i: usize,
-    value: f64,
-    limit: f64,
-) -> Result<(), String> {
+/// Refuses input `name` beyond |value| = `limit` (and a non-finite one).
+pub(crate) fn check_input_range(name: &str, value: f64, limit: f64) -> Result<(), String> {
     if value.is_finite() && value.abs() <= limit {
         Ok(())
     } else {
-        let name = names[i];
         Err(format!(
             "input `{name}` = {value:e} is outside its range [-{limit:e}, {limit:e}]"
         ))
+    }
+}
+
+/// Every `(name, value)` finite at time `t` (s), or the first that is not as the solver's
+/// error.
+pub(crate) fn all_finite(
+    values: impl IntoIterator<Item = (&'static str, f64)>,
+    t: f64,
+) -> Result<(), crate::solver::SolverError> {
+    match values.into_iter().find(|(_, value)| !value.is_finite()) {
+        Some((name, value)) => Err(crate::solver::SolverError::NonFiniteValue { name, value, t }),
+        None => Ok(()),
     }
 }
 
