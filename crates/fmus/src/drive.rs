@@ -3,7 +3,7 @@
 //! units and documentation, and the [`FmuModel`] implementation around a [`DriveSimulation`].
 
 use crate::fmi::model::{FmuModel, ModelInfo};
-use crate::fmi::state::{Reader, StateError, Writer};
+use crate::fmi::state::{Reader, StateError};
 use crate::fmi::variables::{
     self as v, base, join_units, variable, Access, Kind, Unit, Value, Variable,
 };
@@ -462,33 +462,7 @@ impl FmuModel for DriveFmu {
         self.outputs = None;
     }
 
-    /// Refuses a step that would take more than [`BALL_EVALUATIONS_PER_STEP`] ball-contact
-    /// evaluations, or whose state or outputs are not finite, or (with `on_invalid` = 2) that
-    /// ends outside the validity domain; on error the run is unchanged.
-    fn do_step(&mut self, t_end: f64) -> Result<(), SolverError> {
-        let before = self.sim.snapshot();
-        self.sim.advance_within(t_end, BALL_EVALUATIONS_PER_STEP)?;
-        self.changed();
-        let verdict = self.check_finite().and_then(|()| {
-            if self.sim.model().params().on_invalid != OnInvalid::Error {
-                return Ok(());
-            }
-            match self.violation() {
-                Some(v) => Err(SolverError::OutsideDomain {
-                    what: v.what,
-                    value: v.value,
-                    limit: v.limit,
-                    t: t_end,
-                }),
-                None => Ok(()),
-            }
-        });
-        if verdict.is_err() {
-            self.sim.reset_to(before);
-            self.changed();
-        }
-        verdict
-    }
+    crate::face::contact_run!(BALL_EVALUATIONS_PER_STEP);
 
     fn output(&mut self, o: Out) -> Value {
         match o {
@@ -546,19 +520,7 @@ impl FmuModel for DriveFmu {
         let o = self.outputs().contact;
         let view = self.contact_view();
         let v = domain::check_limit(self.sim.model().screw(), &view, o.q_max, o.p_max, k)?;
-        if k == 0 {
-            return Some(format!(
-                "p_max = {:.4e} Pa exceeds p_limit = {:.4e} Pa (outside the model's validity domain)",
-                v.value, v.limit
-            ));
-        }
-        Some(format!(
-            "outside the model's validity domain: {} = {:.4e} exceeds {:.4e} ({})",
-            v.what,
-            v.value,
-            v.limit,
-            domain::LIMITS[k]
-        ))
+        Some(crate::face::limit_message(k, &v))
     }
 
     /// The accelerations depend directly on the force or torque on their inertia.
@@ -568,18 +530,6 @@ impl FmuModel for DriveFmu {
             "alpha_m" => &["T_m"],
             _ => &[],
         }
-    }
-
-    fn write_run(&self, w: &mut Writer) {
-        let s = self.sim.snapshot();
-        w.f64(s.time);
-        w.f64s(&s.state);
-        w.f64(s.phase);
-        w.f64s(&s.inputs);
-        w.f64s(&s.input_rates);
-        w.f64s(&s.input_times);
-        w.f64(s.next_step);
-        w.f64(s.last_error);
     }
 
     const N_STATES: usize = N_ME;

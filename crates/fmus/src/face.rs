@@ -154,3 +154,70 @@ macro_rules! sampled_time_events {
     };
 }
 pub(crate) use sampled_time_events;
+
+/// The message of limit `k` of the ball screw's validity domain exceeded by `v`.
+pub(crate) fn limit_message(k: usize, v: &crate::model::domain::Violation) -> String {
+    if k == 0 {
+        return format!(
+            "p_max = {:.4e} Pa exceeds p_limit = {:.4e} Pa (outside the model's validity domain)",
+            v.value, v.limit
+        );
+    }
+    format!(
+        "outside the model's validity domain: {} = {:.4e} exceeds {:.4e} ({})",
+        v.what,
+        v.value,
+        v.limit,
+        crate::model::domain::LIMITS[k]
+    )
+}
+
+/// The `FmuModel` methods of a run with the ball screw's contact (the ball screw's
+/// `Simulation`, the feed drive's `DriveSimulation`: `self.sim` with the same methods and
+/// snapshot fields; the face has `changed`, `check_finite` and `violation`): a step within
+/// `$budget` ball-contact evaluations that keeps the run unchanged when it fails, and the run
+/// in the serialized FMU state.
+macro_rules! contact_run {
+    ($budget:expr) => {
+        /// Refuses a step that would take more than the budget's ball-contact evaluations,
+        /// or whose state or outputs are not finite, or (with `on_invalid` = 2) that ends
+        /// outside the validity domain; on error the run is unchanged.
+        fn do_step(&mut self, t_end: f64) -> Result<(), $crate::solver::SolverError> {
+            let before = self.sim.snapshot();
+            self.sim.advance_within(t_end, $budget)?;
+            self.changed();
+            let verdict = self.check_finite().and_then(|()| {
+                if self.sim.model().params().on_invalid != $crate::model::OnInvalid::Error {
+                    return Ok(());
+                }
+                match self.violation() {
+                    Some(v) => Err($crate::solver::SolverError::OutsideDomain {
+                        what: v.what,
+                        value: v.value,
+                        limit: v.limit,
+                        t: t_end,
+                    }),
+                    None => Ok(()),
+                }
+            });
+            if verdict.is_err() {
+                self.sim.reset_to(before);
+                self.changed();
+            }
+            verdict
+        }
+
+        fn write_run(&self, w: &mut $crate::fmi::state::Writer) {
+            let s = self.sim.snapshot();
+            w.f64(s.time);
+            w.f64s(&s.state);
+            w.f64(s.phase);
+            w.f64s(&s.inputs);
+            w.f64s(&s.input_rates);
+            w.f64s(&s.input_times);
+            w.f64(s.next_step);
+            w.f64(s.last_error);
+        }
+    };
+}
+pub(crate) use contact_run;
