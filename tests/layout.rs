@@ -9,6 +9,8 @@
 //! - `unsafe` appears only in the C boundary (the FMI layer's `export*.rs`) and in the
 //!   command's one `libc::signal` call, and every `unsafe` block there carries a `SAFETY:`
 //!   argument;
+//! - the handles, the panic boundary and the conversion of C pointers into references live
+//!   in one module, `export_boundary.rs`, shared by FMI 2.0 and 3.0;
 //! - `#[no_mangle]` appears only in the export macro, and the macro gives every C function of
 //!   the layer its symbol;
 //! - the pure crates (declarations, solvers, physics, analysis) do no I/O;
@@ -444,6 +446,45 @@ fn c_symbols_are_defined_only_by_the_export_macro_and_for_every_function() {
     }
     assert!(layer.len() > 100, "found only {} C functions", layer.len());
     assert!(found.is_empty(), "C symbols:\n{}", found.join("\n"));
+}
+
+#[test]
+fn the_c_boundary_is_one_module() {
+    // Handles are made, looked up and freed, panics caught and C pointers turned into
+    // references in one place, whose safety argument covers every shim.
+    let shared = "crates/fmi/src/export_boundary.rs";
+    let only_there = [
+        "catch_unwind",
+        "set_hook",
+        "Box::from_raw",
+        "Box::into_raw",
+        "from_raw_parts",
+        "CStr::from_ptr",
+    ];
+    let mut found = Vec::new();
+    let mut files = sources(&root().join("crates"));
+    files.extend(sources(&root().join("src")));
+    for file in files
+        .iter()
+        .filter(|f| f.components().all(|c| c.as_os_str() != "tests"))
+    {
+        let r = rel(file);
+        let code = squeeze(&lex(&fs::read_to_string(file).unwrap(), false));
+        for pattern in only_there {
+            if r != shared && code.contains(pattern) {
+                found.push(format!("{r} uses `{pattern}`: only {shared} may"));
+            }
+        }
+    }
+    let code = squeeze(&lex(
+        &fs::read_to_string(root().join(shared)).unwrap(),
+        false,
+    ));
+    assert!(
+        only_there.iter().all(|p| code.contains(p)),
+        "{shared} no longer holds the boundary"
+    );
+    assert!(found.is_empty(), "the C boundary:\n{}", found.join("\n"));
 }
 
 /// The crates that must do no I/O.
