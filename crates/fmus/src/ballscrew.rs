@@ -10,7 +10,7 @@ use crate::model::{
     Derived, Model, OnInvalid, ParamError, Params, SolverKind, N_STATE, STATE_NAMES,
 };
 use crate::simulation::{Outputs, Simulation, Snapshot};
-use crate::solver::SolverError;
+use ballscrew_physics::error::RunError;
 use std::sync::LazyLock;
 
 /// An output or calculated parameter of the ball screw.
@@ -323,7 +323,7 @@ impl BallScrewFmu {
     }
 
     /// Every state component and output must be finite.
-    fn check_finite(&self) -> Result<(), SolverError> {
+    fn check_finite(&self) -> Result<(), RunError> {
         const STATE: [&str; N_STATE] = [
             "x", "y", "z", "phi_x", "phi_y", "v_x", "v_y", "v_z", "w_x", "w_y",
         ];

@@ -14,7 +14,7 @@ use crate::model::drive::{
 };
 use crate::model::{Derived, OnInvalid, ParamError, SolverKind, State, N_STATE};
 use crate::simulation::{DriveOutputs, DriveSimulation, DriveSnapshot};
-use crate::solver::SolverError;
+use ballscrew_physics::error::RunError;
 use std::sync::LazyLock;
 
 /// An output or calculated parameter of the feed drive.
@@ -357,7 +357,7 @@ impl DriveFmu {
     }
 
     /// Every state component and output must be finite.
-    fn check_finite(&self) -> Result<(), SolverError> {
+    fn check_finite(&self) -> Result<(), RunError> {
         const LOADS: [&str; 5] = ["F_Nx", "F_Ny", "F_Nz", "M_Nx", "M_Ny"];
         let t = self.sim.time();
         let o = self.sim.outputs();

@@ -106,14 +106,16 @@ pub(crate) fn check_input_range(name: &str, value: f64, limit: f64) -> Result<()
     }
 }
 
-/// Every `(name, value)` finite at time `t` (s), or the first that is not as the solver's
+/// Every `(name, value)` finite at time `t` (s), or the first that is not as the run's
 /// error.
 pub(crate) fn all_finite(
     values: impl IntoIterator<Item = (&'static str, f64)>,
     t: f64,
-) -> Result<(), crate::solver::SolverError> {
+) -> Result<(), ballscrew_physics::error::RunError> {
     match values.into_iter().find(|(_, value)| !value.is_finite()) {
-        Some((name, value)) => Err(crate::solver::SolverError::NonFiniteValue { name, value, t }),
+        Some((name, value)) => {
+            Err(ballscrew_physics::error::RunError::NonFiniteValue { name, value, t })
+        }
         None => Ok(()),
     }
 }
@@ -126,8 +128,9 @@ macro_rules! sampled_time_events {
     ($model:ident, $budget:expr) => {
         /// Refuses a step of more than the budget's samples before any work, and a step whose
         /// samples would make the state non-finite (the state is kept).
-        fn do_step(&mut self, t_end: f64) -> Result<(), $crate::solver::SolverError> {
+        fn do_step(&mut self, t_end: f64) -> Result<(), $crate::fmi::StepError> {
             self.advance_within(t_end, $budget)
+                .map_err($crate::step_error)
         }
 
         fn me_set_time(&mut self, t: f64) {
@@ -139,7 +142,9 @@ macro_rules! sampled_time_events {
             let time = $model::time(self);
             match self.run_due_samples($budget) {
                 Ok(n) => Ok(n > 0),
-                Err($crate::solver::SolverError::Budget { needed, budget, .. }) => Err(format!(
+                Err(ballscrew_physics::error::RunError::Solver(
+                    $crate::solver::SolverError::Budget { needed, budget, .. },
+                )) => Err(format!(
                     "the time {time} s is {needed:.3e} samples past the last one run, more than \
                      {budget} per event update: stop at each time event (nextEventTime); \
                      nothing was run"
@@ -182,7 +187,7 @@ macro_rules! contact_run {
         /// Refuses a step that would take more than the budget's ball-contact evaluations,
         /// or whose state or outputs are not finite, or (with `on_invalid` = 2) that ends
         /// outside the validity domain; on error the run is unchanged.
-        fn do_step(&mut self, t_end: f64) -> Result<(), $crate::solver::SolverError> {
+        fn do_step(&mut self, t_end: f64) -> Result<(), $crate::fmi::StepError> {
             let before = self.sim.snapshot();
             self.sim.advance_within(t_end, $budget)?;
             self.changed();
@@ -191,7 +196,7 @@ macro_rules! contact_run {
                     return Ok(());
                 }
                 match self.violation() {
-                    Some(v) => Err($crate::solver::SolverError::OutsideDomain {
+                    Some(v) => Err(ballscrew_physics::error::RunError::OutsideDomain {
                         what: v.what,
                         value: v.value,
                         limit: v.limit,
@@ -204,7 +209,7 @@ macro_rules! contact_run {
                 self.sim.reset_to(before);
                 self.changed();
             }
-            verdict
+            verdict.map_err($crate::step_error)
         }
 
         fn write_run(&self, w: &mut $crate::fmi::state::Writer) {
