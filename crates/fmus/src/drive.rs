@@ -3,9 +3,10 @@
 //! units and documentation, and the [`FmuModel`] implementation around a [`DriveSimulation`].
 
 use crate::fmi::model::{FmuModel, ModelInfo};
-use crate::fmi::state::{Reader, StateError, Writer};
-use crate::fmi::variables::{self as v, base, si, variable, Access, Kind, Unit, Value, Variable};
-use crate::fmi::StepError;
+use crate::fmi::state::{Reader, StateError};
+use crate::fmi::variables::{
+    self as v, base, join_units, variable, Access, Kind, Unit, Value, Variable,
+};
 use crate::model::domain::{self, Violation};
 use crate::model::drive::{
     idx, DriveModel, DriveParams, DriveState, DRIVE_INPUT_NAMES, DRIVE_STATE_NAMES, N_DRIVE_COORDS,
@@ -247,80 +248,29 @@ const OTHERS: [Var; 71] = [
 ];
 
 /// Every unit the variables use: the ball screw's and the drive's stiffnesses and gear ratio.
-pub const UNITS: &[Unit] = &[
-    si::M,
-    Unit {
-        name: "rad",
-        base: base(0, 0, 0, 0, 1),
-        display: &[("deg", 57.29577951308232)],
-    },
-    si::N,
-    Unit {
-        name: "N.m",
-        base: base(1, 2, -2, 0, 0),
-        display: &[],
-    },
-    si::KG,
-    Unit {
-        name: "kg.m2",
-        base: base(1, 2, 0, 0, 0),
-        display: &[],
-    },
-    si::S,
-    Unit {
-        name: "Pa",
-        base: base(1, -1, -2, 0, 0),
-        display: &[("MPa", 1e-6), ("GPa", 1e-9)],
-    },
-    Unit {
-        name: "Hz",
-        base: base(0, 0, -1, 0, 0),
-        display: &[("kHz", 1e-3)],
-    },
-    // The Hertz constant has m^-0.5: not expressible with integer exponents.
-    Unit {
-        name: "N/m1.5",
-        base: None,
-        display: &[],
-    },
-    si::N_S_PER_M,
-    Unit {
-        name: "N.m.s/rad",
-        base: base(1, 2, -1, 0, -1),
-        display: &[],
-    },
-    si::M_PER_S,
-    Unit {
-        name: "rad/s",
-        base: base(0, 0, -1, 0, 1),
-        display: &[("rpm", 9.549296585513721)],
-    },
-    Unit {
-        name: "m/s2",
-        base: base(0, 1, -2, 0, 0),
-        display: &[],
-    },
-    Unit {
-        name: "rad/s2",
-        base: base(0, 0, -2, 0, 1),
-        display: &[],
-    },
-    Unit {
-        name: "N/m",
-        base: base(1, 0, -2, 0, 0),
-        display: &[],
-    },
-    Unit {
-        name: "N.m/rad",
-        base: base(1, 2, -2, 0, -1),
-        display: &[],
-    },
-    Unit {
-        name: "m/rad",
-        base: base(0, 1, 0, 0, -1),
-        display: &[],
-    },
-];
+pub const UNITS: &[Unit] = &DRIVE_UNITS;
+
+/// The ball screw's units, then the stiffnesses and the lead the drive adds.
+const DRIVE_UNITS: [Unit; super::ballscrew::UNITS.len() + 3] = join_units(
+    super::ballscrew::UNITS,
+    &[
+        Unit {
+            name: "N/m",
+            base: base(1, 0, -2, 0, 0),
+            display: &[],
+        },
+        Unit {
+            name: "N.m/rad",
+            base: base(1, 2, -2, 0, -1),
+            display: &[],
+        },
+        Unit {
+            name: "m/rad",
+            base: base(0, 1, 0, 0, -1),
+            display: &[],
+        },
+    ],
+);
 
 /// The feed drive's documentation sections.
 const DOCUMENTATION: &str = include_str!("doc/drive.html");
@@ -425,12 +375,7 @@ impl DriveFmu {
             .chain(LOADS.iter().copied().zip(o.contact.load.iter().copied()))
             .chain(extra)
             .chain([("a_t", dy[15]), ("alpha_m", dy[14])]);
-        for (name, value) in values {
-            if !value.is_finite() {
-                return Err(RunError::NonFiniteValue { name, value, t });
-            }
-        }
-        Ok(())
+        crate::face::all_finite(values, t)
     }
 
     /// The Jacobian rows of ẏ over the 17 Model Exchange states and the 7 inputs.
@@ -508,13 +453,7 @@ impl FmuModel for DriveFmu {
     fn check_input(i: usize, value: f64) -> Result<(), String> {
         let name = DRIVE_INPUT_NAMES[i];
         let limit = if matches!(i, 0..3 | 6) { 1e9 } else { 1e8 };
-        if value.is_finite() && value.abs() <= limit {
-            Ok(())
-        } else {
-            Err(format!(
-                "input `{name}` = {value:e} is outside its range [-{limit:e}, {limit:e}]"
-            ))
-        }
+        crate::face::check_input_range(name, value, limit)
     }
 
     fn set_input_rate(&mut self, i: usize, rate: f64) {
@@ -523,33 +462,7 @@ impl FmuModel for DriveFmu {
         self.outputs = None;
     }
 
-    /// Refuses a step that would take more than [`BALL_EVALUATIONS_PER_STEP`] ball-contact
-    /// evaluations, or whose state or outputs are not finite, or (with `on_invalid` = 2) that
-    /// ends outside the validity domain; on error the run is unchanged.
-    fn do_step(&mut self, t_end: f64) -> Result<(), StepError> {
-        let before = self.sim.snapshot();
-        self.sim.advance_within(t_end, BALL_EVALUATIONS_PER_STEP)?;
-        self.changed();
-        let verdict = self.check_finite().and_then(|()| {
-            if self.sim.model().params().on_invalid != OnInvalid::Error {
-                return Ok(());
-            }
-            match self.violation() {
-                Some(v) => Err(RunError::OutsideDomain {
-                    what: v.what,
-                    value: v.value,
-                    limit: v.limit,
-                    t: t_end,
-                }),
-                None => Ok(()),
-            }
-        });
-        if verdict.is_err() {
-            self.sim.reset_to(before);
-            self.changed();
-        }
-        verdict.map_err(crate::step_error)
-    }
+    crate::face::contact_run!(BALL_EVALUATIONS_PER_STEP);
 
     fn output(&mut self, o: Out) -> Value {
         match o {
@@ -607,19 +520,7 @@ impl FmuModel for DriveFmu {
         let o = self.outputs().contact;
         let view = self.contact_view();
         let v = domain::check_limit(self.sim.model().screw(), &view, o.q_max, o.p_max, k)?;
-        if k == 0 {
-            return Some(format!(
-                "p_max = {:.4e} Pa exceeds p_limit = {:.4e} Pa (outside the model's validity domain)",
-                v.value, v.limit
-            ));
-        }
-        Some(format!(
-            "outside the model's validity domain: {} = {:.4e} exceeds {:.4e} ({})",
-            v.what,
-            v.value,
-            v.limit,
-            domain::LIMITS[k]
-        ))
+        Some(crate::face::limit_message(k, &v))
     }
 
     /// The accelerations depend directly on the force or torque on their inertia.
@@ -629,18 +530,6 @@ impl FmuModel for DriveFmu {
             "alpha_m" => &["T_m"],
             _ => &[],
         }
-    }
-
-    fn write_run(&self, w: &mut Writer) {
-        let s = self.sim.snapshot();
-        w.f64(s.time);
-        w.f64s(&s.state);
-        w.f64(s.phase);
-        w.f64s(&s.inputs);
-        w.f64s(&s.input_rates);
-        w.f64s(&s.input_times);
-        w.f64(s.next_step);
-        w.f64(s.last_error);
     }
 
     const N_STATES: usize = N_ME;
