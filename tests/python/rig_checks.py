@@ -59,17 +59,34 @@ def require_fmus(sysd) -> None:
         pytest.fail(f"FMUs referenced by {sysd.path} are missing (run `cargo xtask fmu --all`): {missing}", pytrace=False)
 
 
-def require_ssp() -> None:
+def require_ssp(ssd: str = SSD, ssp: str = SSP) -> None:
     """The package must exist and be newer than the .ssd and the FMUs it packs: a stale one
     would test old FMUs or old values."""
     import pytest
 
-    if not os.path.isfile(SSP):
-        pytest.fail(f"{SSP} is missing: run `cargo xtask system` (or `cargo xtask test`)", pytrace=False)
-    sysd = sm.read_ssd(SSD)
-    newer = [p for p in [SSD] + [c.fmu for c in sysd.components.values()] if os.path.getmtime(p) > os.path.getmtime(SSP)]
+    if not os.path.isfile(ssp):
+        pytest.fail(f"{ssp} is missing: run `cargo xtask system` (or `cargo xtask test`)", pytrace=False)
+    sysd = sm.read_ssd(ssd)
+    newer = [p for p in [ssd] + [c.fmu for c in sysd.components.values()] if os.path.getmtime(p) > os.path.getmtime(ssp)]
     if newer:
-        pytest.fail(f"{SSP} is older than {newer}: rerun `cargo xtask system`", pytrace=False)
+        pytest.fail(f"{ssp} is older than {newer}: rerun `cargo xtask system`", pytrace=False)
+
+
+def check_ssd_matches_fmus(sysd) -> None:
+    """Every connector and parameter of the .ssd exists in its FMU with a fitting causality
+    (and type), and every connection goes from an output to an input."""
+    for comp in sysd.components.values():
+        variables = {v.name: v for v in read_model_description(comp.fmu).modelVariables}
+        for name, kind in comp.connectors.items():
+            assert name in variables, f"{comp.name}.{name}"
+            assert variables[name].causality == kind, f"{comp.name}.{name}: {variables[name].causality} vs {kind}"
+        for name, (kind, _) in comp.parameters.items():
+            assert name in variables, f"{comp.name}.{name}"
+            assert variables[name].causality == "parameter", f"{comp.name}.{name}"
+            assert variables[name].type == kind, f"{comp.name}.{name}: {variables[name].type} vs {kind}"
+    for a, ca, b, cb in sysd.connections:
+        assert sysd.components[a].connectors[ca] == "output", (a, ca)
+        assert sysd.components[b].connectors[cb] == "input", (b, cb)
 
 
 def fmu_defaults(sysd) -> dict[str, float | int | bool]:

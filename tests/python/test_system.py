@@ -68,21 +68,7 @@ def libcosim_run(sysd, signals):
 
 def test_ssd_matches_the_fmus(system):
     """Every connector and parameter of the .ssd exists in its FMU with a fitting causality."""
-    from fmpy import read_model_description
-
-    for comp in system.components.values():
-        md = read_model_description(comp.fmu)
-        variables = {v.name: v for v in md.modelVariables}
-        for name, kind in comp.connectors.items():
-            assert name in variables, f"{comp.name}.{name}"
-            assert variables[name].causality == kind, f"{comp.name}.{name}: {variables[name].causality} vs {kind}"
-        for name, (kind, _) in comp.parameters.items():
-            assert name in variables, f"{comp.name}.{name}"
-            assert variables[name].causality == "parameter", f"{comp.name}.{name}"
-            assert variables[name].type == kind, f"{comp.name}.{name}: {variables[name].type} vs {kind}"
-    for a, ca, b, cb in system.connections:
-        assert system.components[a].connectors[ca] == "output", (a, ca)
-        assert system.components[b].connectors[cb] == "input", (b, cb)
+    rc.check_ssd_matches_fmus(system)
 
 
 def test_libcosim_and_fmpy_agree_within_the_coupling_error(system, rig):

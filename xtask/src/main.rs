@@ -4,8 +4,9 @@
 //! cargo xtask fmu   [--all] [--release-binaries DIR]   build the cdylib and package target/fmu/BallScrew.fmu
 //!                                                    (--all: also Shaker.fmu and Controller.fmu)
 //! cargo xtask test  [--rust-only|--python-only] [-- PYTEST_ARGS...]
-//! cargo xtask system                              package the rig as target/system/shaker_rig.ssp, run it,
-//!                                                    write target/system/rig.{csv,svg}
+//! cargo xtask system                              package the rig and the feed drive as target/system/
+//!                                                    {shaker_rig,feed_drive}.ssp, run them, write
+//!                                                    target/system/{rig,feed_drive}.{csv,svg}
 //! cargo xtask bench [-- CARGO_BENCH_ARGS...]
 //! cargo xtask crosscheck                          target/crosscheck/fmus/2.0/{cs,me}/… (FMI cross-check layout)
 //! cargo xtask figures [-- FIGURES_ARGS...]   regenerate docs/figures/ and docs/paper-comparison.md
@@ -51,6 +52,10 @@ pub(crate) const FMU_LIB: &str = "ballscrew_fmus";
 pub(crate) const MODEL_DESCRIPTION_DIR: &str = "modelDescription";
 /// The shaker rig's SSP system structure, relative to the workspace root.
 pub(crate) const RIG_SSD: &str = "systems/shaker_rig.ssd";
+/// The feed drive's SSP system structure, relative to the workspace root.
+pub(crate) const FEED_SSD: &str = "systems/feed_drive.ssd";
+/// The feed drive's run in the three masters, relative to the workspace root.
+pub(crate) const FEED_MASTER_PY: &str = "tools/feed_drive_master.py";
 /// The Python co-simulation master, relative to the workspace root.
 pub(crate) const SYSTEM_MASTER_PY: &str = "tools/system_master.py";
 /// Python test requirements, relative to the workspace root.
@@ -84,7 +89,8 @@ commands:
         the FMI 3.0 FMUs get every tuple, the FMI 2.0 FMUs win64, darwin64 (x86_64) and
         linux64 (FMI 2.0 has no aarch64 names). DIR/win64/BallScrew.dll and the like are
         read as well.
-        --all also packages the rig as target/system/shaker_rig.ssp.
+        --all also packages the rig and the feed drive as target/system/shaker_rig.ssp
+        and target/system/feed_drive.ssp.
   test  [--rust-only | --python-only] [-- PYTEST_ARGS...]
         Fail, showing the diff, if modelDescription/*.xml differs from the code; set up
         .venv from tests/python/requirements.txt, build and package all FMUs, run
@@ -95,6 +101,9 @@ commands:
         and resources/*.fmu), run the shaker rig (systems/shaker_rig.ssd) in libcosim and in
         the fmpy master, and the .ssp in libcosim and Ecos; write target/system/rig.csv and
         target/system/rig.svg (force amplitude and the screw's axial response over time).
+        The same for the feed drive (systems/feed_drive.ssd, a 20 mm move: FeedAxisController,
+        ServoMotor, BallScrewDrive): target/system/feed_drive.ssp, run in the fmpy master,
+        libcosim and Ecos (tools/feed_drive_master.py), target/system/feed_drive.{csv,svg}.
   bench [-- CARGO_BENCH_ARGS...]
         Run `cargo bench -p ballscrew`, then tools/bench_fmu.py if it exists.
   figures [-- FIGURES_ARGS...]
@@ -171,8 +180,9 @@ fn dispatch(args: &[String]) -> Result<()> {
             // The FMI 3.0 FMUs of all three models, from the same library.
             fmus.extend(ws.package_fmi3_all(opts.release_binaries.as_deref())?);
             if opts.all {
-                // With all three FMUs fresh, the rig's package too (the system tests run it).
-                ssp::write_rig_ssp(&ws.root.join(RIG_SSD), &ws.target).map_err(util::Error)?;
+                // With every FMU fresh, the systems' packages too (the system tests run them).
+                ssp::write_system_ssps(&ws.root.join(RIG_SSD), &ws.root.join(FEED_SSD), &ws.target)
+                    .map_err(util::Error)?;
             }
             ws.print_summary();
             for fmu in fmus {

@@ -27,10 +27,21 @@ pub const RESOURCES: &str = "resources";
 
 /// The rig's package, relative to the target directory.
 pub const RIG_SSP: &str = "system/shaker_rig.ssp";
+/// The feed drive's package, relative to the target directory.
+pub const FEED_SSP: &str = "system/feed_drive.ssp";
 
-/// Packages the rig's `ssd` as `<target>/system/shaker_rig.ssp` and says so; returns its path.
-pub fn write_rig_ssp(ssd: &Path, target: &Path) -> Result<PathBuf, String> {
-    let out = target.join(RIG_SSP);
+/// Packages the shaker rig (`rig`, packaged as [`RIG_SSP`]) and the feed drive (`feed`, as
+/// [`FEED_SSP`]) under `target`; returns the two packages' paths in that order.
+pub fn write_system_ssps(rig: &Path, feed: &Path, target: &Path) -> Result<[PathBuf; 2], String> {
+    Ok([
+        write_system_ssp(rig, target, RIG_SSP)?,
+        write_system_ssp(feed, target, FEED_SSP)?,
+    ])
+}
+
+/// Packages `ssd` as `<target>/<package>` and says so; returns its path.
+pub fn write_system_ssp(ssd: &Path, target: &Path, package: &str) -> Result<PathBuf, String> {
+    let out = target.join(package);
     let package = write_ssp(ssd, &out)?;
     println!("wrote {}", out.display());
     for (name, from) in &package.resources {

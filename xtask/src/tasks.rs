@@ -5,7 +5,8 @@ use crate::sysdeps;
 use crate::util::{describe, err, run, status_of, step, Error, Result};
 use crate::workspace::Workspace;
 use crate::{
-    TestOpts, BENCH_FMU_PY, CRATE, MODEL_IDENTIFIER, PYTHON_TESTS, RIG_SSD, SYSTEM_MASTER_PY,
+    TestOpts, BENCH_FMU_PY, CRATE, FEED_MASTER_PY, FEED_SSD, MODEL_IDENTIFIER, PYTHON_TESTS,
+    RIG_SSD, SYSTEM_MASTER_PY,
 };
 use std::process::Command;
 use std::time::Instant;
@@ -23,8 +24,15 @@ impl Workspace {
         self.build_lib()?;
         self.package_all()?;
         let out = self.target.join("system");
-        step(&format!("packaging {RIG_SSD} with its FMUs"));
-        let package = ssp::write_rig_ssp(&self.root.join(RIG_SSD), &self.target).map_err(Error)?;
+        step(&format!(
+            "packaging {RIG_SSD} and {FEED_SSD} with their FMUs"
+        ));
+        let [package, feed_package] = ssp::write_system_ssps(
+            &self.root.join(RIG_SSD),
+            &self.root.join(FEED_SSD),
+            &self.target,
+        )
+        .map_err(Error)?;
         step(&format!("running {RIG_SSD} ({SYSTEM_MASTER_PY})"));
         run(Command::new(self.venv_python())
             .current_dir(&self.root)
@@ -35,7 +43,19 @@ impl Workspace {
             .arg("--libcosim")
             .arg("--ssp")
             .arg(&package))?;
-        println!("\nwrote {0}/rig.csv and {0}/rig.svg", out.display());
+        step(&format!("running {FEED_SSD} ({FEED_MASTER_PY})"));
+        run(Command::new(self.venv_python())
+            .current_dir(&self.root)
+            .arg(FEED_MASTER_PY)
+            .arg(FEED_SSD)
+            .arg("--ssp")
+            .arg(&feed_package)
+            .arg("--out")
+            .arg(&out))?;
+        println!(
+            "\nwrote {0}/rig.csv, {0}/rig.svg, {0}/feed_drive.csv and {0}/feed_drive.svg",
+            out.display()
+        );
         Ok(())
     }
 
@@ -117,8 +137,13 @@ impl Workspace {
         self.build_lib_and_bin()?;
         // All three: the system tests run the ball screw next to the companions.
         let fmu = self.package_all()?.remove(0);
-        // The rig's .ssp, for the Ecos and libcosim tests of the package.
-        ssp::write_rig_ssp(&self.root.join(RIG_SSD), &self.target).map_err(Error)?;
+        // The systems' .ssp packages, for the Ecos and libcosim tests of the packages.
+        ssp::write_system_ssps(
+            &self.root.join(RIG_SSD),
+            &self.root.join(FEED_SSD),
+            &self.target,
+        )
+        .map_err(Error)?;
         // The FMI cross-check folders, which tests/python/test_crosscheck.py validates.
         self.write_crosscheck(&fmu)?;
 
