@@ -512,6 +512,112 @@ fn loss_of_preload_against_the_hertz_prediction_of_two_to_the_one_and_a_half() {
     assert!(rel(first_heavy, first) < 0.02, "{first_heavy} vs {first}");
 }
 
+/// The contact's axial force |F_Nz| (N) at which the first of the nut's balls leaves contact
+/// when the table is pushed along the helix with the shaft's tilt (phi_x, phi_y) held, and
+/// (`pin_xy`) its radial position (x, y) too; else x, y follow the radial balance F_Nx = F_Ny
+/// = 0 (no gravity). Held at the preloaded rest's values, or (`untilted`) at zero. Also the
+/// balls in contact just past that force.
+fn unloading_with_the_tilt_held(m: &DriveModel, pin_xy: bool, untilted: bool) -> (f64, i32) {
+    let screw = m.screw();
+    let mut q0 = m.contact_coords(&m.initial_state());
+    if untilted {
+        q0 = [0.0, 0.0, q0[2], 0.0, 0.0];
+    }
+    let n = 2 * m.params().N_balls as i32;
+    // The direction a positive table force moves u in (the free statics).
+    let y1 = m.equilibrium_under(100.0, &[0.0; 5]).unwrap();
+    let dir = (m.contact_coords(&y1)[2] - q0[2]).signum();
+    let coords = |s: f64| {
+        let mut q = q0;
+        q[2] = q0[2] + dir * s;
+        if !pin_xy {
+            // Newton on (x, y) for F_Nx = F_Ny = 0, derivatives by central differences.
+            for _ in 0..50 {
+                let r = screw.contact_state(&q).load;
+                if r[0].hypot(r[1]) < 1e-9 * m.params().F_preload {
+                    break;
+                }
+                let mut j = [[0.0; 2]; 2];
+                for col in [0usize, 1] {
+                    let e = 1e-10;
+                    let (mut a, mut b) = (q, q);
+                    a[col] += e;
+                    b[col] -= e;
+                    let (la, lb) = (screw.contact_state(&a).load, screw.contact_state(&b).load);
+                    j[0][col] = (la[0] - lb[0]) / (2.0 * e);
+                    j[1][col] = (la[1] - lb[1]) / (2.0 * e);
+                }
+                let det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
+                q[0] -= (j[1][1] * r[0] - j[0][1] * r[1]) / det;
+                q[1] -= (-j[1][0] * r[0] + j[0][0] * r[1]) / det;
+            }
+        }
+        q
+    };
+    let n_at = |s: f64| screw.contact_state(&coords(s)).n_contact;
+    let (mut lo, mut hi) = (0.0, 1e-4);
+    assert_eq!(n_at(lo), n);
+    assert!(n_at(hi) < n);
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if n_at(mid) < n {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    let force = screw.contact_state(&coords(hi)).load[2].abs();
+    (force, n_at(hi * (1.0 + 1e-6)))
+}
+
+#[test]
+fn loss_of_preload_comes_early_because_of_the_shafts_tilt() {
+    // The test above finds the first ball unloading at 0.79 of Hertz's 2^1.5 F_preload and puts
+    // it down to the shaft's tilt. Holding the tilt tests that, in steps: shaft free; tilt held
+    // at the preloaded rest's, x and y free; tilt, x and y held at the rest's; all four held
+    // at zero. Only the last has every ball of a section equally loaded; it must give the
+    // untilted geometry's force, the whole section unloading at once.
+    let weightless = drive(DriveParams {
+        g: 0.0,
+        ..DriveParams::default()
+    });
+    let d = weightless.screw().derived();
+    let p = weightless.params();
+    let n = p.N_balls as i32;
+    let (r0, s0) = (d.A * p.alpha_0.cos(), d.A * p.alpha_0.sin() + 2.0 * d.z_p);
+    let rho = r0.hypot(s0);
+    let geometric = p.N_balls as f64 * d.K * (rho - d.A).powf(1.5) * s0 / rho;
+    let rest = weightless.contact_coords(&weightless.initial_state());
+    let free = unloading_force(&weightless, 2 * n);
+    let (xy_free, n_xy_free) = unloading_with_the_tilt_held(&weightless, false, false);
+    let (at_rest, n_at_rest) = unloading_with_the_tilt_held(&weightless, true, false);
+    let (untilted, n_untilted) = unloading_with_the_tilt_held(&weightless, true, true);
+    eprintln!(
+        "first ball unloads at: shaft free {free:.1} N; tilt held at the rest's \
+         ({:.3e}, {:.3e}) rad, x and y free {xy_free:.1} N; tilt, x and y held there \
+         {at_rest:.1} N; all held at zero {untilted:.1} N ({n_untilted} balls just past it); \
+         untilted geometry {geometric:.1} N, Hertz {:.1} N",
+        rest[3],
+        rest[4],
+        2f64.powf(1.5) * p.F_preload
+    );
+    // Measured: 3764.4, 4232.3, 4455.0 and 4850.8 N (geometry 4850.8 N). The preload alone
+    // already tilts the shaft by 1.8e-5 rad about x: each section's balls span one turn of
+    // the helix at different axial positions, so their preload moments do not cancel, and the
+    // balls are unequally loaded before any table force. Held at zero, the model is the
+    // untilted geometry exactly and a section unloads all at once.
+    assert!(rest[3].hypot(rest[4]) > 1e-5, "{rest:?}");
+    assert!(rel(untilted, geometric) < 1e-9, "{untilted} vs {geometric}");
+    assert_eq!(n_untilted, n, "the section unloads all at once");
+    // Each freedom given back lowers the force at which the first ball goes, one ball first.
+    assert!(free < xy_free && xy_free < at_rest && at_rest < 0.95 * untilted);
+    assert!(
+        free < 0.8 * untilted && at_rest > 0.9 * untilted,
+        "{free} {at_rest}"
+    );
+    assert_eq!((n_xy_free, n_at_rest), (2 * n - 1, 2 * n - 1));
+}
+
 #[test]
 fn the_analytic_jacobian_equals_central_differences() {
     let mut p = DriveParams {

@@ -78,13 +78,13 @@ def main(argv: list[str]) -> int:
     ap = argparse.ArgumentParser(description="Run the feed drive's .ssd in fmpy, libcosim and Ecos.")
     ap.add_argument("ssd", nargs="?", default=os.path.join(here, "..", "systems", "feed_drive.ssd"))
     ap.add_argument("--ssp", default=None, help="the .ssp package: also run it in libcosim and Ecos")
-    ap.add_argument("--master", choices=MASTERS, default=None, help="run only this master once (Ecos on --ssp)")
+    ap.add_argument("--master", choices=MASTERS, default=None, help="run only this master once (on --ssp if given; Ecos needs it)")
     ap.add_argument("--out", default=None, help="folder for feed_drive.csv and feed_drive.svg")
     args = ap.parse_args(argv)
     sysd = sm.read_ssd(args.ssd)
     if args.master:
-        path = args.ssp if args.master == "ecos" else args.ssd
-        if path is None:
+        path = args.ssp or args.ssd
+        if args.master == "ecos" and args.ssp is None:
             ap.error("Ecos runs the .ssp: give --ssp")
         s = summary(run_master(args.master, path), sysd)
         print(f"{args.master}: z_t ends {1e6 * s['end_error']:+.4f} um from {1e3 * s['target']:g} mm")
