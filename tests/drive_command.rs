@@ -57,7 +57,7 @@ fn frf_peaks_at_the_axial_mode_and_writes_its_files() {
         assert!(diff.abs() < 1.0, "peak off the mode by {diff} %: {line}");
     }
     let csv = std::fs::read_to_string(format!("{dir}/compliance_frf.csv")).unwrap();
-    assert_eq!(csv.lines().next().unwrap().split(',').count(), 4);
+    assert_eq!(csv.lines().next().unwrap().split(',').count(), 5);
     assert!(
         std::fs::metadata(format!("{dir}/compliance_frf.png"))
             .unwrap()

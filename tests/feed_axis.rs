@@ -114,3 +114,48 @@ fn the_held_compliance_frf_peaks_at_the_table_axial_mode() {
         assert!((h0.re * d.derived().k_axial - 1.0).abs() < 1e-6, "{h0}");
     }
 }
+
+#[test]
+fn the_closed_loop_compliance_is_settled_and_goes_over_to_the_free_motor_above_the_velocity_loop() {
+    // The simulated closed-loop points change by less than 1e-3 when the settling time
+    // quadruples (0.15 -> 0.6 s) and the fitted window grows fourfold, and by less than 1 %
+    // with a ten times smaller force (linear): neither a transient, nor the window, nor
+    // leakage. Measured: 2e-4 and 0.7 % at most, 20 to 462 Hz.
+    use ballscrew::analysis::feed_drive::{closed_loop_compliance, free_compliance};
+    use ballscrew::model::drive::DriveModel;
+    let d = DriveParams::default();
+    let m = ServoMotorParams::default();
+    let model = DriveModel::new(d.clone()).unwrap();
+    let point = |f: f64, f0: f64, settle: f64, window: f64| {
+        let periods = ((window * f).ceil() as u32).max(4);
+        closed_loop_compliance(&d, &m, Feedback::FullClosed, f, f0, settle, periods).unwrap()
+    };
+    for f in [142.3, 280.0, 462.0] {
+        let short = point(f, 200.0, 0.15, 0.05);
+        let long = point(f, 200.0, 0.6, 0.2);
+        let small = point(f, 20.0, 0.6, 0.2);
+        let free = free_compliance(&model, &[f])[0].norm();
+        eprintln!("{f} Hz: {short:.5e} (settle 0.15 s) {long:.5e} (0.6 s) {small:.5e} (20 N); motor free {free:.5e} m/N");
+        assert!(
+            (short / long - 1.0).abs() < 1e-3,
+            "{f} Hz: {short:e} vs {long:e}"
+        );
+        assert!(
+            (small / long - 1.0).abs() < 1e-2,
+            "{f} Hz: {small:e} vs {long:e}"
+        );
+        // Above the velocity loop's bandwidth the controller hardly acts: the closed loop is
+        // the drive train with the motor free (measured within 1 % at 312 and 462 Hz).
+        if f > 400.0 {
+            assert!(
+                (long / free - 1.0).abs() < 0.02,
+                "{f} Hz: {long:e} vs free {free:e}"
+            );
+        }
+    }
+    // The free drive train's anti-resonance near 142 Hz (the rotor, 322 kg reflected through
+    // the lead, swings against the table): there the free compliance nearly vanishes, and the
+    // closed loop's is the controller's, two orders of magnitude above it.
+    let f_anti = free_compliance(&model, &[142.3])[0].norm();
+    assert!(point(142.3, 200.0, 0.15, 0.05) > 50.0 * f_anti);
+}

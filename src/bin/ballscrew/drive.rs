@@ -5,7 +5,8 @@
 use super::plot::{self, Series};
 use super::{param, run_err, CliResult};
 use ballscrew::analysis::feed_drive::{
-    closed_loop_compliance, held_compliance, peak, stiffness_curve, table_mode, torque_to_table,
+    closed_loop_compliance, free_compliance, held_compliance, peak, stiffness_curve, table_mode,
+    torque_to_table,
 };
 use ballscrew::companions::axis::{AxisParams, Feedback};
 use ballscrew::companions::feed_axis::{FeedAxis, FeedAxisOptions};
@@ -262,6 +263,30 @@ fn frf(a: &FrfArgs) -> CliResult {
     let g = torque_to_table(&model, &f);
     csv.push_str(",zt_over_Tm_m_per_Nm");
     columns.push(g.iter().map(|c| c.norm()).collect());
+    // The motor free: what the closed loop tends to above the velocity loop's bandwidth,
+    // with the drive train's own anti-resonance (the rotor swinging against the held table)
+    // and resonance (table against rotor).
+    let free = free_compliance(&model, &f);
+    let (f_res, _) = peak(&f, &free);
+    let anti = f
+        .iter()
+        .zip(&free)
+        .filter(|(&x, _)| x < f_res)
+        .min_by(|a, b| a.1.norm().total_cmp(&b.1.norm()))
+        .map(|(&x, _)| x);
+    if let Some(f_anti) = anti {
+        println!("motor free (no control): anti-resonance {f_anti:.1} Hz, resonance {f_res:.1} Hz");
+    }
+    csv.push_str(",free_zt_over_Ft_m_per_N");
+    columns.push(free.iter().map(|c| c.norm()).collect());
+    series.push(Series::line(
+        "motor free (no control)",
+        f.iter()
+            .zip(&free)
+            .map(|(&x, c)| (x, db(c.norm())))
+            .collect(),
+        preloads.len() + 1,
+    ));
     let mut closed: Vec<(f64, f64)> = Vec::new();
     if a.closed_loop_points > 0 {
         for fc in log_grid(a.f_min, a.f_max, a.closed_loop_points) {

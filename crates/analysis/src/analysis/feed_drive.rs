@@ -81,6 +81,13 @@ pub fn held_compliance(d: &DriveModel, f: &[f64]) -> Vec<Complex<f64>> {
     receptance(d, &HELD_COORDS, idx::Z_T, idx::Z_T, f)
 }
 
+/// The table's compliance z_t/F_t (m/N) with the motor free (no control: what the drive
+/// train alone gives once the controller no longer acts), at each frequency (Hz).
+pub fn free_compliance(d: &DriveModel, f: &[f64]) -> Vec<Complex<f64>> {
+    let all: Vec<usize> = (0..N_DRIVE_COORDS).collect();
+    receptance(d, &all, idx::Z_T, idx::Z_T, f)
+}
+
 /// The transfer from motor torque to table position z_t/T_m (m/(N·m)) with the motor free (no
 /// control), at each frequency (Hz).
 pub fn torque_to_table(d: &DriveModel, f: &[f64]) -> Vec<Complex<f64>> {
