@@ -444,7 +444,12 @@ fn unloading_force(m: &DriveModel, n: i32) -> f64 {
         m.contact_state(&m.equilibrium_under(f, &[0.0; 5]).unwrap())
             .n_contact
     };
-    let (mut lo, mut hi) = (0.0, 20.0 * m.params().F_preload);
+    first_below(n_at, n, 20.0 * m.params().F_preload)
+}
+
+/// The smallest s in (0, hi] with n_at(s) < n, by bisection (n_at falls with s).
+fn first_below(n_at: impl Fn(f64) -> i32, n: i32, hi: f64) -> f64 {
+    let (mut lo, mut hi) = (0.0, hi);
     assert!(n_at(lo) >= n);
     assert!(n_at(hi) < n);
     for _ in 0..60 {
@@ -523,7 +528,7 @@ fn unloading_with_the_tilt_held(m: &DriveModel, pin_xy: bool, untilted: bool) ->
     if untilted {
         q0 = [0.0, 0.0, q0[2], 0.0, 0.0];
     }
-    let n = 2 * m.params().N_balls as i32;
+    let n = 2 * m.params().N_balls;
     // The direction a positive table force moves u in (the free statics).
     let y1 = m.equilibrium_under(100.0, &[0.0; 5]).unwrap();
     let dir = (m.contact_coords(&y1)[2] - q0[2]).signum();
@@ -555,17 +560,8 @@ fn unloading_with_the_tilt_held(m: &DriveModel, pin_xy: bool, untilted: bool) ->
         q
     };
     let n_at = |s: f64| screw.contact_state(&coords(s)).n_contact;
-    let (mut lo, mut hi) = (0.0, 1e-4);
-    assert_eq!(n_at(lo), n);
-    assert!(n_at(hi) < n);
-    for _ in 0..60 {
-        let mid = 0.5 * (lo + hi);
-        if n_at(mid) < n {
-            hi = mid;
-        } else {
-            lo = mid;
-        }
-    }
+    assert_eq!(n_at(0.0), n);
+    let hi = first_below(n_at, n, 1e-4);
     let force = screw.contact_state(&coords(hi)).load[2].abs();
     (force, n_at(hi * (1.0 + 1e-6)))
 }
@@ -583,7 +579,7 @@ fn loss_of_preload_comes_early_because_of_the_shafts_tilt() {
     });
     let d = weightless.screw().derived();
     let p = weightless.params();
-    let n = p.N_balls as i32;
+    let n = p.N_balls;
     let (r0, s0) = (d.A * p.alpha_0.cos(), d.A * p.alpha_0.sin() + 2.0 * d.z_p);
     let rho = r0.hypot(s0);
     let geometric = p.N_balls as f64 * d.K * (rho - d.A).powf(1.5) * s0 / rho;

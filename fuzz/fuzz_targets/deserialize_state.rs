@@ -1,6 +1,7 @@
-//! fmi2DeSerializeFMUstate on all four models. The first byte chooses the model and whether
-//! the harness recomputes the length and CRC-32 after the fuzzer's change (so that mutations
-//! reach the field checks behind the checksum, as a deliberate tamperer's would).
+//! fmi2DeSerializeFMUstate on all six models. The first byte chooses the model (its low seven
+//! bits) and whether the harness recomputes the length and CRC-32 after the fuzzer's change
+//! (its top bit), so that mutations reach the field checks behind the checksum, as a
+//! deliberate tamperer's would.
 #![no_main]
 
 use ballscrew::fmi::state::crc32;
@@ -11,7 +12,7 @@ fuzz_target!(|data: &[u8]| {
     let Some((&head, body)) = data.split_first() else {
         return;
     };
-    let m = head as usize % IDENTIFIERS.len();
+    let m = (head & 0x7f) as usize % IDENTIFIERS.len();
     let mut bytes = body.to_vec();
     if head & 0x80 != 0 && bytes.len() >= 15 {
         let n = bytes.len() as u32;

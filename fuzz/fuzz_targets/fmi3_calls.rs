@@ -1,4 +1,4 @@
-//! Random FMI 3.0 call sequences on all four models, co-simulation or Model Exchange, through
+//! Random FMI 3.0 call sequences on all six models, co-simulation or Model Exchange, through
 //! the exported fmi3* functions with a logger callback: every call in any phase with any
 //! arguments, including Configuration Mode with any `N_balls`, the per-ball arrays with wrong
 //! sizes, event updates, directional and adjoint derivatives and corrupted FMU states.

@@ -1,4 +1,4 @@
-//! Random fmi2 call sequences on all four models, through the exported C functions with a
+//! Random fmi2 call sequences on all six models, through the exported C functions with a
 //! logger callback: every call in any phase with any arguments (extreme reals, unknown value
 //! references, NULL-free but nonsensical sizes). Invariants: no crash or abort, every call
 //! returns promptly (libFuzzer's -timeout), nothing leaks (-detect_leaks=1), and no Real read

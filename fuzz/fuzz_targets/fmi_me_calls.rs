@@ -1,4 +1,4 @@
-//! Random fmi2 Model Exchange call sequences on all four models, through the exported C
+//! Random fmi2 Model Exchange call sequences on all six models, through the exported C
 //! functions with a logger callback: every call in any phase with any arguments (extreme times
 //! and states, wrong sizes, unknown value references in directional derivatives). Invariants:
 //! no crash or abort, every call returns promptly (libFuzzer's -timeout), nothing leaks, and
@@ -36,7 +36,9 @@ fuzz_target!(|data: &[u8]| {
         0 => ballscrew::fmus::ballscrew::N_ME,
         1 => 3,
         2 => 0,
-        _ => ballscrew::fmus::drive::N_ME,
+        3 => ballscrew::fmus::drive::N_ME,
+        4 => 1,
+        _ => 0,
     };
     assert!(entry.model_exchange);
     let mut x = vec![0.0; 32];

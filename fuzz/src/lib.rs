@@ -1,4 +1,4 @@
-//! The harness the fuzz targets share: an FMU instance of any of the four models driven
+//! The harness the fuzz targets share: an FMU instance of any of the six models driven
 //! through the exported C functions with a logger callback, and the invariants every call
 //! must keep (no crash, no hang, no leak, no non-finite value behind fmi2OK).
 #![allow(clippy::missing_safety_doc)]
@@ -6,12 +6,22 @@
 use ballscrew::fmi::export::*;
 use ballscrew::fmi::types::*;
 use ballscrew::fmi::variables::{Causality, Kind, Variable};
-use ballscrew::fmus::{ballscrew as bs, controller, drive, shaker, MODELS};
+use ballscrew::fmus::{
+    axis_controller, ballscrew as bs, controller, drive, servo_motor, shaker, MODELS,
+};
 use std::ffi::{c_void, CStr, CString};
 use std::ptr;
 
-/// The four models, by identifier, in registry order.
-pub const IDENTIFIERS: [&str; 4] = ["BallScrew", "Shaker", "Controller", "BallScrewDrive"];
+/// The six models, by identifier (the first four in the order the seed corpora were made
+/// for: a seed's model byte keeps choosing the same model).
+pub const IDENTIFIERS: [&str; 6] = [
+    "BallScrew",
+    "Shaker",
+    "Controller",
+    "BallScrewDrive",
+    "ServoMotor",
+    "FeedAxisController",
+];
 
 unsafe extern "C" fn logger(
     env: fmi2ComponentEnvironment,
@@ -75,7 +85,9 @@ pub fn variables(m: usize) -> Vec<Var> {
         0 => vars_of(&bs::VARIABLES),
         1 => vars_of(&shaker::VARIABLES),
         2 => vars_of(&controller::VARIABLES),
-        _ => vars_of(&drive::VARIABLES),
+        3 => vars_of(&drive::VARIABLES),
+        4 => vars_of(&servo_motor::VARIABLES),
+        _ => vars_of(&axis_controller::VARIABLES),
     }
 }
 
@@ -87,7 +99,9 @@ pub fn input_ok(m: usize, i: usize, value: f64) -> bool {
         0 => <bs::BallScrewFmu as FmuModel>::check_input(i, value).is_ok(),
         1 => <shaker::ShakerFmu as FmuModel>::check_input(i, value).is_ok(),
         2 => <controller::ControllerFmu as FmuModel>::check_input(i, value).is_ok(),
-        _ => <drive::DriveFmu as FmuModel>::check_input(i, value).is_ok(),
+        3 => <drive::DriveFmu as FmuModel>::check_input(i, value).is_ok(),
+        4 => <servo_motor::ServoMotorFmu as FmuModel>::check_input(i, value).is_ok(),
+        _ => <axis_controller::FeedAxisControllerFmu as FmuModel>::check_input(i, value).is_ok(),
     }
 }
 

@@ -242,3 +242,32 @@ def test_ecos_runs_the_drive_as_fmpy_does(drive_path):
     # Ecos calls fmi2DoStep with the same step h every step: the same bits as fmpy.
     assert np.array_equal(rows[:, :16], np.array(mine))
     assert np.ptp(rows[:, 7]) > 1e-6
+
+
+CONTACT_OUTPUTS = ["F_Nx", "F_Ny", "F_Nz", "M_Nx", "M_Ny", "n_contact", "Q_max", "p_max"]
+
+
+def test_the_contact_outputs_equal_the_ball_screw_fmus_at_the_same_contact_coordinates(drive_path, fmu_path):
+    """The reduction through the packaged FMUs: BallScrewDrive.fmu evaluates BallScrew.fmu's
+    contact at u = z − z_t + p·phi_s. With the table and the screw's rotation at zero (u = z
+    exactly) every contact output equals BallScrew.fmu's bit for bit at the same shaft
+    coordinates; with the table moved along the helix by 0.2 rad of the screw (u = z
+    again, up to the rounding of z − z_t + p·phi_s) to 1e-9. The shaft's motion over time
+    equals the ball screw's with table and rotation pinned (tests/drive.rs, bit for bit), which
+    no FMU parameter can pin."""
+    shaft = dict(x_start=2e-6, y_start=-1.5e-6, z_start=-8e-6, phi_x_start=1.2e-5, phi_y_start=-2.5e-5)
+    with Slave(fmu_path, name="screw") as s:
+        s.initialize(start_at_equilibrium=False, **shaft)
+        screw = s.get(*CONTACT_OUTPUTS)
+    assert screw[5] < 46 and abs(screw[2]) > 100.0  # a loaded, partly unloaded contact: a real test
+    p = 0.016 / (2 * math.pi)
+    turn = 0.2  # rad: p·turn = 0.51 mm, less than A, so each start value set alone is accepted
+    for z_t, phi_s, tol in [(0.0, 0.0, 0.0), (p * turn, turn, 1e-9)]:
+        with Slave(drive_path, name="drive") as d:
+            # phi_s first: z_t_start is checked against the u it makes with the values already set.
+            d.initialize(start_at_equilibrium=False, phi_s_start=phi_s, phi_m_start=phi_s, z_t_start=z_t, **shaft)
+            drive = d.get(*CONTACT_OUTPUTS + ["u", "z"])
+        assert drive[-2] == pytest.approx(drive[-1], abs=1e-15), (drive[-2], drive[-1])
+        assert drive[5] == screw[5]
+        for name, a, b in zip(CONTACT_OUTPUTS, drive, screw):
+            assert abs(a - b) <= tol * max(abs(b), 1.0), f"{name}: drive {a!r}, ball screw {b!r} (phi_s {phi_s})"
