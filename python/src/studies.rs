@@ -913,7 +913,14 @@ pub fn continue_branch<'py>(
     let switched = if switch {
         let (from_to, name) = ((from, to), param);
         Some(run_long(py, 0, progress, |w| {
-            switch_branch(&fam, &runs[0], &opts, from_to, name, &|_| w.tick())
+            ballscrew::analysis::ballscrew::switch_branch(
+                &fam,
+                &runs[0],
+                &opts,
+                from_to,
+                name,
+                &|_| w.tick(),
+            )
         })?)
     } else {
         None
@@ -928,53 +935,6 @@ pub fn continue_branch<'py>(
     let d = branch_dict(py, param, &runs, seed_outcomes.as_deref())?;
     d.set_item("switch", switch_outcome)?;
     Ok(d)
-}
-
-/// `continue --switch`: the period-2n branch from the first period doubling of `first`,
-/// continued from there towards the farther end of [from, to] and kept within it, with the
-/// command's perturbation (1e-2 of the amplitude) and parameter offset (1e-3 of the range).
-/// Why there is none, in the command's words, otherwise.
-fn switch_branch(
-    fam: &BallScrewFamily,
-    first: &Branch<N_STATE>,
-    opts: &ContOptions,
-    (from, to): (f64, f64),
-    param: &str,
-    tick: &(dyn Fn(f64) + Sync),
-) -> Result<Branch<N_STATE>, String> {
-    let Some(pd) = first
-        .bifurcations
-        .iter()
-        .find(|b| b.kind == BifurcationKind::PeriodDoubling)
-    else {
-        return Err("no period doubling on the branch".into());
-    };
-    let dp = 1e-3 * (to - from).abs();
-    let Some((p2, o2)) = continuation::switch_period_doubling::<_, N_STATE, BALLSCREW_AUG>(
-        fam,
-        pd,
-        &opts.shoot,
-        1e-2,
-        dp,
-    ) else {
-        return Err(format!(
-            "no period-{} orbit found next to the period doubling at {param} = {}",
-            2 * opts.shoot.period,
-            pd.param
-        ));
-    };
-    let mut o = *opts;
-    o.from = p2;
-    o.to = if (to - p2).abs() > (from - p2).abs() {
-        to
-    } else {
-        from
-    };
-    o.shoot.period = 2 * opts.shoot.period;
-    o.shoot.transient_periods = 0;
-    o.bounds = Some((from, to));
-    continuation::continue_branch::<_, N_STATE, BALLSCREW_AUG>(fam, &o2.state, &o, tick)
-        .map_err(|e| e.to_string())
 }
 
 fn branch_dict<'py>(

@@ -516,48 +516,16 @@ pub fn run_continue(a: ContinueArgs) -> CliResult {
         .map_err(run_err)?],
     };
     if a.switch {
-        let pd = branches[0]
-            .bifurcations
-            .iter()
-            .find(|b| b.kind == continuation::BifurcationKind::PeriodDoubling)
-            .cloned();
-        match pd {
-            None => eprintln!("--switch: no period doubling on the branch"),
-            Some(pd) => {
-                let dp = 1e-3 * (a.to - a.from).abs();
-                match continuation::switch_period_doubling::<_, N_STATE, BALLSCREW_AUG>(
-                    &fam,
-                    &pd,
-                    &opts.shoot,
-                    1e-2,
-                    dp,
-                ) {
-                    None => eprintln!(
-                        "--switch: no period-{} orbit found next to the period doubling at {} = {}",
-                        2 * opts.shoot.period,
-                        a.param,
-                        pd.param
-                    ),
-                    Some((p2, o2)) => {
-                        let mut o = opts;
-                        o.from = p2;
-                        o.to = if (a.to - p2).abs() > (a.from - p2).abs() {
-                            a.to
-                        } else {
-                            a.from
-                        };
-                        o.shoot.period = 2 * opts.shoot.period;
-                        o.shoot.transient_periods = 0;
-                        o.bounds = Some((a.from, a.to));
-                        match continuation::continue_branch::<_, N_STATE, BALLSCREW_AUG>(
-                            &fam, &o2.state, &o, &tick,
-                        ) {
-                            Ok(b) => branches.push(b),
-                            Err(e) => eprintln!("--switch: {e}"),
-                        }
-                    }
-                }
-            }
+        match ballscrew::analysis::ballscrew::switch_branch(
+            &fam,
+            &branches[0],
+            &opts,
+            (a.from, a.to),
+            &a.param,
+            &tick,
+        ) {
+            Ok(b) => branches.push(b),
+            Err(e) => eprintln!("--switch: {e}"),
         }
     }
     bar.finish_and_clear();

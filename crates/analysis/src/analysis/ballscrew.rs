@@ -233,3 +233,53 @@ pub fn seeded_search(
         progress,
     )
 }
+
+/// Branch switching at a period doubling (`continue --switch`, the wheel's
+/// `continue_branch(switch=True)`): the period-2n branch from the first period doubling of
+/// `first`, continued from there towards the farther end of [from, to] and kept within it,
+/// with a perturbation of 1e-2 of the amplitude and a parameter offset of 1e-3 of the range.
+/// The error says why there is none (no period doubling, no period-2n orbit next to it, or
+/// the continuation's failure); `param` names the parameter in it.
+pub fn switch_branch(
+    fam: &BallScrewFamily,
+    first: &super::continuation::Branch<N_STATE>,
+    opts: &ContOptions,
+    (from, to): (f64, f64),
+    param: &str,
+    progress: &(dyn Fn(f64) + Sync),
+) -> Result<super::continuation::Branch<N_STATE>, String> {
+    use super::continuation::{self, BifurcationKind};
+    let Some(pd) = first
+        .bifurcations
+        .iter()
+        .find(|b| b.kind == BifurcationKind::PeriodDoubling)
+    else {
+        return Err("no period doubling on the branch".into());
+    };
+    let dp = 1e-3 * (to - from).abs();
+    let Some((p2, o2)) = continuation::switch_period_doubling::<_, N_STATE, BALLSCREW_AUG>(
+        fam,
+        pd,
+        &opts.shoot,
+        1e-2,
+        dp,
+    ) else {
+        return Err(format!(
+            "no period-{} orbit found next to the period doubling at {param} = {}",
+            2 * opts.shoot.period,
+            pd.param
+        ));
+    };
+    let mut o = *opts;
+    o.from = p2;
+    o.to = if (to - p2).abs() > (from - p2).abs() {
+        to
+    } else {
+        from
+    };
+    o.shoot.period = 2 * opts.shoot.period;
+    o.shoot.transient_periods = 0;
+    o.bounds = Some((from, to));
+    continuation::continue_branch::<_, N_STATE, BALLSCREW_AUG>(fam, &o2.state, &o, progress)
+        .map_err(|e| e.to_string())
+}
