@@ -557,6 +557,21 @@ fn pure_crates_do_no_io() {
     );
 }
 
+/// Every use of one of `words` in the code and strings (comments blanked) of the sources
+/// under `dir`, as "file <verb> `word`".
+fn words_in(dir: &str, words: &[&str], verb: &str) -> Vec<String> {
+    let mut found = Vec::new();
+    for file in sources(&root().join(dir)) {
+        let text = lex(&fs::read_to_string(&file).unwrap(), true);
+        for w in words {
+            if has_word(&text, w) {
+                found.push(format!("{} {verb} `{w}`", rel(&file)));
+            }
+        }
+    }
+    found
+}
+
 #[test]
 fn the_fmi_layer_names_no_model() {
     // Code and strings: a model's name in a message is a model named, too.
@@ -572,15 +587,7 @@ fn the_fmi_layer_names_no_model() {
         "ballscrew_physics",
         "ballscrew_fmus",
     ];
-    let mut found = Vec::new();
-    for file in sources(&root().join("crates/fmi/src")) {
-        let text = lex(&fs::read_to_string(&file).unwrap(), true);
-        for w in words {
-            if has_word(&text, w) {
-                found.push(format!("{} names `{w}`", rel(&file)));
-            }
-        }
-    }
+    let found = words_in("crates/fmi/src", &words, "names");
     assert!(
         found.is_empty(),
         "the FMI layer names a model:\n{}",
@@ -602,15 +609,7 @@ fn the_solver_speaks_of_integration_only() {
         "ballscrew_physics",
         "ballscrew_fmi",
     ];
-    let mut found = Vec::new();
-    for file in sources(&root().join("crates/solver/src")) {
-        let text = lex(&fs::read_to_string(&file).unwrap(), true);
-        for w in words {
-            if has_word(&text, w) {
-                found.push(format!("{} says `{w}`", rel(&file)));
-            }
-        }
-    }
+    let found = words_in("crates/solver/src", &words, "says");
     assert!(
         found.is_empty(),
         "the solver speaks of more than integration:\n{}",

@@ -66,26 +66,7 @@ pub(super) fn bifurcations_csv(runs: &Runs) -> String {
 /// neighbouring stable points, merged; a run's last step may pass the end of the range).
 fn stable_intervals(c: &Continued) -> Vec<(f64, f64)> {
     let (lo, hi) = c.range.bounds();
-    let mut iv: Vec<(f64, f64)> = Vec::new();
-    for b in &c.found.branches {
-        for w in b.points.windows(2) {
-            if w[0].orbit.stable && w[1].orbit.stable {
-                let (a, e) = (w[0].param.min(w[1].param), w[0].param.max(w[1].param));
-                if e > lo && a < hi {
-                    iv.push((a.max(lo), e.min(hi)));
-                }
-            }
-        }
-    }
-    iv.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let mut merged: Vec<(f64, f64)> = Vec::new();
-    for (a, b) in iv {
-        match merged.last_mut() {
-            Some(m) if a <= m.1 => m.1 = m.1.max(b),
-            _ => merged.push((a, b)),
-        }
-    }
-    merged
+    ballscrew::analysis::branches::stable_intervals(&c.found, lo, hi)
 }
 
 /// The located bifurcations (where the orbit gains or loses stability), in ω order, the same
