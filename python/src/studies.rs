@@ -9,7 +9,7 @@ use ballscrew::analysis::attractor;
 use ballscrew::analysis::branches::{seeded_search, SeedOutcome};
 use ballscrew::analysis::classify::{self as motion, Metric};
 use ballscrew::analysis::continuation::{
-    self, BallScrewFamily, BifurcationKind, Branch, ContError, ContOptions, Family, Locate,
+    self, BallScrewFamily, Branch, ContError, ContOptions, Family, Locate,
 };
 use ballscrew::analysis::map::{Axis, ClassifyOptions, MapSpec};
 use ballscrew::analysis::orbit::{ForcedSystem, ShootOptions, BALLSCREW_AUG};
