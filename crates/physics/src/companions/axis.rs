@@ -35,11 +35,10 @@
 //! current limit is the motor's peak current, 18 A. Sampled at 8 kHz (`Ts` = 125 µs, the
 //! speed-loop clock of drives of this size).
 
-use super::{check, samples_before, samples_through, VarAccessError};
+use super::{check, check_samples, check_span, samples_before, samples_through, VarAccessError};
 use crate::error::RunError;
 use crate::model::decl::{check_ranges, find, Change, Code, Range};
 use crate::model::ParamError;
-use crate::solver::SolverError;
 use std::f64::consts::TAU;
 
 /// Largest |input| a sample takes (m, rad, rad/s).
@@ -324,9 +323,7 @@ impl FeedAxisController {
     /// and then changes nothing.
     pub fn advance_within(&mut self, t_end: f64, max_samples: u64) -> Result<(), RunError> {
         let t0 = self.snap.time;
-        if !(t0.is_finite() && t_end.is_finite() && t_end >= t0) {
-            return Err(RunError::Solver(SolverError::InvalidSpan { t0, t1: t_end }));
-        }
+        check_span(t0, t_end)?;
         let n = self.samples_until(t_end);
         self.run_samples(n, max_samples, (t_end - t0) / self.params.Ts)?;
         self.snap.time = t_end;
@@ -339,13 +336,7 @@ impl FeedAxisController {
     }
 
     fn run_samples(&mut self, n: u64, max_samples: u64, needed: f64) -> Result<(), RunError> {
-        if n > max_samples {
-            return Err(RunError::Solver(SolverError::Budget {
-                unit: "axis controller samples",
-                needed: (n as f64).max(needed),
-                budget: max_samples,
-            }));
-        }
+        check_samples(n, max_samples, needed, "axis controller samples")?;
         let before = self.snap;
         for _ in 0..n {
             let k = self.snap.next_sample;

@@ -32,11 +32,10 @@
 //! sampled length, and out = A ∈ [0, min(u_max, −u_min)] (so the sine itself never clips).
 //! A is therefore constant over every period it is measured in.
 
-use super::{check, samples_before, samples_through, VarAccessError};
+use super::{check, check_samples, check_span, samples_before, samples_through, VarAccessError};
 use crate::error::RunError;
 use crate::model::decl::{check_ranges, find, Change, Code, Range};
 use crate::model::ParamError;
-use crate::solver::SolverError;
 use std::f64::consts::TAU;
 
 /// Largest |setpoint| and |measurement| (in the measurement's unit) a sample takes: with gains
@@ -354,10 +353,6 @@ impl Controller {
 
     /// Executes every sample before `t_end` (see the module docs) and moves to `t_end`.
     pub fn advance(&mut self, t_end: f64) -> Result<(), RunError> {
-        let t0 = self.snap.time;
-        if !(t0.is_finite() && t_end.is_finite() && t_end >= t0) {
-            return Err(RunError::Solver(SolverError::InvalidSpan { t0, t1: t_end }));
-        }
         self.advance_within(t_end, u64::MAX)
     }
 
@@ -372,9 +367,7 @@ impl Controller {
     /// the controller continues normally once the input is sane again.
     pub fn advance_within(&mut self, t_end: f64, max_samples: u64) -> Result<(), RunError> {
         let t0 = self.snap.time;
-        if !(t0.is_finite() && t_end.is_finite() && t_end >= t0) {
-            return Err(RunError::Solver(SolverError::InvalidSpan { t0, t1: t_end }));
-        }
+        check_span(t0, t_end)?;
         let n = self.samples_until(t_end);
         self.run_samples(n, max_samples, (t_end - t0) / self.params.Ts)?;
         self.snap.time = t_end;
@@ -384,13 +377,7 @@ impl Controller {
     /// Executes the next `n` samples, or none: refused when `n` exceeds `max_samples`
     /// (`needed` is what the error reports) or when a sample would make the state non-finite.
     fn run_samples(&mut self, n: u64, max_samples: u64, needed: f64) -> Result<(), RunError> {
-        if n > max_samples {
-            return Err(RunError::Solver(SolverError::Budget {
-                unit: "controller samples",
-                needed: (n as f64).max(needed),
-                budget: max_samples,
-            }));
-        }
+        check_samples(n, max_samples, needed, "controller samples")?;
         let k_end = self.snap.next_sample + n;
         let before = self.snap;
         while self.snap.next_sample < k_end {

@@ -9,6 +9,9 @@
 //! description, value reference), and are read and set by name. Their FMI faces are in
 //! the crate `ballscrew-fmus`.
 
+use crate::error::RunError;
+use crate::solver::SolverError;
+
 pub mod axis;
 pub mod controller;
 pub mod feed_axis;
@@ -66,6 +69,35 @@ pub(crate) fn samples_through(t0: f64, ts: f64, t: f64) -> u64 {
         n.saturating_add(1)
     } else {
         n
+    }
+}
+
+/// What a sampled companion checks before any work of a step from `t0` to `t_end`: a finite,
+/// forward span.
+pub(crate) fn check_span(t0: f64, t_end: f64) -> Result<(), RunError> {
+    if t0.is_finite() && t_end.is_finite() && t_end >= t0 {
+        Ok(())
+    } else {
+        Err(RunError::Solver(SolverError::InvalidSpan { t0, t1: t_end }))
+    }
+}
+
+/// A step that would run `n` samples (`unit`) is refused when `n` exceeds `max_samples`;
+/// `needed` (at least `n`) is what the error reports.
+pub(crate) fn check_samples(
+    n: u64,
+    max_samples: u64,
+    needed: f64,
+    unit: &'static str,
+) -> Result<(), RunError> {
+    if n > max_samples {
+        Err(RunError::Solver(SolverError::Budget {
+            unit,
+            needed: (n as f64).max(needed),
+            budget: max_samples,
+        }))
+    } else {
+        Ok(())
     }
 }
 

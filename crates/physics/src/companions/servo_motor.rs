@@ -47,7 +47,7 @@
 //! ω_c = K_p/L = 2π·1 kHz: K_p = L·ω_c = 25.1 V/A, K_i = R·ω_c = 4398 V/(A·s). The delay of
 //! 1.5 samples (computation plus hold) costs 34° at 1 kHz, a phase margin of 56°.
 
-use super::{check, samples_before, samples_through, VarAccessError};
+use super::{check, check_samples, check_span, samples_before, samples_through, VarAccessError};
 use crate::error::RunError;
 use crate::model::decl::{check_ranges, find, Change, Code, Range};
 use crate::model::ParamError;
@@ -284,17 +284,14 @@ impl ServoMotor {
     /// changes.
     pub fn advance_within(&mut self, t_end: f64, max_samples: u64) -> Result<(), RunError> {
         let t0 = self.snap.time;
-        if !(t0.is_finite() && t_end.is_finite() && t_end >= t0) {
-            return Err(RunError::Solver(SolverError::InvalidSpan { t0, t1: t_end }));
-        }
+        check_span(t0, t_end)?;
         let n = self.samples_until(t_end);
-        if n > max_samples {
-            return Err(RunError::Solver(SolverError::Budget {
-                unit: "current-loop samples",
-                needed: (n as f64).max((t_end - t0) / self.params.Ts),
-                budget: max_samples,
-            }));
-        }
+        check_samples(
+            n,
+            max_samples,
+            (t_end - t0) / self.params.Ts,
+            "current-loop samples",
+        )?;
         let before = self.snap;
         let result = self.run(n, t_end);
         if result.is_err() {
