@@ -6,10 +6,11 @@
 
 use super::attractor;
 use super::branches::{self, Branches, SeedOptions};
+use super::classify::Metric;
 use super::continuation::{ContError, ContOptions, Family};
 use super::orbit::{self, ForcedSystem, Orbit, OrbitError, ShootOptions};
 use super::setter;
-use crate::model::{Applied, Model, Params, N_STATE};
+use crate::model::{Applied, Model, Params, State, N_STATE};
 use crate::simulation::absolute_tolerances;
 
 /// Augmented dimension of the ball screw: 10 + 10·10.
@@ -220,10 +221,24 @@ pub fn seeded_search(
     opts: &ContOptions,
     progress: &(dyn Fn(f64) + Sync),
 ) -> Result<Branches<{ N_STATE }>, ContError> {
+    seeded_search_from(fam, seeds, transient, &[], opts, progress)
+}
+
+/// [`seeded_search`] with further start states (parameter, state at phase 0), e.g. from
+/// [`sweep_start_states`]: see [`stable_branches_from`](branches::stable_branches_from).
+pub fn seeded_search_from(
+    fam: &BallScrewFamily,
+    seeds: usize,
+    transient: Option<f64>,
+    states: &[(f64, State)],
+    opts: &ContOptions,
+    progress: &(dyn Fn(f64) + Sync),
+) -> Result<Branches<{ N_STATE }>, ContError> {
     let sys0 = fam.at(opts.from).map_err(ContError::Family)?;
-    branches::stable_branches::<_, N_STATE, BALLSCREW_AUG>(
+    branches::stable_branches_from::<_, N_STATE, BALLSCREW_AUG>(
         fam,
         &|s: &BallScrew| s.equilibrium(),
+        states,
         &SeedOptions {
             seeds,
             unstable_span: DEFAULT_UNSTABLE_SPAN,
@@ -232,6 +247,37 @@ pub fn seeded_search(
         opts,
         progress,
     )
+}
+
+/// A sweep point whose Poincaré points moved by less than this share of their amplitude
+/// between the last two sampled periods is settling onto a periodic motion: its end state is
+/// a start for Newton (see [`sweep_start_states`]).
+pub const SWEEP_SETTLING: f64 = 0.1;
+
+/// Pairs of Poincaré points `period` apart that [`sweep_start_states`] compares.
+pub const SWEEP_PAIRS: usize = 4;
+
+/// The start states a brute-force sweep gives the seeded search: the points of `results`
+/// (any [`SweepSpec`](super::sweep::SweepSpec) run over `exc_omega`, up, down or fresh, each
+/// run ending at phase 0) whose motion repeats every `period` forcing periods or is settling
+/// onto such a motion (each of the last [`SWEEP_PAIRS`] Poincaré points within
+/// [`SWEEP_SETTLING`] of the amplitude of the one `period` periods later), as (ω, end state). Chaotic and quasi-periodic points, and
+/// those of another period, give none: Newton from there would not converge.
+pub fn sweep_start_states(results: &[super::sweep::PointResult], period: u32) -> Vec<(f64, State)> {
+    let n = period.max(1) as usize;
+    results
+        .iter()
+        .filter_map(|r| {
+            let pc = &r.trajectory.poincare;
+            let first = pc.len().checked_sub(n + SWEEP_PAIRS)?;
+            let d = r.model.derived();
+            let p = r.model.params();
+            let metric = Metric::new(pc, &d.q_eq, p.exc_omega, 0.5 * p.d_m);
+            let settling = (first..pc.len() - n)
+                .all(|k| metric.distance(&pc[k], &pc[k + n]) <= SWEEP_SETTLING);
+            settling.then_some((p.exc_omega, r.last_state))
+        })
+        .collect()
 }
 
 /// Branch switching at a period doubling (`continue --switch`, the wheel's

@@ -301,6 +301,56 @@ fn joins<F: Family<N>, const N: usize>(
         .position(|b| on_branch(&sys, b, pt.param, &pt.orbit.state))
 }
 
+/// What a seed's orbit `o` at `p` starts: nothing when it did not converge, is unstable or lies
+/// on a branch computed so far; else the runs from it both ways (one way at an end of the
+/// range), appended to `branches`, their work added to `work`.
+#[allow(clippy::too_many_arguments)]
+fn start_runs<F: Family<N>, const N: usize, const M: usize>(
+    fam: &F,
+    sys: &F::System,
+    p: f64,
+    o: &orbit::Orbit<N>,
+    run: &ContOptions,
+    branches: &mut Vec<Branch<N>>,
+    work: &mut Work,
+    progress: &(dyn Fn(f64) + Sync),
+) -> Result<SeedOutcome, ContError> {
+    if !o.converged {
+        return Ok(SeedOutcome::NotConverged);
+    }
+    if !o.stable {
+        return Ok(SeedOutcome::Unstable);
+    }
+    if branches.iter().any(|b| on_branch(sys, b, p, &o.state)) {
+        return Ok(SeedOutcome::Covered);
+    }
+    let ends: Vec<f64> = [run.from, run.to].into_iter().filter(|&e| e != p).collect();
+    let earlier: &[Branch<N>] = branches;
+    let runs: Vec<Result<Branch<N>, ContError>> = ends
+        .par_iter()
+        .map(|&end| {
+            let o2 = ContOptions {
+                from: p,
+                to: end,
+                shoot: orbit::ShootOptions {
+                    transient_periods: 0,
+                    ..run.shoot
+                },
+                ..*run
+            };
+            continuation::continue_branch_until::<F, N, M>(fam, &o.state, &o2, progress, &|pt| {
+                joins(fam, earlier, pt)
+            })
+        })
+        .collect();
+    for r in runs {
+        let b = r?;
+        *work += b.work;
+        branches.push(b);
+    }
+    Ok(SeedOutcome::Started)
+}
+
 /// The stable periodic branches of `fam` over [opts.from, opts.to] (see the module text).
 /// `start` gives each seed's start state (e.g. the equilibrium); `opts.stop_unstable`, when
 /// unset, becomes `unstable_span`. `progress` is called with each new branch point's
@@ -312,8 +362,39 @@ pub fn stable_branches<F: Family<N>, const N: usize, const M: usize>(
     opts: &ContOptions,
     progress: &(dyn Fn(f64) + Sync),
 ) -> Result<Branches<N>, ContError> {
+    stable_branches_from::<F, N, M>(fam, start, &[], seed, opts, progress)
+}
+
+/// Most start states [`stable_branches_from`] takes besides its seeds.
+pub const MAX_START_STATES: usize = 100_000;
+
+/// [`stable_branches`] with more start states: `states` are (parameter, state at phase 0)
+/// pairs, e.g. the end states of the points of a brute-force sweep up and down the range
+/// where it found period-n motion. After the seeds, each state in order that is not within 1 %
+/// of a stable stretch of a branch computed so far is shot at directly (Newton from the state,
+/// no transient: it is already the attractor of a long run, one attempt, all of them in
+/// parallel), and from each stable orbit not yet on a branch the branches are continued as
+/// from a seed. This finds the stable branches that a sweep follows and runs from the start
+/// state do not reach: the resonant branch of a hysteresis loop that only an up sweep stays
+/// on, or a branch whose whole stable stretch lies between two seeds. Their outcomes follow
+/// the seeds' in [`Branches::seeds`]. States outside the range are left out (outcome
+/// `Failed`); at most [`MAX_START_STATES`].
+pub fn stable_branches_from<F: Family<N>, const N: usize, const M: usize>(
+    fam: &F,
+    start: &(dyn Fn(&F::System) -> [f64; N] + Sync),
+    states: &[(f64, [f64; N])],
+    seed: &SeedOptions,
+    opts: &ContOptions,
+    progress: &(dyn Fn(f64) + Sync),
+) -> Result<Branches<N>, ContError> {
     opts.check()?;
     seed.check()?;
+    if states.len() > MAX_START_STATES {
+        return Err(OrbitError::Options(format!(
+            "at most {MAX_START_STATES} start states besides the seeds"
+        ))
+        .into());
+    }
     let seeds = seed.seeds;
     let (from, to) = (opts.from, opts.to);
     let values: Vec<f64> = (0..seeds)
@@ -371,44 +452,56 @@ pub fn stable_branches<F: Family<N>, const N: usize, const M: usize>(
             outcomes.push((p, SeedOutcome::NotSettling));
             continue;
         };
-        let outcome = if !o.converged {
-            SeedOutcome::NotConverged
-        } else if !o.stable {
-            SeedOutcome::Unstable
-        } else if branches.iter().any(|b| on_branch(&sys, b, p, &o.state)) {
-            SeedOutcome::Covered
-        } else {
-            // Both directions from the seed; a seed at an end of the range runs one way.
-            let ends: Vec<f64> = [from, to].into_iter().filter(|&e| e != p).collect();
-            let runs: Vec<Result<Branch<N>, ContError>> = ends
-                .par_iter()
-                .map(|&end| {
-                    let o2 = ContOptions {
-                        from: p,
-                        to: end,
-                        shoot: orbit::ShootOptions {
-                            transient_periods: 0,
-                            ..run.shoot
-                        },
-                        ..run
-                    };
-                    continuation::continue_branch_until::<F, N, M>(
-                        fam,
-                        &o.state,
-                        &o2,
-                        progress,
-                        &|pt| joins(fam, &branches, pt),
-                    )
-                })
-                .collect();
-            for r in runs {
-                let b = r?;
-                work += b.work;
-                branches.push(b);
-            }
-            SeedOutcome::Started
-        };
+        let outcome =
+            start_runs::<F, N, M>(fam, &sys, p, o, &run, &mut branches, &mut work, progress)?;
         outcomes.push((p, outcome));
+    }
+    // The further start states: those off the branches so far shot at in parallel, then taken
+    // in order as the seeds are.
+    let (lo, hi) = (from.min(to), from.max(to));
+    let off: Vec<Option<orbit::Orbit<N>>> = states
+        .par_iter()
+        .map(|(p, y)| {
+            if !(*p >= lo && *p <= hi) {
+                return None;
+            }
+            let sys = fam.at(*p).ok()?;
+            if branches.iter().any(|b| on_branch(&sys, b, *p, y)) {
+                return None;
+            }
+            let direct = orbit::ShootOptions {
+                max_restarts: 0,
+                transient_periods: 0,
+                ..opts.shoot
+            };
+            orbit::shoot::<F::System, N, M>(&sys, y, &direct).ok()
+        })
+        .collect();
+    for ((p, y), shot) in states.iter().zip(off) {
+        let sys = match fam.at(*p) {
+            Ok(sys) if *p >= lo && *p <= hi => sys,
+            _ => {
+                outcomes.push((*p, SeedOutcome::Failed));
+                continue;
+            }
+        };
+        let Some(o) = shot else {
+            let on = branches.iter().any(|b| on_branch(&sys, b, *p, y));
+            outcomes.push((
+                *p,
+                if on {
+                    SeedOutcome::Covered
+                } else {
+                    SeedOutcome::NotConverged
+                },
+            ));
+            continue;
+        };
+        work += o.work;
+        seed_work += o.work;
+        let outcome =
+            start_runs::<F, N, M>(fam, &sys, *p, &o, &run, &mut branches, &mut work, progress)?;
+        outcomes.push((*p, outcome));
     }
     Ok(Branches {
         seeds: outcomes,
@@ -418,16 +511,35 @@ pub fn stable_branches<F: Family<N>, const N: usize, const M: usize>(
     })
 }
 
-/// The parameter intervals within [lo, hi] where some branch of `found` is stable: stretches
-/// between neighbouring stable points, merged, in increasing order (a run's last step may pass
-/// the end of the range: it is cut there).
+/// The parameter intervals within [lo, hi] where some branch of `found` is stable, merged, in
+/// increasing order: stretches between neighbouring stable points, and on a step from a stable
+/// point to an unstable one, the stretch from the stable point to the bifurcation nearest it in
+/// the step (where the orbit loses stability: located when the search locates stability
+/// changes, else the regula-falsi estimate between the two). A run's last step may pass the
+/// end of the range: it is cut there.
 pub fn stable_intervals<const N: usize>(found: &Branches<N>, lo: f64, hi: f64) -> Vec<(f64, f64)> {
     let (lo, hi) = (lo.min(hi), lo.max(hi));
     let mut iv: Vec<(f64, f64)> = Vec::new();
     for b in &found.branches {
-        for w in b.points.windows(2) {
-            if w[0].orbit.stable && w[1].orbit.stable {
-                let (a, e) = (w[0].param.min(w[1].param), w[0].param.max(w[1].param));
+        for (i, w) in b.points.windows(2).enumerate() {
+            let (s0, s1) = (w[0].orbit.stable, w[1].orbit.stable);
+            let ends = if s0 && s1 {
+                Some((w[0].param, w[1].param))
+            } else if s0 != s1 {
+                // The stability change in this step: the first bifurcation after a stable start,
+                // the last one before a stable end (bifurcations are in arclength order).
+                let mut inside = b.bifurcations.iter().filter(|f| f.after_point == i);
+                let change = if s0 {
+                    inside.next()
+                } else {
+                    inside.next_back()
+                };
+                change.map(|f| (if s0 { w[0].param } else { w[1].param }, f.param))
+            } else {
+                None
+            };
+            if let Some((x, y)) = ends {
+                let (a, e) = (x.min(y), x.max(y));
                 if e > lo && a < hi {
                     iv.push((a.max(lo), e.min(hi)));
                 }
@@ -445,4 +557,44 @@ pub fn stable_intervals<const N: usize>(found: &Branches<N>, lo: f64, hi: f64) -
     merged
 }
 
-pub use super::ballscrew::{seeded_search, DEFAULT_UNSTABLE_SPAN};
+pub use super::ballscrew::{
+    seeded_search, seeded_search_from, sweep_start_states, DEFAULT_UNSTABLE_SPAN,
+};
+
+/// Stable intervals against the period-n points of brute-force sweeps on a grid of spacing
+/// `step` (see [`compare_intervals`]).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct IntervalComparison {
+    /// Sweep points (up or down) of period n farther than one step from every stable interval:
+    /// a stable motion the search missed.
+    pub missed: Vec<f64>,
+    /// Grid points inside a stable interval with no period-n sweep point (up or down) within one
+    /// step: a stable orbit the sweeps did not reach (they are on another attractor there, or
+    /// the interval is wrong).
+    pub unseen: Vec<f64>,
+}
+
+/// Compares `intervals` (from [`stable_intervals`]) with brute-force sweeps: `points` are the
+/// grid values, each with whether the up and the down sweep found period-n motion there, and
+/// `step` the grid spacing. Equal within one sweep step when both lists are empty.
+pub fn compare_intervals(
+    intervals: &[(f64, f64)],
+    points: &[(f64, bool, bool)],
+    step: f64,
+) -> IntervalComparison {
+    let near = |w: f64, tol: f64| intervals.iter().any(|&(a, b)| a - tol <= w && w <= b + tol);
+    let tol = step * (1.0 + 1e-9);
+    let mut c = IntervalComparison::default();
+    for &(w, up, down) in points {
+        if (up || down) && !near(w, tol) {
+            c.missed.push(w);
+        }
+        let seen = points
+            .iter()
+            .any(|&(v, u, d)| (u || d) && (v - w).abs() <= tol);
+        if near(w, 0.0) && !seen {
+            c.unseen.push(w);
+        }
+    }
+    c
+}

@@ -5,7 +5,7 @@
 
 use super::jobs::{Continued, Runs};
 use super::{find, Point, Range, Resolution, Study};
-use ballscrew::analysis::branches::SeedOutcome;
+use ballscrew::analysis::branches::{compare_intervals, SeedOutcome};
 use ballscrew::analysis::continuation::Bifurcation;
 use ballscrew::model::N_STATE;
 use std::fmt::Write as _;
@@ -103,22 +103,20 @@ fn rms_z_at(c: &Continued, w: f64) -> Vec<f64> {
 
 /// Brute-force period-1 points (both sweeps) against the continued stable orbits at their ω:
 /// (points with a stable orbit there, median and largest relative RMS-z difference to the
-/// nearest one, period-1 points without a stable continued orbit at their ω).
-fn agreement(c: &Continued, points: &[&Point]) -> (usize, f64, f64, usize) {
+/// nearest one).
+fn agreement(c: &Continued, points: &[&Point]) -> (usize, f64, f64) {
     let mut d: Vec<f64> = Vec::new();
-    let mut missing = 0;
     for p in points
         .iter()
         .filter(|p| p.class == ballscrew::analysis::verdict::Class::P1)
     {
         let v = rms_z_at(c, p.value);
-        match v
+        if let Some(x) = v
             .iter()
             .map(|r| (r - p.rms[2]).abs() / p.rms[2].abs().max(1e-300))
             .min_by(|a, b| a.total_cmp(b))
         {
-            Some(x) => d.push(x),
-            None => missing += 1,
+            d.push(x);
         }
     }
     d.sort_by(|a, b| a.total_cmp(b));
@@ -128,7 +126,32 @@ fn agreement(c: &Continued, points: &[&Point]) -> (usize, f64, f64, usize) {
         d[d.len() / 2]
     };
     let max = d.last().copied().unwrap_or(f64::NAN);
-    (d.len(), median, max, missing)
+    (d.len(), median, max)
+}
+
+/// Grid points in increasing order, neighbours one grid `step` apart joined into ranges
+/// ("none" when empty).
+fn points_text(v: &[f64], step: f64) -> String {
+    if v.is_empty() {
+        return "none".into();
+    }
+    let mut runs: Vec<(f64, f64)> = Vec::new();
+    for &w in v {
+        match runs.last_mut() {
+            Some(r) if w - r.1 <= 1.5 * step => r.1 = w,
+            _ => runs.push((w, w)),
+        }
+    }
+    runs.iter()
+        .map(|&(a, b)| {
+            if a == b {
+                format!("{a:.0}")
+            } else {
+                format!("{a:.0}–{b:.0}")
+            }
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 fn ranges_text(iv: &[(f64, f64)]) -> String {
@@ -178,24 +201,30 @@ pub(super) fn section(res: &Resolution, studies: &[Study], runs: &Runs) -> Strin
         "### The period-1 branches by continuation, next to the brute-force sweeps\n\n\
          Each configuration's stable period-1 branches were also computed directly, by the multi-start \
          continuation of `ballscrew continue --seeds N --locate stability` (docs/analysis.md): {} seeds over our \
-         range and {} over the paper's, each shot once from rest after 20 periods and once after 2.5 decay \
-         times; from each stable orbit not already on a branch, pseudo-arclength continuation both ways until \
+         range and {} over the paper's, each shot once from rest after 20 periods and once after the default \
+         transient (5 slowest decay times, about 0.97 s); then the end states of every brute-force point \
+         classified period-1 (up and down sweeps, settling included) not already on a computed branch, shot \
+         at directly: a stable orbit a sweep settled on starts branches too. From each stable orbit not \
+         already on a branch, pseudo-arclength continuation both ways until \
          the range ends or the branch has been unstable for 0.3 of scaled arclength, or after {} points \
          per run on our range and {} on the paper's; rel_tol = {:e} on our range and {:e} on the paper's \
          (there the motion is impacting, each map costs many small steps and the branches wind), Newton \
          tolerance 100·rel_tol. The bifurcations where the orbit gains or loses stability are located to 1e-6 in ω \
-         (F fold, PD period doubling, NS Neimark–Sacker, BP branch point); the others on the way are only \
+         (F fold, PD period doubling, NS Neimark–Sacker, BP branch point), and the stable intervals end there; the \
+         others on the way are only \
          bracketed (all of them are in `bifurcations.csv`, the curves in `branches.csv`). All these searches took {:.0} s of \
          wall time, two at a time ({:.1} M right-hand sides). Figures: `continuation_own.png`, \
          `continuation_paper.png` (amplitude study) and the RMS panels of every overview figure (black: stable, \
          dashed grey: unstable).\n\n\
-         The last columns compare the methods where both should see the same orbit: at each brute-force \
+         The last three columns compare the methods where both should see the same orbit: at each brute-force \
          point classified period-1 (up and down sweeps), the RMS z of the nearest stable continued orbit at \
-         that ω, linearly interpolated between branch points, against the sweep's; and the period-1 points \
-         with no stable continued orbit at their ω (a branch no seed landed on, or a brute-force point still \
-         settling).\n\n\
-         | configuration | range | stable period-1 by continuation (ω, rad/s) | where stability changes (located) | brute force: largest neighbour steps | period-1 points compared: median / max RMS-z difference | period-1 points off the continued branches |\n\
-         |---|---|---|---|---|---|---|",
+         that ω, linearly interpolated between branch points, against the sweep's; the brute-force period-1 \
+         points (settling included) more than one sweep step from every stable interval (a stable motion the \
+         search missed); and the grid points inside a stable interval with no brute-force period-1 point \
+         within one step (a stable orbit neither sweep reached: they are on another attractor there, the \
+         coexistence of a stable orbit with chaotic or quasi-periodic motion).\n\n\
+         | configuration | range | stable period-1 by continuation (ω, rad/s) | where stability changes (located) | brute force: largest neighbour steps | period-1 points compared: median / max RMS-z difference | brute-force period-1 more than a step off (ω) | stable with no brute-force period-1 within a step (ω) |\n\
+         |---|---|---|---|---|---|---|---|",
         res.seeds_own,
         res.seeds_paper,
         res.cont_max_points,
@@ -222,11 +251,19 @@ pub(super) fn section(res: &Resolution, studies: &[Study], runs: &Runs) -> Strin
                 };
                 let sw = find(&runs.sweeps, c, range);
                 let pts: Vec<&Point> = sw.up.iter().chain(&sw.down).collect();
-                let (n, med, max, missing) = agreement(k, &pts);
+                let (n, med, max) = agreement(k, &pts);
+                let grid: Vec<(f64, bool, bool)> = sw
+                    .up
+                    .iter()
+                    .zip(&sw.down)
+                    .map(|(u, d)| (u.value, u.class.periodic(), d.class.periodic()))
+                    .collect();
+                let step = grid.get(1).map_or(0.0, |g| g.0 - grid[0].0);
+                let cmp = compare_intervals(&stable_intervals(k), &grid, step);
                 let steps = super::report::largest_steps(sw, &|w| format!("{w:.0}"));
                 let _ = writeln!(
                     r,
-                    "| {} | {} | {} | {} | {} | {} | {} |",
+                    "| {} | {} | {} | {} | {} | {} | {} | {} |",
                     c.label(),
                     range.name(),
                     ranges_text(&stable_intervals(k)),
@@ -237,7 +274,8 @@ pub(super) fn section(res: &Resolution, studies: &[Study], runs: &Runs) -> Strin
                     } else {
                         "none".into()
                     },
-                    missing
+                    points_text(&cmp.missed, step),
+                    points_text(&cmp.unseen, step)
                 );
             }
         }

@@ -5,7 +5,7 @@
 use super::run_err;
 use super::CliResult;
 use super::{axial_frequency, progress, Config, OmegaSweep, Point, Range, Resolution, Study, FP};
-use ballscrew::analysis::branches::Branches;
+use ballscrew::analysis::branches::{seeded_search_from, Branches};
 use ballscrew::analysis::classify::{self, Metric};
 use ballscrew::analysis::continuation::{BallScrewFamily, ContOptions, Locate};
 use ballscrew::analysis::orbit::ShootOptions;
@@ -117,6 +117,7 @@ fn summarize(r: &PointResult, res: &Resolution) -> Result<Point, String> {
             0.0
         },
         spectrum_z,
+        end_state: r.last_state,
     })
 }
 
@@ -151,8 +152,15 @@ fn sweep(
 }
 
 /// The stable period-1 branches of configuration `c` over `range` (`ballscrew continue --seeds`
-/// with `--locate stability`, at the continuation's own solver tolerance).
-fn continued(c: &Config, range: Range, res: &Resolution) -> Result<Continued, String> {
+/// with `--locate stability`, at the continuation's own solver tolerance), with the end states
+/// of the brute-force sweeps' period-1 points (`sweep`, up and down) as further start states:
+/// every stable orbit a sweep settled on is then on a computed branch.
+fn continued(
+    c: &Config,
+    range: Range,
+    res: &Resolution,
+    sweep: &OmegaSweep,
+) -> Result<Continued, String> {
     let (lo, hi) = range.bounds();
     let (rel_tol, max_points) = range.continuation(res);
     let base = Params {
@@ -172,8 +180,15 @@ fn continued(c: &Config, range: Range, res: &Resolution) -> Result<Continued, St
         },
         ..ContOptions::default()
     };
-    let found = crate::orbit_cli::seeded_search(&fam, range.seeds(res), None, &opts, &|_| {})
-        .map_err(|e| {
+    let states: Vec<(f64, ballscrew::model::State)> = sweep
+        .up
+        .iter()
+        .chain(&sweep.down)
+        .filter(|p| p.class.periodic())
+        .map(|p| (p.value, p.end_state))
+        .collect();
+    let found =
+        seeded_search_from(&fam, range.seeds(res), None, &states, &opts, &|_| {}).map_err(|e| {
             format!(
                 "continuation of {} on the {} range: {e}",
                 c.label(),
@@ -258,7 +273,11 @@ pub(super) fn run_all(res: &Resolution, studies: &[Study], started: &Instant) ->
     let continued: Vec<Continued> = cont_jobs
         .par_iter()
         .map(|&(ci, range)| {
-            let r = continued(&configs[ci], range, res);
+            let sweep = sweeps
+                .iter()
+                .find(|s| s.config == configs[ci] && s.range == range)
+                .expect("every configuration is swept on both ranges");
+            let r = continued(&configs[ci], range, res, sweep);
             progress(
                 started,
                 &format!(

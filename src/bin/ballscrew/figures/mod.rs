@@ -269,6 +269,8 @@ struct Point {
     harmonic: f64,
     /// z amplitude spectrum against frequency / forcing frequency, up to 3.
     spectrum_z: Vec<(f64, f64)>,
+    /// The state at the end of the run (phase 0): a start state for the continuation.
+    end_state: ballscrew::model::State,
 }
 
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
