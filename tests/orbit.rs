@@ -651,6 +651,15 @@ fn orbit_command_json_and_argument_errors() {
         ],
         vec![
             "continue",
+            "--from",
+            "9000",
+            "--to",
+            "12000",
+            "--sweep-points",
+            "10",
+        ],
+        vec![
+            "continue",
             "--param",
             "N_balls",
             "--from",
@@ -775,6 +784,111 @@ fn seeded_ballscrew_search_locates_the_resonance_jumps() {
     );
     let out = run(&["frf", "--from", "9000", "--to", "12000", "--seeds", "4"]);
     assert_eq!(out.status.code(), Some(2));
+}
+
+#[test]
+fn sweep_points_find_the_resonant_branch_no_seed_from_rest_reaches() {
+    // F0 = 6000 N over [1500, 2700] rad/s: an up sweep stays on the resonant branch of the
+    // rocking resonance from about 1758 to 2560 rad/s (its fold), where every start from rest
+    // ends on chaotic motion. Four seeds from rest miss it; with --sweep-points 24 the end
+    // states of the sweeps start it, and its RMS z is the brute-force up sweep's.
+    let curve = |sweep: &[&str]| -> Vec<(bool, f64, f64)> {
+        let csv = command::tmp("orbit", &format!("hyst{}.csv", sweep.len()));
+        let mut args = vec![
+            "frf",
+            "--method",
+            "continuation",
+            "--set",
+            "exc_F0=6000",
+            "--from",
+            "1500",
+            "--to",
+            "2700",
+            "--seeds",
+            "4",
+            "--out",
+            &csv,
+        ];
+        args.extend_from_slice(sweep);
+        let out = run(&args);
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        std::fs::read_to_string(&csv)
+            .unwrap()
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').collect::<Vec<_>>())
+            .map(|f| {
+                (
+                    f[0] == "stable",
+                    f[1].parse().unwrap(),
+                    f[4].parse().unwrap(),
+                )
+            })
+            .collect()
+    };
+    let inside = |c: &[(bool, f64, f64)]| {
+        c.iter()
+            .filter(|p| p.0 && (1800.0..2500.0).contains(&p.1))
+            .count()
+    };
+    assert_eq!(
+        inside(&curve(&[])),
+        0,
+        "seeds from rest reach the resonant branch"
+    );
+    let with = curve(&["--sweep-points", "24"]);
+    assert!(inside(&with) > 20, "{with:?}");
+    // The brute-force up sweep there (300 + 100 periods a point from its neighbour's state),
+    // from below the branch as the search's sweep does.
+    let bf = command::tmp("orbit", "hyst_bf.csv");
+    let out = run(&[
+        "frf",
+        "--set",
+        "exc_F0=6000",
+        "--from",
+        "1500",
+        "--to",
+        "2400",
+        "--points",
+        "10",
+        "--out",
+        &bf,
+    ]);
+    assert_eq!(out.status.code(), Some(0));
+    let text = std::fs::read_to_string(&bf).unwrap();
+    let mut compared = 0;
+    for f in text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect::<Vec<_>>())
+    {
+        let (w, z): (f64, f64) = (f[1].parse().unwrap(), f[4].parse().unwrap());
+        if f[0] != "up" || w < 1850.0 {
+            continue;
+        }
+        // The stable continued orbits at w (linear interpolation between neighbouring stable
+        // points), the one nearest in RMS z.
+        let best = with
+            .windows(2)
+            .filter(|p| p[0].0 && p[1].0 && p[0].1.min(p[1].1) <= w && w <= p[0].1.max(p[1].1))
+            .map(|p| {
+                let x = (w - p[0].1) / (p[1].1 - p[0].1);
+                let zc = p[0].2 + x * (p[1].2 - p[0].2);
+                (zc - z).abs() / z
+            })
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            best < 0.02,
+            "up sweep at {w}: RMS z {z}, continued curve off by {best}"
+        );
+        compared += 1;
+    }
+    assert_eq!(compared, 6);
 }
 
 /// x'' + c·x' + x = F·cos(ω t) beside u' = (p − 1)·u − u³: the orbit with u = 0 exists for

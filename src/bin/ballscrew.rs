@@ -244,6 +244,11 @@ struct FrfArgs {
     /// order.
     #[arg(long, value_name = "N")]
     seeds: Option<usize>,
+    /// With --method continuation --seeds N: also seed from brute-force sweeps up and down of
+    /// this many points, one slowest decay time each (`continue --sweep-points`); finds the
+    /// resonant branch of a hysteresis loop that only a sweep stays on. 0 (default): none.
+    #[arg(long, value_name = "K", default_value_t = 0)]
+    sweep_points: usize,
 }
 
 #[derive(Args)]

@@ -15,13 +15,19 @@ pub fn run(a: FrfArgs) -> CliResult {
         "brute" => {}
         "continuation" => {
             return orbit_cli::frf_continuation(
-                &a.model, a.from, a.to, &a.coord, &a.out, &a.plot, a.seeds,
+                &a.model,
+                a.from,
+                a.to,
+                &a.coord,
+                &a.out,
+                &a.plot,
+                (a.seeds, a.sweep_points),
             )
         }
         m => return param(format!("--method `{m}` must be brute or continuation")),
     }
-    if a.seeds.is_some() {
-        return param("--seeds needs --method continuation");
+    if a.seeds.is_some() || a.sweep_points > 0 {
+        return param("--seeds and --sweep-points need --method continuation");
     }
     let sweep_args = SweepArgs {
         param: "exc_omega".into(),

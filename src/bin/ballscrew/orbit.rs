@@ -24,7 +24,23 @@ use std::fmt::Write as _;
 /// `--transient-periods` says otherwise.
 const SHORT_SEED_PERIODS: u64 = 20;
 
-pub use ballscrew::analysis::branches::seeded_search;
+use ballscrew::analysis::branches::seeded_search_from;
+
+/// The start states of `--sweep-points K` (none for 0): see
+/// [`sweep_seed_states`](ballscrew::analysis::branches::sweep_seed_states).
+fn sweep_states(
+    base: &Params,
+    name: &str,
+    range: (f64, f64),
+    points: usize,
+    period: u32,
+) -> CliResult<Vec<(f64, ballscrew::model::State)>> {
+    if points == 0 {
+        return Ok(Vec::new());
+    }
+    ballscrew::analysis::branches::sweep_seed_states(base, name, range, points, period)
+        .or_else(|e| param(format!("--sweep-points: {e}")))
+}
 
 /// A failed search as the command's error: bad settings are argument errors (exit 2).
 fn search_error(e: continuation::ContError) -> super::CliError {
@@ -147,6 +163,14 @@ pub struct ContinueArgs {
     /// `orbit`: 5 times the slowest decay time of the linearised model.
     #[arg(long, value_name = "SECONDS")]
     seed_transient: Option<f64>,
+    /// With --seeds: also seed from brute-force sweeps up and down over [--from, --to] of this
+    /// many points (each a transient of one slowest decay time from its neighbour's end
+    /// state): the end state of every point settling onto a period-n motion that is not on a
+    /// branch already is shot at directly. Finds the stable branches a sweep follows and no
+    /// seed from rest reaches (the resonant branch of a hysteresis loop), for the cost of the
+    /// two sweeps; 0 (default) for none.
+    #[arg(long, value_name = "K", default_value_t = 0)]
+    sweep_points: usize,
     /// Which bifurcations to locate to --locate-tol: `all`, or `stability` (only where the
     /// orbit gains or loses stability; the others are reported at an estimate between their
     /// neighbours with "located": false, much faster through a chaotic band).
@@ -425,6 +449,9 @@ pub fn run_continue(a: ContinueArgs) -> CliResult {
     if !(a.from.is_finite() && a.to.is_finite()) || a.from == a.to {
         return param("--from and --to must be finite and different");
     }
+    if a.sweep_points > 0 && a.seeds.is_none() {
+        return param("--sweep-points seeds the multi-start search: it needs --seeds");
+    }
     let coord = match STATE_NAMES[..5].iter().position(|n| *n == a.coord) {
         Some(i) => i,
         None => return param("--coord must be one of x, y, z, phi_x, phi_y"),
@@ -492,8 +519,15 @@ pub fn run_continue(a: ContinueArgs) -> CliResult {
                     "--seeds starts from each seed's equilibrium: no --start or --switch",
                 );
             }
-            let found =
-                seeded_search(&fam, n, a.seed_transient, &opts, &tick).map_err(search_error)?;
+            let states = sweep_states(
+                &base,
+                &a.param,
+                (a.from, a.to),
+                a.sweep_points,
+                opts.shoot.period,
+            )?;
+            let found = seeded_search_from(&fam, n, a.seed_transient, &states, &opts, &tick)
+                .map_err(search_error)?;
             let started = found
                 .seeds
                 .iter()
@@ -839,7 +873,8 @@ where
 /// `frf --method continuation`: the RMS curve (paper eq. 25) of the period-1 branch continued in
 /// ω from `from` to `to`, CSV `direction,exc_omega,rms_x,…,rms_phi_y` with direction `stable` or
 /// `unstable` per branch point, in arclength order. With `seeds`, the stable branches over the
-/// range by multi-start continuation (`continue --seeds N --locate stability`), run after run.
+/// range by multi-start continuation (`continue --seeds N --locate stability`), run after run,
+/// seeded from sweeps of `sweep_points` points too (`continue --sweep-points`).
 pub fn frf_continuation(
     model: &ModelArgs,
     from: f64,
@@ -847,9 +882,12 @@ pub fn frf_continuation(
     coord: &str,
     out: &Option<String>,
     plot: &Option<String>,
-    seeds: Option<usize>,
+    (seeds, sweep_points): (Option<usize>, usize),
 ) -> CliResult {
     let mut base = params_from(model)?;
+    if sweep_points > 0 && seeds.is_none() {
+        return param("--sweep-points seeds the multi-start search: it needs --seeds");
+    }
     if !(from > 0.0 && to > 0.0 && from.is_finite() && to.is_finite()) || from == to {
         return param("--from and --to must be finite, > 0 and different");
     }
@@ -894,7 +932,8 @@ pub fn frf_continuation(
                 locate: continuation::Locate::StabilityChanges,
                 ..opts
             };
-            seeded_search(&fam, n, None, &opts, &tick)
+            let states = sweep_states(&base, "exc_omega", (from, to), sweep_points, 1)?;
+            seeded_search_from(&fam, n, None, &states, &opts, &tick)
                 .map_err(search_error)?
                 .branches
         }

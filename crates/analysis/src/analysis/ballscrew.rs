@@ -259,7 +259,7 @@ pub const SWEEP_PAIRS: usize = 4;
 
 /// The start states a brute-force sweep gives the seeded search: the points of `results`
 /// (any [`SweepSpec`](super::sweep::SweepSpec) run over `exc_omega`, up, down or fresh, each
-/// run ending at phase 0) whose motion repeats every `period` forcing periods or is settling
+/// run ending at phase 0; `value` is the swept parameter's) whose motion repeats every `period` forcing periods or is settling
 /// onto such a motion (each of the last [`SWEEP_PAIRS`] Poincaré points within
 /// [`SWEEP_SETTLING`] of the amplitude of the one `period` periods later), as (ω, end state). Chaotic and quasi-periodic points, and
 /// those of another period, give none: Newton from there would not converge.
@@ -275,9 +275,63 @@ pub fn sweep_start_states(results: &[super::sweep::PointResult], period: u32) ->
             let metric = Metric::new(pc, &d.q_eq, p.exc_omega, 0.5 * p.d_m);
             let settling = (first..pc.len() - n)
                 .all(|k| metric.distance(&pc[k], &pc[k + n]) <= SWEEP_SETTLING);
-            settling.then_some((p.exc_omega, r.last_state))
+            settling.then_some((r.value, r.last_state))
         })
         .collect()
+}
+
+/// Most points of each sweep of [`sweep_seed_states`].
+pub const MAX_SWEEP_POINTS: usize = 10_000;
+
+/// Up and down brute-force sweeps of `param` over `points` values evenly spaced on [from, to]
+/// (the two side by side), each point continuing from its neighbour's end state after a
+/// transient of one slowest decay time of the model at `from` (at least 20 periods) and
+/// `period` + [`SWEEP_PAIRS`] sampled periods, and their [`sweep_start_states`]: the start
+/// states `continue --seeds N --sweep-points K` gives the seeded search. A stable branch that
+/// a sweep follows and no seed from rest reaches (the resonant branch of a hysteresis loop)
+/// is then found; its cost is that of the two sweeps, one decay time per point.
+pub fn sweep_seed_states(
+    base: &Params,
+    param: &str,
+    (from, to): (f64, f64),
+    points: usize,
+    period: u32,
+) -> Result<Vec<(f64, State)>, String> {
+    use super::poincare::RunSpec;
+    use super::sweep::{linspace, Mode, SweepSpec};
+    if !(2..=MAX_SWEEP_POINTS).contains(&points) {
+        return Err(format!("sweep points must be 2..={MAX_SWEEP_POINTS}"));
+    }
+    if !(1..=1000).contains(&period) {
+        return Err("the period must be 1..=1000 forcing periods".into());
+    }
+    let mut p0 = base.clone();
+    setter::set_value(&mut p0, param, from).map_err(|e| e.to_string())?;
+    let sys0 = BallScrew::new(Model::new(p0).map_err(|e| e.to_string())?);
+    let decay = attractor::slowest_decay_time(&sys0).unwrap_or(0.0);
+    let spec = |mode| SweepSpec {
+        base: base.clone(),
+        param: param.to_string(),
+        values: linspace(from, to, points),
+        mode,
+        run: RunSpec {
+            transient_periods: 20,
+            transient_time: decay,
+            periods: (period as usize + SWEEP_PAIRS) as u64,
+            samples_per_period: 0,
+            tail: 0,
+        },
+    };
+    let (up, down) = rayon::join(
+        || spec(Mode::Up).run(0..points, &|| {}),
+        || spec(Mode::Down).run(0..points, &|| {}),
+    );
+    let mut states = sweep_start_states(&up.map_err(|e| e.to_string())?, period);
+    states.extend(sweep_start_states(
+        &down.map_err(|e| e.to_string())?,
+        period,
+    ));
+    Ok(states)
 }
 
 /// Branch switching at a period doubling (`continue --switch`, the wheel's

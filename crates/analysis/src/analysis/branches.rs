@@ -558,7 +558,7 @@ pub fn stable_intervals<const N: usize>(found: &Branches<N>, lo: f64, hi: f64) -
 }
 
 pub use super::ballscrew::{
-    seeded_search, seeded_search_from, sweep_start_states, DEFAULT_UNSTABLE_SPAN,
+    seeded_search, seeded_search_from, sweep_seed_states, sweep_start_states, DEFAULT_UNSTABLE_SPAN,
 };
 
 /// Stable intervals against the period-n points of brute-force sweeps on a grid of spacing
