@@ -128,6 +128,35 @@ class Model:
         ``floquet_multipliers`` (complex128, largest modulus first), ``max_abs_multiplier``,
         ``stable``, ``amplitude`` and ``rms`` (dicts x … phi_y), and ``work``. An orbit
         that did not converge is returned with ``converged`` False."""
+    def all_orbits(
+        self,
+        *,
+        period: int = 1,
+        transient_periods: Optional[int] = None,
+        transient_time: Optional[float] = None,
+        tol: Optional[float] = None,
+        max_iter: int = 20,
+        samples_per_period: int = 64,
+        sweep_steps: int = 10,
+        sweep_span: float = 0.1,
+        random: int = 8,
+        box_size: float = 2.0,
+        rng_seed: int = 1,
+    ) -> dict[str, Any]:
+        """Every periodic orbit of ``period`` forcing periods that a set of start states
+        reaches at this operating point, as ``ballscrew orbit --all`` finds them (needs
+        exc_omega > 0). Newton (one attempt per seed, in parallel) from: rest after the
+        transient (``transient_periods``, else ``transient_time`` seconds, else the command's
+        rule of 5 slowest decay times) and after 20 periods; the end states of an up sweep
+        from (1 − ``sweep_span``)·ω and a down sweep from (1 + ``sweep_span``)·ω, ``sweep_steps``
+        steps each (0: none), by brute force and with the orbit tracked by Newton; ``random``
+        states in the box q_eq ± ``box_size``·A (splitmix64 seeded by ``rng_seed``); and the
+        mirror images of every orbit found. ``tol`` defaults to 100·rel_tol. Returns the keys
+        of ``orbit --all --json``: ``orbits`` (a list by increasing amplitude, each with the
+        fields of :meth:`orbit`'s orbit and ``found_from``, the seeds that reached it),
+        ``seeds``, ``not_converged`` and ``rhs_evaluations``. Options outside the command's
+        ranges raise ``ValueError`` with the library's message (sweep steps <= 1000, span in
+        (0, 1), random starts <= 10000, box size in (0, 100])."""
 
 class DriveModel:
     """The feed drive BallScrewDrive of docs/model.md ("The feed drive"): a motor turns the

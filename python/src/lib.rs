@@ -10,6 +10,7 @@
 #![deny(unsafe_code)]
 
 mod args;
+mod coexist;
 mod drive;
 mod model;
 mod run;

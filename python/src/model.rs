@@ -416,6 +416,49 @@ impl Model {
         Ok(out)
     }
 
+    /// Every periodic orbit of `period` forcing periods that the seeds of `ballscrew orbit
+    /// --all` reach (rest, up and down sweeps, mirror images, random states), each once with
+    /// its stability, multipliers and seeds: the keys of `orbit --all --json`, with the
+    /// command's options and defaults.
+    #[pyo3(signature = (*, period=None, transient_periods=None, transient_time=None, tol=None, max_iter=None, samples_per_period=None, sweep_steps=None, sweep_span=None, random=None, box_size=None, rng_seed=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn all_orbits<'py>(
+        &self,
+        py: Python<'py>,
+        period: Option<&Bound<'py, PyAny>>,
+        transient_periods: Option<&Bound<'py, PyAny>>,
+        transient_time: Option<&Bound<'py, PyAny>>,
+        tol: Option<&Bound<'py, PyAny>>,
+        max_iter: Option<&Bound<'py, PyAny>>,
+        samples_per_period: Option<&Bound<'py, PyAny>>,
+        sweep_steps: Option<&Bound<'py, PyAny>>,
+        sweep_span: Option<&Bound<'py, PyAny>>,
+        random: Option<&Bound<'py, PyAny>>,
+        box_size: Option<&Bound<'py, PyAny>>,
+        rng_seed: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        forced(self.inner.params())?;
+        let int = |v, d| args::int_or(py, v, d);
+        let real = |v, d| args::real_or(py, v, d);
+        crate::coexist::all_orbits(
+            py,
+            &self.inner,
+            crate::coexist::AllArgs {
+                period,
+                transient_periods,
+                transient_time,
+                tol,
+                max_iter,
+                samples_per_period,
+                sweep_steps: &int(sweep_steps, 10),
+                sweep_span: &real(sweep_span, 0.1),
+                random: &int(random, 8),
+                box_size: &real(box_size, 2.0),
+                rng_seed: &int(rng_seed, 1),
+            },
+        )
+    }
+
     fn __repr__(&self) -> String {
         let changed = args::changed(Params::DECLS, self.inner.params(), &Params::default());
         format!("ballscrew.Model({})", changed.join(", "))

@@ -143,6 +143,7 @@ TEMPLATES = {
     "simulate": (lambda **k: F.simulate(**k), {"t_end": 2e-4, "dt_out": 1e-4, "inputs": None}),
     "response": (lambda **k: F.response(**k), {"transient_periods": 0, "periods": 1, "samples_per_period": 4}),
     "orbit": (lambda **k: F.orbit(**k), {"transient_periods": 0, "max_iter": 1, "restarts": 0, "period": 1, "start": None}),
+    "all_orbits": (lambda **k: F.all_orbits(**k), {"transient_periods": 0, "max_iter": 1, "sweep_steps": 0, "random": 0, "box_size": 2.0, "rng_seed": 1}),
     "bifurcation": (lambda **k: ballscrew.bifurcation(**k), {"model": F, "from_": 9000.0, "to": 9100.0, "points": 2, "transient_periods": 0, "periods": 1, "mode": "fresh", "shard": None}),
     "classify": (lambda **k: ballscrew.classify(**k), {"model": F, "from_": 9000.0, "to": 9100.0, "points": 1, "transient_periods": 0, "periods": 2, "lyapunov_periods": 0, "tol": 1e-4}),
     "frf": (lambda **k: ballscrew.frf(**k), {"model": F, "from_": 9000.0, "to": 9100.0, "points": 1, "transient_periods": 0, "periods": 1, "samples_per_period": 4}),
