@@ -61,7 +61,7 @@ fn damped_linear_multipliers_are_exp_lambda_t_and_amplitude_is_the_frf() {
         f: 0.7,
         omega: 1.3,
     };
-    let o = shoot_duffing(&d, [0.0, 0.0], &ShootOptions::default());
+    let o = shoot_duffing(&d, [0.0, 0.0], &ShootOptions::for_system(&d));
     assert!(o.converged && o.residual < 1e-9, "{o:?}");
     // A linear map: Newton is exact in one step.
     assert!(o.iterations <= 2, "{} iterations", o.iterations);
@@ -164,13 +164,41 @@ fn ballscrew_model(f0: f64, omega: f64, extra: &[(&str, f64)]) -> Model {
 }
 
 #[test]
+fn the_default_newton_tolerance_is_100_rel_tol_and_does_not_stall_next_to_a_stable_orbit() {
+    assert_eq!(ShootOptions::default().tol, 1e-6);
+    assert_eq!(
+        ShootOptions::default().tol,
+        orbit::newton_tol(Params::default().rel_tol)
+    );
+    let tight = BallScrew::new(ballscrew_model(6000.0, 8000.0, &[("rel_tol", 1e-10)]));
+    assert_eq!(ShootOptions::for_system(&tight).tol, 1e-8);
+    // At the default rel_tol the map is not smooth below a few 1e-8: with a tolerance of 1e-8
+    // Newton crawls for the whole of an attempt next to the stable orbit it has found.
+    let sys = BallScrew::new(ballscrew_model(6000.0, 8000.0, &[]));
+    let o = orbit::shoot_ballscrew(&sys, &sys.equilibrium(), &ShootOptions::default()).unwrap();
+    assert!(o.converged && o.stable && o.iterations <= 10, "{o:?}");
+    let at_rel_tol = ShootOptions {
+        tol: 1e-8,
+        ..ShootOptions::default()
+    };
+    let slow = orbit::shoot_ballscrew(&sys, &sys.equilibrium(), &at_rel_tol).unwrap();
+    assert!(
+        slow.iterations >= 2 * o.iterations,
+        "{} vs {}",
+        slow.iterations,
+        o.iterations
+    );
+}
+
+#[test]
 fn ballscrew_orbit_equals_the_settled_poincare_point() {
     // Both at rel_tol 1e-10: at the default 1e-8 the brute-force Poincaré points themselves
     // scatter by ~3e-6 of the amplitude from period to period (step-size history).
     for (f0, omega) in [(3000.0, 3000.0), (6000.0, 8000.0), (1500.0, 5000.0)] {
         let model = ballscrew_model(f0, omega, &[("rel_tol", 1e-10)]);
         let sys = BallScrew::new(model.clone());
-        let o = orbit::shoot_ballscrew(&sys, &sys.equilibrium(), &ShootOptions::default()).unwrap();
+        let opts = ShootOptions::for_system(&sys);
+        let o = orbit::shoot_ballscrew(&sys, &sys.equilibrium(), &opts).unwrap();
         assert!(o.converged, "F0 {f0} ω {omega}: {o:?}");
         let _ = BALLSCREW_AUG;
         assert!(
@@ -211,7 +239,8 @@ fn ballscrew_linear_limit_matches_the_linearised_frf() {
     for omega in [800.0, 1262.0, 6000.0, 9934.0] {
         let model = ballscrew_model(f0, omega, &[("abs_tol", 1e-17), ("rel_tol", 1e-10)]);
         let sys = BallScrew::new(model.clone());
-        let o = orbit::shoot_ballscrew(&sys, &sys.equilibrium(), &ShootOptions::default()).unwrap();
+        let opts = ShootOptions::for_system(&sys);
+        let o = orbit::shoot_ballscrew(&sys, &sys.equilibrium(), &opts).unwrap();
         assert!(o.converged && o.stable, "ω {omega}: {o:?}");
         let p = model.params();
         let d = model.derived();
@@ -364,6 +393,7 @@ fn hardening_duffing_sweep() -> (Duffing, DuffingFamily, ContOptions) {
     let opts = ContOptions {
         from: 0.5,
         to: 3.5,
+        shoot: ShootOptions::for_system(&base),
         ..ContOptions::default()
     };
     (base, DuffingFamily(base, Knob::Omega), opts)
@@ -479,7 +509,7 @@ fn twin_well_duffing_period_doubling_is_located_and_confirmed_by_brute_force() {
         to: 0.28,
         shoot: ShootOptions {
             transient_periods: 200,
-            ..ShootOptions::default()
+            ..ShootOptions::for_system(&base)
         },
         ..ContOptions::default()
     };
@@ -827,6 +857,7 @@ fn pitchfork_is_a_branch_point_located_at_its_exact_parameter() {
     let opts = ContOptions {
         from: 0.5,
         to: 1.5,
+        shoot: ShootOptions::for_system(&Pitchfork { p: 0.5 }),
         ..ContOptions::default()
     };
     let branch = continuation::continue_branch::<_, 3, 12>(
@@ -856,7 +887,7 @@ fn pitchfork_is_a_branch_point_located_at_its_exact_parameter() {
     let o = orbit::shoot::<_, 3, 12>(
         &Pitchfork { p: 1.2 },
         &[0.0, 0.0, 0.3],
-        &ShootOptions::default(),
+        &ShootOptions::for_system(&Pitchfork { p: 1.2 }),
     )
     .unwrap();
     assert!(o.converged && o.stable);
@@ -1011,6 +1042,7 @@ fn a_stability_window_inside_one_step_is_found_by_the_window_check() {
     let opts = ContOptions {
         from: 0.0,
         to: 1.0,
+        shoot: ShootOptions::for_system(&DampingWindow.at(0.0).unwrap()),
         ..ContOptions::default()
     };
     let run = |window_check| {
@@ -1077,6 +1109,7 @@ fn the_multi_start_search_reports_each_stretch_and_bifurcation_once() {
     let opts = ContOptions {
         from: 0.0,
         to: 1.0,
+        shoot: ShootOptions::for_system(&DampingWindow.at(0.0).unwrap()),
         ..ContOptions::default()
     };
     let seeds = SeedOptions {

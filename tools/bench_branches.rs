@@ -12,7 +12,7 @@
 
 use ballscrew::analysis::branches;
 use ballscrew::analysis::continuation::{BallScrewFamily, ContOptions, Locate};
-use ballscrew::analysis::orbit::{ShootOptions, Work};
+use ballscrew::analysis::orbit::{newton_tol, ShootOptions, Work};
 use ballscrew::analysis::poincare::{self, RunSpec};
 use ballscrew::analysis::sweep::linspace;
 use ballscrew::model::{Model, Params};
@@ -61,7 +61,7 @@ fn main() {
         from,
         to,
         shoot: ShootOptions {
-            tol: (100.0 * base.rel_tol).clamp(1e-12, 1e-3),
+            tol: newton_tol(base.rel_tol),
             transient_periods: 20,
             ..ShootOptions::default()
         },

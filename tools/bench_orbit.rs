@@ -10,7 +10,7 @@
 
 use ballscrew::analysis::branches::{self, SeedOptions, SeedOutcome};
 use ballscrew::analysis::continuation::{self, BallScrewFamily, ContOptions, Locate};
-use ballscrew::analysis::orbit::{BallScrew, ShootOptions, BALLSCREW_AUG};
+use ballscrew::analysis::orbit::{newton_tol, BallScrew, ShootOptions, BALLSCREW_AUG};
 use ballscrew::analysis::poincare::{self, RunSpec};
 use ballscrew::analysis::sweep::linspace;
 use ballscrew::model::{Model, Params, N_STATE};
@@ -47,7 +47,7 @@ fn main() {
         from,
         to,
         shoot: ShootOptions {
-            tol: 100.0 * base.rel_tol,
+            tol: newton_tol(base.rel_tol),
             ..ShootOptions::default()
         },
         max_points,

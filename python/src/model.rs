@@ -207,7 +207,7 @@ pub fn shoot_options(
     let o = ShootOptions {
         period: args::int("period", period, 1, 1000)? as u32,
         tol: args::opt(tol, |v| args::real("tol", v))?
-            .unwrap_or((100.0 * p.rel_tol).clamp(1e-12, 1e-3)),
+            .unwrap_or(ballscrew::analysis::orbit::newton_tol(p.rel_tol)),
         max_iter: args::int("max_iter", max_iter, 0, u32::MAX as i64)? as u32,
         transient_periods: args::int(
             "transient_periods",

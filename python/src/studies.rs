@@ -413,7 +413,7 @@ pub fn frf<'py>(
                 from,
                 to,
                 shoot: ShootOptions {
-                    tol: (100.0 * base.rel_tol).clamp(1e-12, 1e-3),
+                    tol: ballscrew::analysis::orbit::newton_tol(base.rel_tol),
                     // As the command: one branch after the transient rule, the seeds after
                     // their short default transient.
                     transient_periods: match seeds {

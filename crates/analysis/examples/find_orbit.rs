@@ -29,11 +29,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let transient = attractor::default_transient_time(&sys);
     let periods = attractor::periods_for(transient, sys.omega());
     // The period map is only as smooth as the integrator's tolerance: Newton's tolerance is
-    // 100·rel_tol, as in `ballscrew orbit`.
+    // 100·rel_tol of this system (`ShootOptions::for_system`), as in `ballscrew orbit`.
     let shoot = ShootOptions {
         transient_periods: periods,
-        tol: (100.0 * sys.model().params().rel_tol).clamp(1e-12, 1e-3),
-        ..ShootOptions::default()
+        ..ShootOptions::for_system(&sys)
     };
     let report = attractor::find_attractor(
         &sys,

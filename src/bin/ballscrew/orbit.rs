@@ -218,7 +218,7 @@ fn transient_periods(a: &ShootArgs, sys: &BallScrew) -> CliResult<u64> {
 fn shoot_options(a: &ShootArgs, p: &Params) -> CliResult<ShootOptions> {
     let o = ShootOptions {
         period: a.period,
-        tol: a.tol.unwrap_or((100.0 * p.rel_tol).clamp(1e-12, 1e-3)),
+        tol: a.tol.unwrap_or(orbit::newton_tol(p.rel_tol)),
         max_iter: a.max_iter,
         transient_periods: a.transient_periods.unwrap_or(SHORT_SEED_PERIODS),
         max_restarts: a.restarts,

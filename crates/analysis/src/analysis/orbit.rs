@@ -212,12 +212,27 @@ pub fn map_with_monodromy<S: ForcedSystem<N>, const N: usize, const M: usize>(
     })
 }
 
+/// Newton's tolerance per unit of the solver's relative tolerance ([`newton_tol`]): the period
+/// map is reproducible but only as smooth as the integration (its step sequence changes with
+/// the start state), so Newton stalls at a few rel_tol and must stop above that.
+pub const TOL_PER_REL_TOL: f64 = 100.0;
+
+/// The Newton tolerance for a solver relative tolerance `rel_tol`: [`TOL_PER_REL_TOL`]·rel_tol
+/// within [1e-12, 1e-3]; 1e-6 at the model's default rel_tol of 1e-8. What `ballscrew orbit`,
+/// `continue` and the Python wheel use unless told otherwise.
+pub fn newton_tol(rel_tol: f64) -> f64 {
+    (TOL_PER_REL_TOL * rel_tol).clamp(1e-12, 1e-3)
+}
+
 /// Settings of the shooting method.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ShootOptions {
     /// The orbit's period in forcing periods (n ≥ 1).
     pub period: u32,
     /// Convergence: the weighted residual |φ(y) − y| relative to the weighted amplitude.
+    /// Relative to the solver's tolerance: default [`newton_tol`] of the model's default
+    /// rel_tol (1e-6); [`ShootOptions::for_system`] takes a system's own rel_tol. Much below
+    /// 100·rel_tol Newton stalls next to a converged orbit.
     pub tol: f64,
     /// Newton iterations per attempt.
     pub max_iter: u32,
@@ -235,7 +250,7 @@ impl Default for ShootOptions {
     fn default() -> Self {
         ShootOptions {
             period: 1,
-            tol: 1e-8,
+            tol: newton_tol(crate::model::Params::default().rel_tol),
             max_iter: 20,
             transient_periods: 20,
             max_restarts: 3,
@@ -246,6 +261,15 @@ impl Default for ShootOptions {
 }
 
 impl ShootOptions {
+    /// The defaults with the Newton tolerance derived from `sys`'s solver tolerance
+    /// ([`newton_tol`]).
+    pub fn for_system<S: ForcedSystem<N>, const N: usize>(sys: &S) -> Self {
+        ShootOptions {
+            tol: newton_tol(sys.tolerances().1),
+            ..ShootOptions::default()
+        }
+    }
+
     /// Checks the ranges (a bounded allocation: period × samples_per_period ≤ 10⁶).
     pub fn check(&self) -> Result<(), OrbitError> {
         let bad = |m: &str| Err(OrbitError::Options(m.to_string()));
