@@ -123,4 +123,12 @@ fn bad_parameters_are_refused_with_status_2() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("m_t"));
     let out = ballscrew(&["drive", "move", "--axis", "nonsense=1"], None);
     assert_eq!(out.status.code(), Some(2));
+    // The same words as every other unknown name, pointing at the reference.
+    assert!(
+        String::from_utf8_lossy(&out.stderr).contains(
+            "--axis `nonsense=1`: unknown parameter `nonsense` (see docs/model.md for the names)"
+        ),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
 }

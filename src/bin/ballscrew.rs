@@ -89,7 +89,8 @@ enum Command {
 
 #[derive(Args, Clone)]
 struct ModelArgs {
-    /// Set any MODEL.md parameter, SI units: --set exc_F0=6000 (repeatable).
+    /// Set a parameter, SI units: --set exc_F0=6000 (repeatable; see docs/model.md for the
+    /// names).
     #[arg(long = "set", value_name = "NAME=VALUE")]
     set: Vec<String>,
 }
@@ -116,7 +117,7 @@ enum ModeArg {
 
 #[derive(Args, Clone)]
 struct SweepArgs {
-    /// Swept parameter (any real or integer MODEL.md parameter).
+    /// Swept parameter (any real or integer parameter; see docs/model.md for the names).
     #[arg(long, default_value = "exc_omega")]
     param: String,
     /// First value (SI).

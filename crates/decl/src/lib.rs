@@ -291,7 +291,7 @@ impl<P> ParamDecl<P> {
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum SetError {
     /// No parameter has that name.
-    #[error("no parameter named `{0}`")]
+    #[error("unknown parameter `{0}` (see docs/model.md for the names)")]
     Unknown(String),
     /// The parameter may not be changed now.
     #[error("parameter `{0}` cannot be changed during a run")]

@@ -106,7 +106,7 @@ pub struct OrbitArgs {
 
 #[derive(Args)]
 pub struct ContinueArgs {
-    /// Continued parameter (any real MODEL.md parameter).
+    /// Continued parameter (any real parameter; see docs/model.md for the names).
     #[arg(long, default_value = "exc_omega")]
     param: String,
     /// Start value (SI).

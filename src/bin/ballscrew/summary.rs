@@ -15,7 +15,7 @@ pub fn run() -> CliResult {
     };
     let model = model_from(p)?;
     let d = model.derived();
-    println!("BallScrew default model (MODEL.md defaults)");
+    println!("BallScrew default model (the defaults of docs/model.md)");
     println!("  Hertz constant K     = {:.4e} N/m^1.5", d.K);
     println!("  preload offset z_p   = {:.4e} m", d.z_p);
     println!(
