@@ -2,15 +2,13 @@
 11100 rad/s (between the fold and the Neimark–Sacker point of the resonance, where the small
 stable orbit coexists with two stable resonant ones) the same orbits, with the command's
 defaults and with every option changed; bad options raise ValueError with the library's
-message (the command's); the GIL is released during the search.
+message (the command's). The GIL is released during the search (test_wheel_threads.py).
 """
 
 from __future__ import annotations
 
 import json
 import subprocess
-import threading
-import time
 
 import numpy as np
 import pytest
@@ -127,27 +125,3 @@ def test_bad_options_raise_value_error_with_the_library_message(bin_path, option
 def test_bad_arguments_raise_the_documented_errors(call, error, message):
     with pytest.raises(error, match=message):
         call(ballscrew.Model(**POINT))
-
-
-def test_the_search_releases_the_gil():
-    counts = []
-    stop = threading.Event()
-
-    def count():
-        n = 0
-        while not stop.is_set():
-            n += 1
-        counts.append(n)
-
-    t = threading.Thread(target=count)
-    t.start()
-    try:
-        start = time.perf_counter()
-        r = ballscrew.Model(**POINT).all_orbits(sweep_steps=0, random=0, transient_periods=400)
-        elapsed = time.perf_counter() - start
-    finally:
-        stop.set()
-        t.join()
-    assert elapsed > 0.3 and r["seeds"] >= 2, (elapsed, r["seeds"])
-    # Holding the GIL for the call would leave the counter near 0.
-    assert counts[0] > 100_000 * elapsed, (counts, elapsed)

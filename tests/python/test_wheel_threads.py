@@ -21,7 +21,8 @@ def sweep(points: int = 8, progress=None):
                                  periods=10, progress=progress)
 
 
-def test_a_long_call_releases_the_gil():
+def counted_during(call):
+    """`call()`'s result, its wall time, and how far another Python thread counted meanwhile."""
     counts = []
     stop = threading.Event()
 
@@ -35,16 +36,28 @@ def test_a_long_call_releases_the_gil():
     t.start()
     try:
         start = time.perf_counter()
-        res = sweep()
+        res = call()
         elapsed = time.perf_counter() - start
     finally:
         stop.set()
         t.join()
+    return res, elapsed, counts[0]
+
+
+def test_a_long_call_releases_the_gil():
+    res, elapsed, count = counted_during(sweep)
     assert elapsed > 0.3, elapsed
     # A thread holding the GIL for the whole call would leave the counter near 0; with the
     # GIL released the counter runs all along (millions of increments per second).
-    assert counts[0] > 100_000 * elapsed, (counts, elapsed)
+    assert count > 100_000 * elapsed, (count, elapsed)
     assert res["poincare"].shape == (8, 10, 10)
+
+
+def test_the_search_for_every_orbit_releases_the_gil():
+    m = ballscrew.Model(exc_F0=6000.0, exc_omega=11100.0)
+    res, elapsed, count = counted_during(lambda: m.all_orbits(sweep_steps=0, random=0, transient_periods=400))
+    assert elapsed > 0.3 and res["seeds"] >= 2, (elapsed, res["seeds"])
+    assert count > 100_000 * elapsed, (count, elapsed)
 
 
 def test_two_python_threads_get_the_results_of_one():
