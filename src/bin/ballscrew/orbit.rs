@@ -122,7 +122,7 @@ pub struct OrbitArgs {
 
 #[derive(Args)]
 pub struct ContinueArgs {
-    /// Continued parameter (any real MODEL.md parameter).
+    /// Continued parameter (any real parameter; see docs/model.md for the names).
     #[arg(long, default_value = "exc_omega")]
     param: String,
     /// Start value (SI).
@@ -242,7 +242,7 @@ fn transient_periods(a: &ShootArgs, sys: &BallScrew) -> CliResult<u64> {
 fn shoot_options(a: &ShootArgs, p: &Params) -> CliResult<ShootOptions> {
     let o = ShootOptions {
         period: a.period,
-        tol: a.tol.unwrap_or((100.0 * p.rel_tol).clamp(1e-12, 1e-3)),
+        tol: a.tol.unwrap_or(orbit::newton_tol(p.rel_tol)),
         max_iter: a.max_iter,
         transient_periods: a.transient_periods.unwrap_or(SHORT_SEED_PERIODS),
         max_restarts: a.restarts,
