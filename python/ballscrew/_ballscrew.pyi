@@ -317,6 +317,7 @@ def frf(
     *,
     method: str = "brute",
     seeds: Optional[int] = None,
+    sweep_points: int = 0,
     transient_periods: int = 300,
     transient_time: float = 0.0,
     periods: int = 100,
@@ -325,7 +326,8 @@ def frf(
 ) -> dict[str, Any]:
     """The RMS amplitude-frequency curve over ω (``ballscrew frf``). "brute": sweeps up and
     down (``direction`` "up"/"down"); "continuation": the period-1 branch from ``from_``
-    (``direction`` "stable"/"unstable"), with ``seeds=N`` the stable branches over the range.
+    (``direction`` "stable"/"unstable"), with ``seeds=N`` the stable branches over the range
+    (``sweep_points=K``: seeded from brute-force sweeps up and down of K points too).
     Columns ``direction`` (list of str), ``exc_omega``, ``rms_x`` … ``rms_phi_y``."""
 
 def classify(
@@ -398,6 +400,7 @@ def continue_branch(
     stop_unstable: Optional[float] = None,
     seeds: Optional[int] = None,
     seed_transient: Optional[float] = None,
+    sweep_points: int = 0,
     locate: str = "all",
     detect: bool = True,
     window_check: bool = True,
@@ -413,7 +416,8 @@ def continue_branch(
 ) -> dict[str, Any]:
     """A branch of periodic orbits by pseudo-arclength continuation (``ballscrew continue``),
     or with ``seeds=N`` the stable branches over [from_, to] by the multi-start search
-    (``--seeds N``). The points as the columns of ``continue --out``: ``param``,
+    (``--seeds N``; ``sweep_points=K``, ``--sweep-points K``, also from the end states of
+    brute-force sweeps up and down of K points). The points as the columns of ``continue --out``: ``param``,
     ``arclength``, ``stable`` (bool), ``max_abs_multiplier``, ``amp_x`` … ``amp_phi_y``,
     ``rms_x`` … ``rms_phi_y``, x … w_y, and ``state`` (points × 10) and ``branch`` (the run
     of each point). ``branches``: one record per run (period, points, stop, joined, rhs);

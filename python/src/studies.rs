@@ -6,7 +6,7 @@ use crate::args::{self, array1, array2, column, int_or, value_error, RunArgs};
 use crate::model::{multipliers, orbit_dict, shoot_options, Model, ShootDefaults};
 use crate::run::run_long;
 use ballscrew::analysis::attractor;
-use ballscrew::analysis::branches::{seeded_search, SeedOutcome};
+use ballscrew::analysis::branches::{seeded_search_from, sweep_seed_states, SeedOutcome};
 use ballscrew::analysis::classify::{self as motion, Metric};
 use ballscrew::analysis::continuation::{
     self, BallScrewFamily, Branch, ContError, ContOptions, Family, Locate,
@@ -331,7 +331,7 @@ fn range_args<'a, 'py>(
 /// (direction "stable"/"unstable"), or with `seeds=N` the stable branches over the range by
 /// the multi-start search. Columns `direction`, `exc_omega`, `rms_x` … `rms_phi_y`.
 #[pyfunction]
-#[pyo3(signature = (model=None, from_=None, to=None, points=None, *, method="brute", seeds=None, transient_periods=None, transient_time=None, periods=None, samples_per_period=None, progress=None))]
+#[pyo3(signature = (model=None, from_=None, to=None, points=None, *, method="brute", seeds=None, sweep_points=None, transient_periods=None, transient_time=None, periods=None, samples_per_period=None, progress=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn frf<'py>(
     py: Python<'py>,
@@ -341,12 +341,14 @@ pub fn frf<'py>(
     points: Option<&Bound<'py, PyAny>>,
     method: &str,
     seeds: Option<&Bound<'py, PyAny>>,
+    sweep_points: Option<&Bound<'py, PyAny>>,
     transient_periods: Option<&Bound<'py, PyAny>>,
     transient_time: Option<&Bound<'py, PyAny>>,
     periods: Option<&Bound<'py, PyAny>>,
     samples_per_period: Option<&Bound<'py, PyAny>>,
     progress: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
+    let sweep_points = sweep_points_arg(sweep_points, seeds.is_some())?;
     let (from, to) = range_args(from_, to)?;
     let mut direction: Vec<&'static str> = Vec::new();
     let mut omega = Vec::new();
@@ -443,9 +445,10 @@ pub fn frf<'py>(
                         ..opts
                     };
                     run_long(py, 0, progress, |w| {
-                        seeded_search(&fam, n as usize, None, &opts, &|_| w.tick())
-                    })?
-                    .map_err(search_error)?
+                        let states = sweep_states(&base, "exc_omega", (from, to), sweep_points, 1)?;
+                        seeded_search_from(&fam, n as usize, None, &states, &opts, &|_| w.tick())
+                            .map_err(search_error)
+                    })??
                     .branches
                 }
             };
@@ -755,6 +758,32 @@ pub fn map<'py>(
 }
 
 /// Bad settings found by the search are argument errors, as in the command.
+/// `sweep_points=K` (`--sweep-points`): 0 or None for none; it needs `seeds`.
+fn sweep_points_arg(v: Option<&Bound<'_, PyAny>>, seeded: bool) -> PyResult<usize> {
+    let k = args::opt(v, |v| args::int("sweep_points", v, 0, 10_000))?.unwrap_or(0) as usize;
+    if k > 0 && !seeded {
+        return Err(value_error(
+            "sweep_points seeds the multi-start search: it needs seeds",
+        ));
+    }
+    Ok(k)
+}
+
+/// The start states of `sweep_points=K` (none for 0): brute-force sweeps up and down.
+fn sweep_states(
+    base: &ballscrew::model::Params,
+    param: &str,
+    range: (f64, f64),
+    points: usize,
+    period: u32,
+) -> PyResult<Vec<(f64, ballscrew::model::State)>> {
+    if points == 0 {
+        return Ok(Vec::new());
+    }
+    sweep_seed_states(base, param, range, points, period)
+        .map_err(|e| value_error(format!("sweep_points: {e}")))
+}
+
 fn search_error(e: ContError) -> PyErr {
     match e {
         ContError::Orbit(o) => value_error(o),
@@ -769,7 +798,7 @@ fn search_error(e: ContError) -> PyErr {
 /// point belongs to); `branches` (one record per run); `bifurcations` (the records of
 /// `--bifurcations`, with their `branch`); `seeds` (parameter, outcome) with `seeds=N`.
 #[pyfunction]
-#[pyo3(signature = (model=None, from_=None, to=None, *, param="exc_omega", step=0.01, max_step=0.05, min_step=1e-6, max_points=None, locate_tol=1e-6, stop_unstable=None, seeds=None, seed_transient=None, locate="all", detect=true, window_check=true, switch=false, period=None, transient_periods=None, tol=None, max_iter=None, restarts=None, samples_per_period=None, start=None, progress=None))]
+#[pyo3(signature = (model=None, from_=None, to=None, *, param="exc_omega", step=0.01, max_step=0.05, min_step=1e-6, max_points=None, locate_tol=1e-6, stop_unstable=None, seeds=None, seed_transient=None, sweep_points=None, locate="all", detect=true, window_check=true, switch=false, period=None, transient_periods=None, tol=None, max_iter=None, restarts=None, samples_per_period=None, start=None, progress=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn continue_branch<'py>(
     py: Python<'py>,
@@ -785,6 +814,7 @@ pub fn continue_branch<'py>(
     stop_unstable: Option<f64>,
     seeds: Option<&Bound<'py, PyAny>>,
     seed_transient: Option<f64>,
+    sweep_points: Option<&Bound<'py, PyAny>>,
     locate: &str,
     detect: bool,
     window_check: bool,
@@ -868,6 +898,7 @@ pub fn continue_branch<'py>(
     let sys0 = fam.at(from).map_err(value_error)?;
     let start = args::opt(start, |v| args::state("start", v))?;
     let seeds = args::opt(seeds, |v| args::int("seeds", v, 1, MAX_POINTS))?;
+    let sweep_points = sweep_points_arg(sweep_points, seeds.is_some())?;
     // One branch starts from the orbit after the command's transient rule; the seeds of
     // `seeds=` keep their short transient beside `seed_transient`, as in the command.
     let mut opts = opts;
@@ -890,9 +921,13 @@ pub fn continue_branch<'py>(
                 ));
             }
             let found = run_long(py, 0, progress, |w| {
-                seeded_search(&fam, n as usize, seed_transient, &opts, &|_| w.tick())
-            })?
-            .map_err(search_error)?;
+                let states =
+                    sweep_states(&base, param, (from, to), sweep_points, opts.shoot.period)?;
+                seeded_search_from(&fam, n as usize, seed_transient, &states, &opts, &|_| {
+                    w.tick()
+                })
+                .map_err(search_error)
+            })??;
             (found.branches, Some(found.seeds))
         }
         None => {

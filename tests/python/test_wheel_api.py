@@ -216,6 +216,22 @@ def test_continue_branch_equals_ballscrew_continue(bin_path, tmp_path):
     assert np.all(np.diff(res["arclength"]) > 0)
 
 
+def test_seeded_search_with_sweep_points_equals_ballscrew_continue(bin_path, tmp_path):
+    # The multi-start search seeded from brute-force sweeps too (`--sweep-points`): the same
+    # branches as the command, point for point.
+    out = tmp_path / "seeded.csv"
+    cli(bin_path, "continue", "--from", "9000", "--to", "9600", *SETS, "--seeds", "2",
+        "--sweep-points", "6", "--locate", "stability", "--out", str(out))
+    ref = read_csv(out)
+    res = ballscrew.continue_branch(ballscrew.Model(**FORCED), 9000.0, 9600.0, seeds=2,
+                                    sweep_points=6, locate="stability")
+    assert len(res["param"]) == len(ref["param"]) > 5
+    for name in ("param", "max_abs_multiplier", "rms_z", "x", "v_z"):
+        assert same(res[name], floats(ref[name])), name
+    # The sweeps' end states are outcomes after the seeds': 2 seeds × 2 starts, then up to 12.
+    assert len(res["seeds"]) > 4
+
+
 def test_spectrum3d_equals_ballscrew_spectrum3d(bin_path, tmp_path):
     out = tmp_path / "spec.csv"
     opts = ["--from", "9000", "--to", "9800", "--points", "3", "--transient-periods", "30",
