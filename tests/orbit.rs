@@ -898,7 +898,9 @@ fn sweep_points_find_the_resonant_branch_no_seed_from_rest_reaches() {
         .map(|l| l.split(',').collect::<Vec<_>>())
     {
         let (w, z): (f64, f64) = (f[1].parse().unwrap(), f[4].parse().unwrap());
-        if f[0] != "up" || w < 1850.0 {
+        // Above 2200 rad/s this sweep, 100 rad/s a step, falls off the branch onto the chaotic
+        // motion (RMS z ≈ 23 µm) before the branch's fold near 2560 rad/s.
+        if f[0] != "up" || !(1850.0..2250.0).contains(&w) {
             continue;
         }
         // The stable continued orbits at w (linear interpolation between neighbouring stable
@@ -918,7 +920,7 @@ fn sweep_points_find_the_resonant_branch_no_seed_from_rest_reaches() {
         );
         compared += 1;
     }
-    assert_eq!(compared, 6);
+    assert_eq!(compared, 4);
 }
 
 /// x'' + c·x' + x = F·cos(ω t) beside u' = (p − 1)·u − u³: the orbit with u = 0 exists for

@@ -124,7 +124,7 @@ fn check(f0: f64) {
         from: FROM,
         to: TO,
         shoot: ShootOptions {
-            tol: 100.0 * base.rel_tol,
+            tol: orbit::newton_tol(base.rel_tol),
             transient_periods: 20,
             ..ShootOptions::default()
         },

@@ -903,7 +903,7 @@ pub fn frf_continuation(
         from,
         to,
         shoot: ShootOptions {
-            tol: (100.0 * base.rel_tol).clamp(1e-12, 1e-3),
+            tol: ballscrew::analysis::orbit::newton_tol(base.rel_tol),
             transient_periods: match seeds {
                 Some(_) => SHORT_SEED_PERIODS,
                 None => {

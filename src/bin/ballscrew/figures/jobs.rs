@@ -175,7 +175,7 @@ fn continued(
         max_points,
         locate: Locate::StabilityChanges,
         shoot: ShootOptions {
-            tol: 100.0 * rel_tol,
+            tol: ballscrew::analysis::orbit::newton_tol(rel_tol),
             ..ShootOptions::default()
         },
         ..ContOptions::default()
