@@ -879,6 +879,122 @@ fn pitchfork_is_a_branch_point_located_at_its_exact_parameter() {
     assert!((back.bifurcations[0].param - 1.0).abs() < 1e-5);
 }
 
+/// A forced linear oscillator with a third state v whose offset u = v − k·x − s·(p − 1)² obeys
+/// u' = (p − 1)·u − u² and drives the oscillator back (0.3·u): the orbits u ≡ 0 and u ≡ p − 1
+/// exchange stability where they cross, at p = 1 exactly (a transcritical bifurcation of a
+/// periodic orbit). The u-equation is autonomous, so the multipliers are the oscillator's pair
+/// and exp((p − 1)·T) on the first orbit, exp(−(p − 1)·T) on the second. The offset mixes the
+/// crossing direction into the states and bends the branch (v moves with p², the oscillator's
+/// stiffness with p), so it is no coordinate axis a corrector could keep for free.
+#[derive(Clone, Copy)]
+struct Transcritical {
+    p: f64,
+}
+
+impl Transcritical {
+    const K: f64 = 0.5;
+    const S: f64 = 2.0;
+    /// The offset u = v − k·x − s·(p − 1)².
+    fn u(&self, y: &[f64; 3]) -> f64 {
+        y[2] - Self::K * y[0] - Self::S * (self.p - 1.0).powi(2)
+    }
+}
+
+impl ForcedSystem<3> for Transcritical {
+    fn omega(&self) -> f64 {
+        1.3
+    }
+    fn rhs(&self, t: f64, y: &[f64; 3], dy: &mut [f64; 3]) {
+        let u = self.u(y);
+        dy[0] = y[1];
+        dy[1] = 0.5 * (1.3 * t).cos() - 0.1 * y[1] - (1.0 + 0.2 * self.p) * y[0] + 0.3 * u;
+        dy[2] = Self::K * y[1] + (self.p - 1.0) * u - u * u;
+    }
+    fn jacobian(&self, _t: f64, y: &[f64; 3]) -> [[f64; 3]; 3] {
+        let u = self.u(y);
+        let du = self.p - 1.0 - 2.0 * u;
+        [
+            [0.0, 1.0, 0.0],
+            [-(1.0 + 0.2 * self.p) - 0.3 * Self::K, -0.1, 0.3],
+            [-Self::K * du, Self::K, du],
+        ]
+    }
+    fn tolerances(&self) -> ([f64; 3], f64) {
+        ([1e-12; 3], 1e-10)
+    }
+    fn weights(&self) -> [f64; 3] {
+        [1.0, 1.0 / 1.3, 1.0]
+    }
+    fn reference(&self) -> [f64; 3] {
+        [0.0; 3]
+    }
+}
+
+struct TranscriticalFamily;
+
+impl Family<3> for TranscriticalFamily {
+    type System = Transcritical;
+    fn at(&self, p: f64) -> Result<Transcritical, String> {
+        Ok(Transcritical { p })
+    }
+}
+
+#[test]
+fn transcritical_point_is_a_branch_point_located_to_1e_6_of_its_exact_parameter() {
+    let branch = continuation::continue_branch::<_, 3, 12>(
+        &TranscriticalFamily,
+        &[0.0, 0.0, 0.25 * Transcritical::S],
+        &ContOptions {
+            from: 0.5,
+            to: 1.5,
+            ..ContOptions::default()
+        },
+        &|_| {},
+    )
+    .unwrap();
+    let kinds: Vec<_> = branch
+        .bifurcations
+        .iter()
+        .map(|b| (b.kind, b.param, b.located))
+        .collect();
+    assert_eq!(kinds.len(), 1, "{kinds:?}");
+    let bp = &branch.bifurcations[0];
+    assert_eq!(bp.kind, BifurcationKind::BranchPoint, "{kinds:?}");
+    // A regula falsi on the arclength, each trial corrected along the first point's tangent,
+    // ends this one bracketed only, 1.6e-4 away.
+    assert!(bp.located && (bp.param - 1.0).abs() < 1e-6, "{kinds:?}");
+    // On the orbit u ≡ 0, stable before the point and unstable after, with the u-multiplier
+    // exp((p − 1)·T). (Run backwards, the continuation goes on along the crossing orbit.)
+    let period = TAU / 1.3;
+    for p in &branch.points {
+        let u = Transcritical { p: p.param }.u(&p.orbit.state);
+        assert!(u.abs() < 1e-6, "u {u} at p {}", p.param);
+        assert_eq!(p.orbit.stable, p.param < 1.0, "p {}", p.param);
+        let mu = ((p.param - 1.0) * period).exp();
+        let near = p
+            .orbit
+            .multipliers
+            .iter()
+            .map(|m| (m - mu).norm())
+            .fold(f64::INFINITY, f64::min);
+        assert!(near < 1e-5, "multiplier {mu} at p {}", p.param);
+    }
+    assert!(branch.points.last().unwrap().param > 1.5);
+    // The crossing orbit u ≡ p − 1: unstable before the point, stable after.
+    for (p, stable) in [(0.8, false), (1.2, true)] {
+        let sys = Transcritical { p };
+        let start = [0.0, 0.0, p - 1.0 + Transcritical::S * (p - 1.0).powi(2)];
+        let o = orbit::refine::<_, 3, 12>(&sys, &start, &ShootOptions::default()).unwrap();
+        let u = sys.u(&o.state);
+        assert!(
+            o.converged && o.stable == stable,
+            "p {p}: {:?}",
+            o.multipliers
+        );
+        assert!((u - (p - 1.0)).abs() < 1e-8, "p {p}: u {u}");
+    }
+}
+
 #[test]
 fn seeded_search_finds_both_stable_duffing_branches_and_their_folds() {
     use ballscrew::analysis::branches::{self, SeedOptions, SeedOutcome};

@@ -20,6 +20,8 @@
 //! the previous point (all of them, or with [`Locate::StabilityChanges`] only those where the
 //! orbit gains or loses stability).
 
+mod branch_point;
+
 use super::orbit::{self, ForcedSystem, MapResult, Orbit, OrbitError, ShootOptions, Work};
 use crate::solver::SolverError;
 use nalgebra::{Complex, DMatrix, DVector, SMatrix};
@@ -853,6 +855,8 @@ fn locate_all<F: Family<N>, const N: usize, const M: usize>(
     for (kind, test) in found {
         let mut bif = if skip {
             estimate(a, b, test)
+        } else if kind == BifurcationKind::BranchPoint {
+            branch_point::locate::<F, N, M>(fam, a, b, sc, opts, work)
         } else {
             locate::<F, N, M>(fam, a, b, h, sc, opts, work, test)
         };
