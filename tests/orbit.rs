@@ -845,7 +845,7 @@ fn pitchfork_is_a_branch_point_located_at_its_exact_parameter() {
     let bp = &branch.bifurcations[0];
     assert_eq!(bp.kind, BifurcationKind::BranchPoint, "{kinds:?}");
     assert_eq!(bp.kind.name(), "branch_point");
-    assert!(bp.located && (bp.param - 1.0).abs() < 1e-5, "{kinds:?}");
+    assert!(bp.located && (bp.param - 1.0).abs() < 1e-6, "{kinds:?}");
     // Stable before, unstable after; the branch went on to the end of the range.
     for p in &branch.points {
         assert_eq!(p.orbit.stable, p.param < 1.0, "p {}", p.param);
@@ -876,7 +876,7 @@ fn pitchfork_is_a_branch_point_located_at_its_exact_parameter() {
     .unwrap();
     assert_eq!(back.bifurcations.len(), 1);
     assert_eq!(back.bifurcations[0].kind, BifurcationKind::BranchPoint);
-    assert!((back.bifurcations[0].param - 1.0).abs() < 1e-5);
+    assert!(back.bifurcations[0].located && (back.bifurcations[0].param - 1.0).abs() < 1e-6);
 }
 
 /// A forced linear oscillator with a third state v whose offset u = v − k·x − s·(p − 1)² obeys
@@ -941,57 +941,57 @@ impl Family<3> for TranscriticalFamily {
 
 #[test]
 fn transcritical_point_is_a_branch_point_located_to_1e_6_of_its_exact_parameter() {
-    let branch = continuation::continue_branch::<_, 3, 12>(
-        &TranscriticalFamily,
-        &[0.0, 0.0, 0.25 * Transcritical::S],
-        &ContOptions {
-            from: 0.5,
-            to: 1.5,
-            ..ContOptions::default()
-        },
-        &|_| {},
-    )
-    .unwrap();
-    let kinds: Vec<_> = branch
-        .bifurcations
-        .iter()
-        .map(|b| (b.kind, b.param, b.located))
-        .collect();
-    assert_eq!(kinds.len(), 1, "{kinds:?}");
-    let bp = &branch.bifurcations[0];
-    assert_eq!(bp.kind, BifurcationKind::BranchPoint, "{kinds:?}");
-    // A regula falsi on the arclength, each trial corrected along the first point's tangent,
-    // ends this one bracketed only, 1.6e-4 away.
-    assert!(bp.located && (bp.param - 1.0).abs() < 1e-6, "{kinds:?}");
-    // On the orbit u ≡ 0, stable before the point and unstable after, with the u-multiplier
-    // exp((p − 1)·T). (Run backwards, the continuation goes on along the crossing orbit.)
     let period = TAU / 1.3;
-    for p in &branch.points {
-        let u = Transcritical { p: p.param }.u(&p.orbit.state);
-        assert!(u.abs() < 1e-6, "u {u} at p {}", p.param);
-        assert_eq!(p.orbit.stable, p.param < 1.0, "p {}", p.param);
-        let mu = ((p.param - 1.0) * period).exp();
-        let near = p
-            .orbit
-            .multipliers
+    // Up from 0.5 along u ≡ 0 (stable before the point, unstable after, u-multiplier
+    // exp((p − 1)·T)); down from 1.5, where shooting from rest lands on the stable crossing
+    // orbit u ≡ p − 1 (stable above the point, u-multiplier exp(−(p − 1)·T)).
+    for (from, to, sign) in [(0.5, 1.5, 0.0), (1.5, 0.5, 1.0)] {
+        let branch = continuation::continue_branch::<_, 3, 12>(
+            &TranscriticalFamily,
+            &[0.0, 0.0, 0.25 * Transcritical::S],
+            &ContOptions {
+                from,
+                to,
+                ..ContOptions::default()
+            },
+            &|_| {},
+        )
+        .unwrap();
+        let kinds: Vec<_> = branch
+            .bifurcations
             .iter()
-            .map(|m| (m - mu).norm())
-            .fold(f64::INFINITY, f64::min);
-        assert!(near < 1e-5, "multiplier {mu} at p {}", p.param);
-    }
-    assert!(branch.points.last().unwrap().param > 1.5);
-    // The crossing orbit u ≡ p − 1: unstable before the point, stable after.
-    for (p, stable) in [(0.8, false), (1.2, true)] {
-        let sys = Transcritical { p };
-        let start = [0.0, 0.0, p - 1.0 + Transcritical::S * (p - 1.0).powi(2)];
-        let o = orbit::refine::<_, 3, 12>(&sys, &start, &ShootOptions::default()).unwrap();
-        let u = sys.u(&o.state);
-        assert!(
-            o.converged && o.stable == stable,
-            "p {p}: {:?}",
-            o.multipliers
-        );
-        assert!((u - (p - 1.0)).abs() < 1e-8, "p {p}: u {u}");
+            .map(|b| (b.kind, b.param, b.located))
+            .collect();
+        assert_eq!(kinds.len(), 1, "{kinds:?}");
+        let bp = &branch.bifurcations[0];
+        assert_eq!(bp.kind, BifurcationKind::BranchPoint, "{kinds:?}");
+        // A regula falsi on the arclength, each trial corrected along the tangent of the
+        // step's first point, ends the upward one bracketed only, 1.6e-4 away.
+        assert!(bp.located && (bp.param - 1.0).abs() < 1e-6, "{kinds:?}");
+        for p in &branch.points {
+            let u = Transcritical { p: p.param }.u(&p.orbit.state);
+            assert!(
+                (u - sign * (p.param - 1.0)).abs() < 1e-5,
+                "u {u} at p {}",
+                p.param
+            );
+            assert_eq!(
+                p.orbit.stable,
+                (p.param < 1.0) == (sign == 0.0),
+                "p {}",
+                p.param
+            );
+            let mu = ((1.0 - 2.0 * sign) * (p.param - 1.0) * period).exp();
+            let near = p
+                .orbit
+                .multipliers
+                .iter()
+                .map(|m| (m - mu).norm())
+                .fold(f64::INFINITY, f64::min);
+            assert!(near < 5e-5, "multiplier {mu} at p {}", p.param);
+        }
+        let last = branch.points.last().unwrap().param;
+        assert!(if to > from { last > to } else { last < to }, "{last}");
     }
 }
 

@@ -17,21 +17,23 @@
 //! cubic Hermite interpolant of the step's two ends (error O(h⁴), so the start lies in the
 //! followed branch's basin), and kept at least `MIN_GAP` of the step from the current estimate
 //! of the zero, where its state error, residual/|μ − 1|, stays small. The zero is that of the
-//! polynomial through all trials and the two ends, each new trial the free node nearest the
-//! estimate; the estimate moves by about the previous one's error as a node is added (the
-//! interpolant's error falls by a factor of order the step's fraction per node), and the point
-//! counts as located when it moves by less than `locate_tol` in p with at least four nodes.
-//! Tested on an exact transcritical point (tests/orbit.rs), where the regula falsi on the
-//! arclength ends bracketed only, 1.6e-4 away, and this locates it to 3e-7.
+//! polynomial through all trials and the two ends, the trials placed on both sides of the
+//! estimate in turn (`OFFSETS`); the estimate moves by about the previous one's error as a node
+//! is added, and the point counts as located when it moves by less than `locate_tol` in p with
+//! at least four nodes. Tested on an exact transcritical point (tests/orbit.rs): the regula
+//! falsi on the arclength ends it bracketed only, 1.6e-4 away; this locates it to 1e-6 from
+//! either orbit through it.
 
 use super::{bp_test, correct, point_from, Bifurcation, BifurcationKind, Node, Scale};
 use super::{ContOptions, Family};
 use crate::analysis::orbit::{Orbit, Work};
 use nalgebra::DVector;
 
-/// Positions (fractions of the step) of the interior nodes, taken nearest the estimate first.
-const CANDIDATES: [f64; 7] = [0.25, 0.5, 0.75, 0.125, 0.375, 0.625, 0.875];
-/// Nodes stay at least this far (fraction of the step) from the current estimate.
+/// Where the trials go, in fractions of the step from the estimate at the time: on both sides
+/// alternately, no nearer than `MIN_GAP` (those outside the step are skipped).
+const OFFSETS: [f64; 10] = [-0.2, 0.2, -0.1, 0.1, -0.05, 0.05, -0.3, 0.3, -0.4, 0.4];
+/// Trials stay at least this far (fraction of the step) from the estimate, and half this far
+/// from each other.
 const MIN_GAP: f64 = 0.05;
 
 /// The zero of the polynomial interpolating the nodes' test function (Newton's form), by
@@ -130,27 +132,13 @@ pub(super) fn locate<F: Family<N>, const N: usize, const M: usize>(
     let tol_p = opts.locate_tol * a.e.p.abs().max(b.e.p.abs()).max(1e-300);
     let mut nodes = vec![end(a, 0.0), end(b, 1.0)];
     let mut est = zero(&nodes).unwrap_or(0.5);
-    let mut candidates = CANDIDATES.to_vec();
     let mut located = false;
-    while !candidates.is_empty() {
-        // The free position nearest the estimate, kept MIN_GAP from it (see the module notes).
-        let (k, _) = candidates
-            .iter()
-            .enumerate()
-            .min_by(|u, v| (u.1 - est).abs().total_cmp(&(v.1 - est).abs()))
-            .expect("not empty");
-        let c = candidates.swap_remove(k);
-        let x = if (c - est).abs() >= MIN_GAP {
-            c
-        } else if c < est {
-            est - MIN_GAP
-        } else {
-            est + MIN_GAP
-        };
+    for off in OFFSETS {
+        let x = est + off;
         if x <= 0.0 || x >= 1.0 || nodes.iter().any(|n| (n.x - x).abs() < 0.5 * MIN_GAP) {
             continue;
         }
-        let Some(t) = trial(x, (x - est).abs(), work) else {
+        let Some(t) = trial(x, off.abs(), work) else {
             break;
         };
         nodes.push(t);
