@@ -703,6 +703,8 @@ pub fn continue_branch_until<F: Family<N>, const N: usize, const M: usize>(
         None => (opts.from.min(opts.to), opts.from.max(opts.to)),
     };
     let mut reuse: Option<(Node<N>, u32)> = None;
+    // Halvings of the current step because a branch point in it could not be located.
+    let mut bp_refinements = 0;
     let stop = loop {
         if branch.points.len() >= opts.max_points {
             break format!("{} points reached", opts.max_points);
@@ -775,10 +777,27 @@ pub fn continue_branch_until<F: Family<N>, const N: usize, const M: usize>(
         let ds = (&next.z - &cur.z).norm();
         if opts.detect {
             let mut w = Work::default();
-            locate_all::<F, N, M>(fam, &cur, &next, h, &sc, opts, &mut w, &mut branch);
+            let may_refine = bp_refinements < BP_REFINEMENTS && h > 4.0 * opts.h_min;
+            let refine = locate_all::<F, N, M>(
+                fam,
+                &cur,
+                &next,
+                h,
+                &sc,
+                opts,
+                may_refine,
+                &mut w,
+                &mut branch,
+            );
             work += w;
             branch.locate_work += w;
+            if refine {
+                bp_refinements += 1;
+                h *= 0.5;
+                continue;
+            }
         }
+        bp_refinements = 0;
         s += ds;
         branch.points.push(BranchPoint {
             param: next.e.p,
@@ -819,7 +838,17 @@ pub fn continue_branch_until<F: Family<N>, const N: usize, const M: usize>(
     Ok(branch)
 }
 
-/// Detects sign changes of the test functions between `a` and `b` and locates each.
+/// A step over which a branch point was detected but could not be located is halved and tried
+/// again up to this many times. det(Φ − I) changing sign while dp/ds does not is also what a
+/// step shows that holds two events (two folds and a multiplier through +1 between them, or a
+/// jump onto another orbit): the branch between its ends is then no smooth curve along which
+/// the parameter runs one way, and the locator's interpolant is on no branch. A shorter step
+/// separates the events, or shows a branch point that can be located.
+const BP_REFINEMENTS: u32 = 4;
+
+/// Detects sign changes of the test functions between `a` and `b` and locates each. Returns
+/// true, having recorded nothing, when `may_refine` is set and a branch point it had to locate
+/// could not be (the step is then to be halved, see [`BP_REFINEMENTS`]).
 #[allow(clippy::too_many_arguments)]
 fn locate_all<F: Family<N>, const N: usize, const M: usize>(
     fam: &F,
@@ -828,9 +857,10 @@ fn locate_all<F: Family<N>, const N: usize, const M: usize>(
     h: f64,
     sc: &Scale<N>,
     opts: &ContOptions,
+    may_refine: bool,
     work: &mut Work,
     branch: &mut Branch<N>,
-) {
+) -> bool {
     let after = branch.points.len() - 1;
     type Test<const N: usize> = fn(&Node<N>) -> f64;
     let fold: Test<N> = |n| n.t[N];
@@ -856,7 +886,12 @@ fn locate_all<F: Family<N>, const N: usize, const M: usize>(
         let mut bif = if skip {
             estimate(a, b, test)
         } else if kind == BifurcationKind::BranchPoint {
-            branch_point::locate::<F, N, M>(fam, a, b, sc, opts, work)
+            let bif = branch_point::locate::<F, N, M>(fam, a, b, sc, opts, work);
+            // The branch point is the first event found, so nothing is recorded yet.
+            if !bif.located && may_refine {
+                return true;
+            }
+            bif
         } else {
             locate::<F, N, M>(fam, a, b, h, sc, opts, work, test)
         };
@@ -867,6 +902,7 @@ fn locate_all<F: Family<N>, const N: usize, const M: usize>(
         }
         branch.bifurcations.push(bif);
     }
+    false
 }
 
 /// The bifurcation between `a` and `b` at the linear interpolation of `test`, not located: the
