@@ -17,8 +17,9 @@
 //! det(Φ + I) (a real multiplier through −1); Neimark–Sacker, a change in the number of
 //! non-real multipliers outside the unit circle, located on the product of |μ| − 1 over the
 //! complex pairs. Each is located by the Illinois variant of regula falsi on the arclength from
-//! the previous point (all of them, or with [`Locate::StabilityChanges`] only those where the
-//! orbit gains or loses stability).
+//! the previous point, except branch points, where the corrector is singular: those along the
+//! parameter, with trials kept away from the point (`branch_point`). All of them are located,
+//! or with [`Locate::StabilityChanges`] only those where the orbit gains or loses stability.
 
 mod branch_point;
 

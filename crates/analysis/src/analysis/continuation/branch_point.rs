@@ -2,8 +2,8 @@
 //!
 //! At a simple branch point two branches cross: [G_y G_p] (G = φ − y) has rank N − 1 there, so
 //! the bordered corrector matrix [G_y G_p; cᵀ] is singular for every constraint row c (its rank
-//! is at most N of N + 1), and at distance δ from the point
-//! its smallest singular value is of order δ. A regula falsi that drives its trial points into
+//! is at most N of N + 1), and at distance δ from the point its smallest singular value is of
+//! order δ. A regula falsi that drives its trial points into
 //! the point itself, as for a fold, ends with corrections that are as ill-conditioned as its
 //! bracket is narrow: each trial's state is off by (residual)/δ along the other branch, the
 //! test function by as much, and the trial starts, predicted along the tangent of the step's
@@ -78,8 +78,8 @@ struct Trial<const N: usize> {
 
 /// Locates the zero of det(Φ − I) between `a` and `b` (its sign differs at the two, dp/ds has
 /// the same sign at both). `located` is set when the estimate has converged to `locate_tol`
-/// relative in the parameter; the orbit is the trial nearest to the point (at most the last
-/// pair's half-width from it).
+/// relative in the parameter; the orbit is the trial (or end) nearest to the point, which lay
+/// at least `MIN_GAP` of the step from the estimate of its time.
 pub(super) fn locate<F: Family<N>, const N: usize, const M: usize>(
     fam: &F,
     a: &Node<N>,
