@@ -992,7 +992,7 @@ fn pitchfork_is_a_branch_point_located_at_its_exact_parameter() {
     let bp = &branch.bifurcations[0];
     assert_eq!(bp.kind, BifurcationKind::BranchPoint, "{kinds:?}");
     assert_eq!(bp.kind.name(), "branch_point");
-    assert!(bp.located && (bp.param - 1.0).abs() < 1e-5, "{kinds:?}");
+    assert!(bp.located && (bp.param - 1.0).abs() < 1e-6, "{kinds:?}");
     // Stable before, unstable after; the branch went on to the end of the range.
     for p in &branch.points {
         assert_eq!(p.orbit.stable, p.param < 1.0, "p {}", p.param);
@@ -1023,7 +1023,123 @@ fn pitchfork_is_a_branch_point_located_at_its_exact_parameter() {
     .unwrap();
     assert_eq!(back.bifurcations.len(), 1);
     assert_eq!(back.bifurcations[0].kind, BifurcationKind::BranchPoint);
-    assert!((back.bifurcations[0].param - 1.0).abs() < 1e-5);
+    assert!(back.bifurcations[0].located && (back.bifurcations[0].param - 1.0).abs() < 1e-6);
+}
+
+/// A forced linear oscillator with a third state v whose offset u = v − k·x − s·(p − 1)² obeys
+/// u' = (p − 1)·u − u² and drives the oscillator back (0.3·u): the orbits u ≡ 0 and u ≡ p − 1
+/// exchange stability where they cross, at p = 1 exactly (a transcritical bifurcation of a
+/// periodic orbit). The u-equation is autonomous, so the multipliers are the oscillator's pair
+/// and exp((p − 1)·T) on the first orbit, exp(−(p − 1)·T) on the second. The offset mixes the
+/// crossing direction into the states and bends the branch (v moves with p², the oscillator's
+/// stiffness with p), so it is no coordinate axis a corrector could keep for free.
+#[derive(Clone, Copy)]
+struct Transcritical {
+    p: f64,
+}
+
+impl Transcritical {
+    const K: f64 = 0.5;
+    const S: f64 = 2.0;
+    /// The offset u = v − k·x − s·(p − 1)².
+    fn u(&self, y: &[f64; 3]) -> f64 {
+        y[2] - Self::K * y[0] - Self::S * (self.p - 1.0).powi(2)
+    }
+}
+
+impl ForcedSystem<3> for Transcritical {
+    fn omega(&self) -> f64 {
+        1.3
+    }
+    fn rhs(&self, t: f64, y: &[f64; 3], dy: &mut [f64; 3]) {
+        let u = self.u(y);
+        dy[0] = y[1];
+        dy[1] = 0.5 * (1.3 * t).cos() - 0.1 * y[1] - (1.0 + 0.2 * self.p) * y[0] + 0.3 * u;
+        dy[2] = Self::K * y[1] + (self.p - 1.0) * u - u * u;
+    }
+    fn jacobian(&self, _t: f64, y: &[f64; 3]) -> [[f64; 3]; 3] {
+        let u = self.u(y);
+        let du = self.p - 1.0 - 2.0 * u;
+        [
+            [0.0, 1.0, 0.0],
+            [-(1.0 + 0.2 * self.p) - 0.3 * Self::K, -0.1, 0.3],
+            [-Self::K * du, Self::K, du],
+        ]
+    }
+    fn tolerances(&self) -> ([f64; 3], f64) {
+        ([1e-12; 3], 1e-10)
+    }
+    fn weights(&self) -> [f64; 3] {
+        [1.0, 1.0 / 1.3, 1.0]
+    }
+    fn reference(&self) -> [f64; 3] {
+        [0.0; 3]
+    }
+}
+
+struct TranscriticalFamily;
+
+impl Family<3> for TranscriticalFamily {
+    type System = Transcritical;
+    fn at(&self, p: f64) -> Result<Transcritical, String> {
+        Ok(Transcritical { p })
+    }
+}
+
+#[test]
+fn transcritical_point_is_a_branch_point_located_to_1e_6_of_its_exact_parameter() {
+    let period = TAU / 1.3;
+    // Up from 0.5 along u ≡ 0 (stable before the point, unstable after, u-multiplier
+    // exp((p − 1)·T)); down from 1.5, where shooting from rest lands on the stable crossing
+    // orbit u ≡ p − 1 (stable above the point, u-multiplier exp(−(p − 1)·T)).
+    for (from, to, sign) in [(0.5, 1.5, 0.0), (1.5, 0.5, 1.0)] {
+        let branch = continuation::continue_branch::<_, 3, 12>(
+            &TranscriticalFamily,
+            &[0.0, 0.0, 0.25 * Transcritical::S],
+            &ContOptions {
+                from,
+                to,
+                ..ContOptions::default()
+            },
+            &|_| {},
+        )
+        .unwrap();
+        let kinds: Vec<_> = branch
+            .bifurcations
+            .iter()
+            .map(|b| (b.kind, b.param, b.located))
+            .collect();
+        assert_eq!(kinds.len(), 1, "{kinds:?}");
+        let bp = &branch.bifurcations[0];
+        assert_eq!(bp.kind, BifurcationKind::BranchPoint, "{kinds:?}");
+        // A regula falsi on the arclength, each trial corrected along the tangent of the
+        // step's first point, ends the upward one bracketed only, 1.6e-4 away.
+        assert!(bp.located && (bp.param - 1.0).abs() < 1e-6, "{kinds:?}");
+        for p in &branch.points {
+            let u = Transcritical { p: p.param }.u(&p.orbit.state);
+            assert!(
+                (u - sign * (p.param - 1.0)).abs() < 1e-5,
+                "u {u} at p {}",
+                p.param
+            );
+            assert_eq!(
+                p.orbit.stable,
+                (p.param < 1.0) == (sign == 0.0),
+                "p {}",
+                p.param
+            );
+            let mu = ((1.0 - 2.0 * sign) * (p.param - 1.0) * period).exp();
+            let near = p
+                .orbit
+                .multipliers
+                .iter()
+                .map(|m| (m - mu).norm())
+                .fold(f64::INFINITY, f64::min);
+            assert!(near < 5e-5, "multiplier {mu} at p {}", p.param);
+        }
+        let last = branch.points.last().unwrap().param;
+        assert!(if to > from { last > to } else { last < to }, "{last}");
+    }
 }
 
 #[test]
