@@ -1099,6 +1099,8 @@ fn transcritical_point_is_a_branch_point_located_to_1e_6_of_its_exact_parameter(
             &ContOptions {
                 from,
                 to,
+                // Newton at 100 × the system's own rel_tol (1e-10): 1e-8.
+                shoot: ShootOptions::for_system(&Transcritical { p: from }),
                 ..ContOptions::default()
             },
             &|_| {},
