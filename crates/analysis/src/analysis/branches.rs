@@ -70,7 +70,8 @@ impl SeedOutcome {
 #[derive(Clone, Debug)]
 pub struct Branches<const N: usize> {
     /// Each seed's parameter and outcome, in parameter order, two per value: from the shooting
-    /// transient, then from the long transient.
+    /// transient, then from the long transient; then one per further start state of
+    /// [`stable_branches_from`], in their order.
     pub seeds: Vec<(f64, SeedOutcome)>,
     /// The continued runs, two per started seed (towards `from`, then towards `to`; one for a
     /// seed at an end of the range).
